@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB ILA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(ILA_BENCH_SOURCES)
+  add_executable(ila_bench ${ILA_BENCH_SOURCES})
+  target_include_directories(ila_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(ila_bench PRIVATE ila ila_flags benchmark::benchmark_main TBB::tbb Eigen3::Eigen)
+endif()

@@ -1,0 +1,29 @@
+// Reading and writing meshes and geometry. Every reader throws InputError("FILE: problem") on bad
+// input; every writer writes a temporary file beside the target and renames it (no partial files).
+#pragma once
+#include <functional>
+#include <string>
+
+#include "ila/domain.hpp"
+#include "ila/mesh.hpp"
+
+namespace ila {
+
+/// Read a mesh by extension: .msh (2.2 / 4.1, ASCII or binary), .vtu, .vtk, .obj, .off.
+/// Planar quad meshes, quad surfaces and hex meshes are told apart by their elements and z.
+Mesh read_mesh(const std::string& path);
+/// Write a mesh by extension: .msh (4.1; "name.msh22" or option below for 2.2), .vtu, .vtk,
+/// .obj, .off (quad surfaces and planar meshes), .inp (Abaqus). Orientation is made consistent.
+void write_mesh(const Mesh& mesh, const std::string& path);
+
+/// Size function for boundary discretisation; empty = use the sizes written in the geometry.
+using SizeFunction = std::function<double(Vec2)>;
+/// Read a planar geometry (.geo, .step/.stp, .iges/.igs, .brep, .json polygon) and discretise its
+/// boundary with `size` (or the file's own sizes), making the total segment count even and
+/// remembering the curve of each segment.
+Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size);
+
+/// Write `text` to `path` atomically (temporary file in the same folder, then rename).
+void write_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace ila

@@ -1,0 +1,22 @@
+// Polygon measures used by domain checks and tests.
+#include "ila/domain.hpp"
+
+namespace ila {
+
+double signed_area(const std::vector<Vec2>& pts) {
+  // Shoelace formula, centred on the first point to limit cancellation for far-off coordinates.
+  double a = 0;
+  const std::size_t n = pts.size();
+  if (n < 3) return 0;
+  const Vec2 o = pts[0];
+  for (std::size_t i = 1; i + 1 < n; ++i) a += cross(pts[i] - o, pts[i + 1] - o);
+  return 0.5 * a;
+}
+
+double domain_area(const Domain2D& d) {
+  double a = 0;
+  for (const auto& l : d.loops) a += signed_area(l.points);  // holes are clockwise: negative
+  return a;
+}
+
+}  // namespace ila
