@@ -1,0 +1,180 @@
+#include "front2d/closure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "fuzzy/grid_search.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "geometry/predicates.hpp"
+
+namespace ila::front2d {
+namespace {
+
+Vec2 corner(const std::vector<Vec2>& loop, const Fill& f, int k) {
+  const int n = int(loop.size());
+  return k < n ? loop[std::size_t(k)] : f.new_points[std::size_t(k - n)];
+}
+
+/// Worst scaled Jacobian of a fill; -1 when a quad is not strictly convex.
+double worst(const std::vector<Vec2>& loop, const Fill& f) {
+  double w = 1;
+  for (const auto& q : f.quads) {
+    const std::array<Vec2, 4> p = {corner(loop, f, q[0]), corner(loop, f, q[1]),
+                                   corner(loop, f, q[2]), corner(loop, f, q[3])};
+    for (int i = 0; i < 4; ++i)
+      if (geom::orient2d(p[i], p[(i + 1) % 4], p[(i + 2) % 4]) <= 0) return -1;
+    w = std::min(w, fuzzy::quad_scaled_jacobian(p));
+  }
+  return w;
+}
+
+}  // namespace
+
+std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop) {
+  if (loop.size() != 6) return std::nullopt;
+  std::optional<Fill> best;
+  auto keep = [&](Fill f) {
+    f.min_sj = worst(loop, f);
+    if (f.min_sj > 0.02 && (!best || f.min_sj > best->min_sj)) best = std::move(f);
+  };
+  for (int i = 0; i < 3; ++i) {  // a diagonal i - i+3 and two quads
+    Fill f;
+    f.quads = {{i, i + 1, i + 2, i + 3}, {(i + 3) % 6, (i + 4) % 6, (i + 5) % 6, i}};
+    keep(f);
+  }
+  for (int s = 0; s < 2; ++s) {  // one interior node joined to every other vertex
+    Fill f;
+    f.quads = {{s, s + 1, s + 2, 6}, {s + 2, s + 3, s + 4, 6}, {s + 4, (s + 5) % 6, s, 6}};
+    Vec2 c{0, 0};
+    for (const Vec2& p : loop) c = c + (1.0 / 6) * p;
+    double ext = 0;
+    for (const Vec2& p : loop) ext = std::max(ext, norm(p - c));
+    fuzzy::LocalFrame frame{c, {0.6 * ext, 0}, {0, 0.6 * ext}};
+    auto score = [&](Vec2 x) {
+      Fill g = f;
+      g.new_points = {x};
+      const double w = worst(loop, g);
+      return w > 0 ? w : 0.0;
+    };
+    auto pl = fuzzy::grid_search(frame, {11, 2, 1 << 20}, score);
+    if (!pl) continue;
+    f.new_points = {pl->point};
+    keep(f);
+  }
+  return best;
+}
+
+namespace {
+
+/// Ear-clipping triangulation of polygon `idx` (indices into pts, counter-clockwise); an ear is
+/// valid when no vertex of `all` lies in or on its triangle. Ears with the largest minimum angle
+/// go first. Empty when the polygon is not simple.
+std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Vec2>& pts,
+                                                          std::vector<int> idx,
+                                                          const std::vector<Vec2>& all) {
+  std::vector<std::array<int, 3>> tris;
+  auto min_angle = [&](int a, int b, int c) {
+    double m = M_PI;
+    const Vec2 p[3] = {pts[a], pts[b], pts[c]};
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 u = p[(i + 1) % 3] - p[i], v = p[(i + 2) % 3] - p[i];
+      m = std::min(m, std::atan2(std::fabs(cross(u, v)), dot(u, v)));
+    }
+    return m;
+  };
+  while (idx.size() > 3) {
+    int best = -1;
+    double best_q = -1;
+    const int m = int(idx.size());
+    for (int i = 0; i < m; ++i) {
+      const int a = idx[(i + m - 1) % m], b = idx[i], c = idx[(i + 1) % m];
+      if (geom::orient2d(pts[a], pts[b], pts[c]) <= 0) continue;
+      bool empty = true;
+      for (const Vec2& q : all) {
+        if (q == pts[a] || q == pts[b] || q == pts[c]) continue;
+        if (geom::orient2d(pts[a], pts[b], q) >= 0 && geom::orient2d(pts[b], pts[c], q) >= 0 &&
+            geom::orient2d(pts[c], pts[a], q) >= 0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      const double qv = min_angle(a, b, c);
+      if (qv > best_q) best_q = qv, best = i;
+    }
+    if (best < 0) return std::nullopt;
+    tris.push_back({idx[(best + m - 1) % m], idx[best], idx[(best + 1) % m]});
+    idx.erase(idx.begin() + best);
+  }
+  if (geom::orient2d(pts[idx[0]], pts[idx[1]], pts[idx[2]]) <= 0) return std::nullopt;
+  tris.push_back({idx[0], idx[1], idx[2]});
+  return tris;
+}
+
+}  // namespace
+
+std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
+  const int n = int(loop.size());
+  if (n < 4 || n % 2) return std::nullopt;
+  std::optional<Fill> best;
+  for (int off = 0; off < 2; ++off) {
+    std::vector<int> super;
+    for (int i = off; i < n; i += 2) super.push_back(i);
+    const int m = int(super.size());
+    std::vector<int> pos_of(std::size_t(n), -1);
+    for (int i = 0; i < m; ++i) pos_of[std::size_t(super[i])] = i;
+    auto tris = triangulate(loop, super, loop);
+    if (!tris) continue;
+    Fill f;
+    std::map<std::pair<int, int>, int> mid;  // diagonal -> new midpoint corner id
+    auto midpoint = [&](int a, int b) {
+      // Consecutive super vertices: the skipped loop vertex between them is the midpoint.
+      const int ia = pos_of[std::size_t(a)], ib = pos_of[std::size_t(b)];
+      if ((ia + 1) % m == ib) return (a + 1) % n;
+      if ((ib + 1) % m == ia) return (b + 1) % n;
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      f.new_points.push_back(0.5 * (loop[std::size_t(a)] + loop[std::size_t(b)]));
+      const int id = n + int(f.new_points.size()) - 1;
+      mid[key] = id;
+      return id;
+    };
+    for (const auto& t : *tris) {
+      const int a = t[0], b = t[1], c = t[2];
+      const int mab = midpoint(a, b), mbc = midpoint(b, c), mca = midpoint(c, a);
+      f.new_points.push_back((1.0 / 3) * (loop[std::size_t(a)] + loop[std::size_t(b)] +
+                                          loop[std::size_t(c)]));
+      const int g = n + int(f.new_points.size()) - 1;
+      f.quads.push_back({a, mab, g, mca});
+      f.quads.push_back({b, mbc, g, mab});
+      f.quads.push_back({c, mca, g, mbc});
+    }
+    // Laplacian smoothing of the new nodes (each to the mean of its quad neighbours), a move kept
+    // only when the fill's worst quad does not get worse.
+    std::vector<std::vector<int>> nb(f.new_points.size());
+    for (const auto& q : f.quads)
+      for (int i = 0; i < 4; ++i)
+        if (q[i] >= n) {
+          nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
+          nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
+        }
+    double w = worst(loop, f);
+    for (int it = 0; it < 20; ++it)
+      for (std::size_t k = 0; k < f.new_points.size(); ++k) {
+        Vec2 s{0, 0};
+        for (int j : nb[k]) s = s + corner(loop, f, j);
+        const Vec2 old = f.new_points[k];
+        f.new_points[k] = (1.0 / double(nb[k].size())) * s;
+        const double w2 = worst(loop, f);
+        if (w2 >= w || w < 0) w = w2;
+        else f.new_points[k] = old;
+      }
+    f.min_sj = w;
+    if (f.min_sj > 0 && (!best || f.min_sj > best->min_sj)) best = std::move(f);
+  }
+  return best;
+}
+
+}  // namespace ila::front2d

@@ -1,0 +1,29 @@
+// Closure of the last small loops (issue part 9): templates for 6-segment loops, and a fill that
+// works for any simple even loop. Loop positions in, quads over loop vertices and new points out.
+#pragma once
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "ila/geometry.hpp"
+
+namespace ila::front2d {
+
+/// A fill of a loop: quads whose corner k < n is loop vertex k and k >= n is new_points[k - n].
+struct Fill {
+  std::vector<Vec2> new_points;          ///< interior nodes created
+  std::vector<std::array<int, 4>> quads; ///< counter-clockwise quads
+  double min_sj = 0;                     ///< worst scaled Jacobian of the fill
+};
+
+/// Best template fill of a 6-segment loop (counter-clockwise): one diagonal into two quads, or one
+/// interior node and three quads. Empty when no template gives valid quads.
+std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop);
+
+/// Fill any simple even loop of 2m segments with quads, keeping its segments: the m-gon of every
+/// other vertex is triangulated (ear clipping), the skipped vertices serve as the midpoints of its
+/// sides, and each triangle is split into three quads through its centroid; interior nodes are
+/// then smoothed. Empty when neither choice of "every other vertex" gives valid quads.
+std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop);
+
+}  // namespace ila::front2d

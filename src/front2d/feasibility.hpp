@@ -1,0 +1,32 @@
+// Validity of a would-be element against the front (paper section 5 (1): "it is necessary to
+// inspect intersection of front boundaries"), with exact predicates over the bucketed neighbours.
+#pragma once
+#include <array>
+
+#include "front2d/local_info.hpp"
+
+namespace ila::front2d {
+
+/// A would-be quad and which of its edges are new.
+struct ElementCheck {
+  std::array<Vec2, 4> q;          ///< corners, counter-clockwise
+  unsigned new_edges = 0;         ///< bit i: edge q[i] -> q[i+1] is not on the front yet
+  std::array<Index, 4> consumed{kNone, kNone, kNone, kNone};  ///< front segments it removes
+};
+
+/// Smallest scaled Jacobian accepted for any element made (guards against slivers; input corners
+/// sharper than asin(kMinScaledJacobian) cannot be met anyway).
+inline constexpr double kMinScaledJacobian = 0.02;
+
+/// True when the quad is convex, not degenerate, its new edges cross no front segment and no front
+/// node lies inside it.
+bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e);
+
+/// Distance from p to the nearest nearby front segment that the element does not consume.
+double clearance(const Front& front, const LocalInfo& li, Vec2 p,
+                 const std::array<Index, 4>& consumed);
+
+/// Interior angle (radians, (0, 2 pi]) at `at` of a front running prev -> at -> next.
+double front_angle(Vec2 prev, Vec2 at, Vec2 next);
+
+}  // namespace ila::front2d

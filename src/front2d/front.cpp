@@ -1,0 +1,97 @@
+#include "front2d/front.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace ila::front2d {
+
+Front::Front(std::vector<Vec2>& nodes, geom::Rect extent, double cell)
+    : nodes_(nodes), grid_(extent, cell) {}
+
+Index Front::make_vertex(Index node, int layer) {
+  FrontVertex fv;
+  fv.node = node;
+  fv.alive = true;
+  fv.layer = layer;
+  v_.push_back(fv);
+  ++alive_;
+  return Index(v_.size() - 1);
+}
+
+Index Front::add_loop(const std::vector<Index>& loop_nodes, int layer) {
+  const Index first = capacity();
+  for (Index n : loop_nodes) make_vertex(n, layer);
+  const Index m = Index(loop_nodes.size());
+  for (Index i = 0; i < m; ++i) link(first + i, first + (i + 1) % m);
+  return first;
+}
+
+void Front::index_segment(Index f) {
+  grid_.remove(f);
+  if (v_[f].alive && v_[f].next != kNone)
+    grid_.insert(f, geom::Rect::of(pos(f), pos(v_[f].next)));
+}
+
+void Front::link(Index a, Index b) {
+  v_[a].next = b;
+  v_[b].prev = a;
+  index_segment(a);
+}
+
+void Front::set_node(Index f, Index node) {
+  v_[f].node = node;
+  index_segment(f);
+  if (v_[f].prev != kNone) index_segment(v_[f].prev);
+}
+
+void Front::kill(Index f) {
+  if (!v_[f].alive) return;
+  v_[f].alive = false;
+  grid_.remove(f);
+  --alive_;
+}
+
+double Front::angle(Index f) const {
+  const Vec2 p = pos(f);
+  const Vec2 a = pos(v_[f].next) - p, b = pos(v_[f].prev) - p;
+  double t = std::atan2(cross(a, b), dot(a, b));
+  if (t <= 0) t += 2 * M_PI;
+  return t;
+}
+
+std::size_t Front::loop_length(Index f) const {
+  std::size_t n = 1;
+  for (Index g = v_[f].next; g != f; g = v_[g].next) {
+    ++n;
+    if (n > v_.size()) break;  // broken loop: caller validates
+  }
+  return n;
+}
+
+long Front::distance(Index a, Index b) const {
+  long k = 0;
+  for (Index g = a; k <= long(v_.size()); g = v_[g].next, ++k) {
+    if (g == b) return k;
+    if (k > 0 && g == a) break;
+  }
+  return -1;
+}
+
+std::string Front::validate() const {
+  for (Index f = 0; f < capacity(); ++f) {
+    const FrontVertex& x = v_[f];
+    if (!x.alive) {
+      if (grid_.contains(f)) return "dead front vertex " + std::to_string(f) + " still indexed";
+      continue;
+    }
+    if (x.next == kNone || x.prev == kNone) return "front vertex " + std::to_string(f) + " unlinked";
+    if (!v_[x.next].alive || v_[x.next].prev != f)
+      return "front link " + std::to_string(f) + " -> next is not mutual";
+    if (!grid_.contains(f)) return "front segment " + std::to_string(f) + " not in bucket grid";
+    if (x.node == v_[x.next].node && loop_length(f) > 2)
+      return "zero-length front segment at vertex " + std::to_string(f);
+  }
+  return {};
+}
+
+}  // namespace ila::front2d

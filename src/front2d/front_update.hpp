@@ -1,0 +1,25 @@
+// Front update after a step (paper section 3.1: "the front boundary is then updated by erasing the
+// segments covered by newly generated elements"). Each function relinks the loops for one plan
+// kind and returns the front vertices whose angles changed.
+#pragma once
+#include <vector>
+
+#include "front2d/patterns.hpp"
+
+namespace ila::front2d {
+
+/// Nodes a plan created (kNone where unused).
+struct NewNodes {
+  Index x = kNone;  ///< node of plan.x
+  Index y = kNone;  ///< node of plan.y
+};
+
+/// Apply `plan` made at li.v. `touched` receives the front vertices to re-queue.
+/// Returns the quad (node ids, counter-clockwise).
+Quad apply_plan(Front& front, const LocalInfo& li, const Plan& plan, NewNodes nodes,
+                std::vector<Index>& touched);
+
+/// Remove a whole loop of 2 segments over the same two nodes (the two sides of one edge).
+void remove_loop(Front& front, Index f);
+
+}  // namespace ila::front2d

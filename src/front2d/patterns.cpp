@@ -1,0 +1,258 @@
+#include "front2d/patterns.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "front2d/feasibility.hpp"
+#include "fuzzy/membership.hpp"
+
+namespace ila::front2d {
+
+int pattern_number(PlanKind k) {
+  switch (k) {
+    case PlanKind::P0: return 0;
+    case PlanKind::P1Prev:
+    case PlanKind::P1Next: return 1;
+    case PlanKind::P2:
+    case PlanKind::P2Seam: return 2;
+    case PlanKind::P3Next:
+    case PlanKind::P3Prev: return 3;
+    case PlanKind::None: break;
+  }
+  return -1;
+}
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+/// Everything the scoring of one step shares.
+struct Ctx {
+  const Front& f;
+  const LocalInfo& li;
+  const PlanParams& pp;
+  fuzzy::ShapeTarget target;
+  Vec2 P(int o) const { return f.pos(li.at(o)); }
+  /// Membership of a remaining front angle (radians).
+  double mu_angle(double a) const { return fuzzy::lower_membership(a, pp.front_angle_good * kDeg); }
+  /// Membership of a new node's clearance from the front.
+  double mu_clear(Vec2 x, const std::array<Index, 4>& consumed) const {
+    return fuzzy::lower_membership(clearance(f, li, x, consumed), pp.clearance_good * target.size);
+  }
+};
+
+/// Shape membership with the base S1 chosen so that the aspect ratio is measured across the front.
+double shape(const Ctx& c, const std::array<Vec2, 4>& q) {
+  return fuzzy::quad_membership(q, c.target, c.pp.widths);
+}
+
+Plan make(PlanKind k, std::array<Vec2, 4> q, double score) {
+  Plan p;
+  p.kind = k;
+  p.quad = q;
+  p.score = score;
+  return p;
+}
+
+/// Pattern 0: the loop is four segments.
+Plan pattern0(const Ctx& c) {
+  const std::array<Vec2, 4> q = {c.P(-1), c.P(0), c.P(1), c.P(2)};
+  ElementCheck e{q, 0u, {c.li.at(-1), c.li.at(0), c.li.at(1), c.li.at(2)}};
+  if (!feasible(c.f, c.li, e)) return {};
+  fuzzy::ShapeTarget t = c.target;
+  t.weight_size = false;
+  return make(PlanKind::P0, q, std::max(1e-12, fuzzy::quad_membership(q, t, c.pp.widths)));
+}
+
+/// Pattern 1 on the side `dir` (+1: quad p1 v n1 n2; -1: quad p2 p1 v n1).
+Plan pattern1(const Ctx& c, int dir) {
+  const int s = dir > 0 ? -1 : -2;  // chain offset of the first corner
+  const std::array<Vec2, 4> q = {c.P(s), c.P(s + 1), c.P(s + 2), c.P(s + 3)};
+  ElementCheck e{q, 1u << 3, {c.li.at(s), c.li.at(s + 1), c.li.at(s + 2), kNone}};
+  if (!feasible(c.f, c.li, e)) return {};
+  // Remaining front: ... c.P(s-1) -> q[0] -> q[3] -> c.P(s+4) ...
+  double mu = shape(c, q);
+  mu *= c.mu_angle(front_angle(c.P(s - 1), q[0], q[3]));
+  mu *= c.mu_angle(front_angle(q[0], q[3], c.P(s + 4)));
+  if (mu <= 0) return {};
+  return make(dir > 0 ? PlanKind::P1Next : PlanKind::P1Prev, q, mu);
+}
+
+/// Pattern 2: one new node X opposite the corner v: quad p1 v n1 X, placed by the fuzzy grid.
+Plan pattern2(const Ctx& c) {
+  const Vec2 p1 = c.P(-1), v = c.P(0), n1 = c.P(1), p2 = c.P(-2), n2 = c.P(2);
+  const std::array<Index, 4> consumed = {c.li.at(-1), c.li.at(0), kNone, kNone};
+  // Ideal: the parallelogram completion, pulled to the target size along the diagonal from v.
+  Vec2 ideal = p1 + n1 - v;
+  const Vec2 diag = ideal - v;
+  const double dl = norm(diag);
+  const double want = c.target.size * std::sqrt(1.0 + c.target.aspect * c.target.aspect);
+  if (dl > 0) ideal = v + (0.5 * (dl + want) / dl) * diag;
+  const double ext = 0.6 * std::max(c.target.size, 0.5 * (norm(p1 - v) + norm(n1 - v)));
+  const Vec2 u = dl > 0 ? (1.0 / dl) * diag : Vec2{1, 0};
+  fuzzy::LocalFrame frame{ideal, ext * u, ext * perp(u)};
+  auto score = [&](Vec2 x) {
+    const std::array<Vec2, 4> q = {p1, v, n1, x};
+    double mu = shape(c, q);
+    if (mu < 1e-12) return 0.0;
+    mu *= c.mu_angle(front_angle(p2, p1, x)) * c.mu_angle(front_angle(x, n1, n2));
+    mu *= c.mu_clear(x, consumed);
+    if (mu < 1e-12) return 0.0;
+    ElementCheck e{q, (1u << 2) | (1u << 3), consumed};
+    return feasible(c.f, c.li, e) ? mu : 0.0;
+  };
+  auto best = fuzzy::grid_search(frame, c.pp.grid, score);
+  if (!best) return {};
+  Plan p = make(PlanKind::P2, {p1, v, n1, best->point}, best->score);
+  p.x = best->point;
+  return p;
+}
+
+/// Pattern 2 closed on an existing front vertex w near the ideal node: joins two parts of the
+/// front (a split keeps both loops even; a merge joins two loops).
+Plan pattern2_seam(const Ctx& c, Vec2 around, double radius) {
+  Plan best;
+  const Vec2 p1 = c.P(-1), v = c.P(0), n1 = c.P(1), p2 = c.P(-2), n2 = c.P(2);
+  const std::array<Index, 4> consumed = {c.li.at(-1), c.li.at(0), kNone, kNone};
+  for (Index w : c.li.nearby) {
+    if (!c.f[w].alive) continue;
+    const Index node = c.f[w].node;
+    bool adjacent = false;
+    for (int o = -2; o <= 2; ++o) adjacent |= c.f[c.li.at(o)].node == node;
+    if (adjacent) continue;
+    const Vec2 x = c.f.pos(w);
+    if (norm(x - around) > radius) continue;
+    // Same loop: the part from n1 to w must have an odd number of segments so that both new
+    // loops are even (each loop of an all-quad region needs an even count).
+    const long k = c.f.distance(c.li.at(1), w);
+    if (k >= 0 && k % 2 == 0) continue;
+    const std::array<Vec2, 4> q = {p1, v, n1, x};
+    ElementCheck e{q, (1u << 2) | (1u << 3), consumed};
+    if (!feasible(c.f, c.li, e)) continue;
+    const Vec2 wp = c.f.pos(c.f[w].prev), wn = c.f.pos(c.f[w].next);
+    // The quad must sit inside w's open angle: the two remaining angles at w and the quad's
+    // corner there add up to it exactly when it does (otherwise they exceed it by 2 pi).
+    const double left = front_angle(wp, x, n1), right = front_angle(p1, x, wn);
+    const double corner_w = front_angle(n1, x, p1);
+    if (std::fabs(left + corner_w + right - c.f.angle(w)) > 1e-6) continue;
+    double mu = shape(c, q);
+    mu *= c.mu_angle(front_angle(p2, p1, x)) * c.mu_angle(front_angle(x, n1, n2));
+    mu *= c.mu_angle(left) * c.mu_angle(right);
+    if (mu > best.score) {
+      best = make(PlanKind::P2Seam, q, mu);
+      best.seam = w;
+    }
+  }
+  return best;
+}
+
+/// Pattern 3: divide the angle at v into `k` parts; make the sub-element next to segment v -> n1
+/// (side > 0) or p1 -> v (side < 0). X on the dividing ray, Y next to the far end; both placed by
+/// the fuzzy grid, X first with Y following as the parallelogram, then Y with X fixed.
+Plan pattern3(const Ctx& c, int k, int side) {
+  const Vec2 v = c.P(0);
+  const Vec2 a = c.P(side);        // far end of the base segment (n1 or p1)
+  const Vec2 a2 = c.P(2 * side);   // beyond it (n2 or p2)
+  const Vec2 o = c.P(-side);       // the other neighbour of v
+  const double theta = c.f.angle(c.li.v);
+  const Vec2 d = a - v;
+  const double dl = norm(d);
+  if (dl <= 0) return {};
+  // Rotate the base direction into the angle by theta / k (counter-clockwise from n1, clockwise
+  // from p1, since the region is on the left of the front).
+  const double phi = side > 0 ? theta / k : -theta / k;
+  const Vec2 u = (1.0 / dl) * Vec2{d.x * std::cos(phi) - d.y * std::sin(phi),
+                                   d.x * std::sin(phi) + d.y * std::cos(phi)};
+  const double height = c.target.aspect * c.target.size;
+  const std::array<Index, 4> consumed = {side > 0 ? c.li.at(0) : c.li.at(-1), kNone, kNone,
+                                         kNone};
+  auto quad_of = [&](Vec2 x, Vec2 y) -> std::array<Vec2, 4> {
+    return side > 0 ? std::array<Vec2, 4>{v, a, y, x} : std::array<Vec2, 4>{a, v, x, y};
+  };
+  const unsigned fresh = side > 0 ? (1u << 1) | (1u << 2) | (1u << 3) : (1u << 1) | (1u << 2) |
+                                                                           (1u << 3);
+  auto base_score = [&](Vec2 x, Vec2 y) {
+    const auto q = quad_of(x, y);
+    double mu = shape(c, q);
+    if (mu < 1e-12) return 0.0;
+    mu *= c.mu_angle(side > 0 ? front_angle(o, v, x) : front_angle(x, v, o));
+    mu *= c.mu_angle(side > 0 ? front_angle(y, a, a2) : front_angle(a2, a, y));
+    mu *= c.mu_clear(x, consumed) * c.mu_clear(y, consumed);
+    if (mu < 1e-12) return 0.0;
+    ElementCheck e{q, fresh, consumed};
+    return feasible(c.f, c.li, e) ? mu : 0.0;
+  };
+  const double ext = 0.5 * std::max(height, dl);
+  fuzzy::LocalFrame fx{v + height * u, ext * u, ext * perp(u)};
+  auto bx = fuzzy::grid_search(fx, c.pp.grid, [&](Vec2 x) { return base_score(x, a + (x - v)); });
+  if (!bx) return {};
+  const Vec2 x = bx->point;
+  fuzzy::LocalFrame fy{a + (x - v), ext * u, ext * perp(u)};
+  auto by = fuzzy::grid_search(fy, c.pp.grid, [&](Vec2 y) { return base_score(x, y); });
+  if (!by) return {};
+  Plan p = make(side > 0 ? PlanKind::P3Next : PlanKind::P3Prev, quad_of(x, by->point), by->score);
+  p.x = x;
+  p.y = by->point;
+  return p;
+}
+
+bool is_c1(double deg) { return deg <= 105.0; }
+
+}  // namespace
+
+Plan plan_step(const Front& front, const LocalInfo& li, const PlanParams& params) {
+  Ctx c{front, li, params, {li.size, li.aspect, true}};
+  const double ang = li.angle_at(0);
+  const Category cat = categorise(ang);
+  Plan best;
+  auto consider = [&](Plan p) {
+    if (p.kind != PlanKind::None && p.score > best.score) best = p;
+  };
+  // Pattern 0 has the first priority (Table 2).
+  if (front[front[front[front[li.v].next].next].next].next == front[li.v].prev) {
+    Plan p = pattern0(c);
+    if (p.kind != PlanKind::None) {
+      p.category = cat;
+      return p;
+    }
+  }
+  const bool corner = cat == Category::Sharp || cat == Category::C1 || cat == Category::C12;
+  if (corner) {
+    // Pattern 1 (priority 2) where the neighbouring angle is also C1, guarded by quality.
+    Plan p1;
+    if (is_c1(li.angle_at(1))) p1 = pattern1(c, +1);
+    if (is_c1(li.angle_at(-1))) {
+      Plan q = pattern1(c, -1);
+      if (q.score > p1.score) p1 = q;
+    }
+    Plan p2 = pattern2(c);
+    if (params.allow_seams) {
+      const Vec2 around = p2.kind != PlanKind::None ? p2.x : c.P(-1) + c.P(1) - c.P(0);
+      Plan s = pattern2_seam(c, around, 0.6 * li.size);
+      if (s.score > p2.score) p2 = s;
+    }
+    if (p1.kind != PlanKind::None && p1.score >= params.pattern1_guard * p2.score) {
+      best = p1;
+    } else {
+      best = p2;
+    }
+    if (cat == Category::C12) {  // "1 or 2 divisions by circumstance": let the fuzzy score decide
+      consider(pattern3(c, 2, li.angle_at(1) <= li.angle_at(-1) ? +1 : -1));
+    }
+  } else {
+    const int k = divisions(cat);
+    const int side = li.angle_at(1) <= li.angle_at(-1) ? +1 : -1;
+    consider(pattern3(c, k, side));
+    if (best.kind == PlanKind::None) consider(pattern3(c, k, -side));
+    if (best.kind == PlanKind::None && params.allow_seams) {
+      // A reflex place facing a close front: join across.
+      consider(pattern2_seam(c, c.P(0) + c.target.size * perp(c.P(1) - c.P(-1)) *
+                                              (1.0 / std::max(1e-300, norm(c.P(1) - c.P(-1)))),
+                             0.8 * li.size));
+    }
+  }
+  best.category = cat;
+  return best;
+}
+
+}  // namespace ila::front2d

@@ -1,0 +1,432 @@
+// 2-D ILA driver (paper Figure 1): pick the most constrained place, collect local information,
+// categorise, choose a pattern, place nodes by fuzzy evaluation, update the front; regenerate when
+// stuck (hypothesis 5) and close the last loops with templates, so that every run finishes or says
+// where and why it could not.
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <queue>
+#include <sstream>
+
+#include "front2d/closure.hpp"
+#include "front2d/front_update.hpp"
+#include "front2d/rebuild.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "geometry/predicates.hpp"
+#include "ila/error.hpp"
+#include "ila/quad.hpp"
+
+namespace ila {
+namespace {
+
+using front2d::Front;
+using front2d::Plan;
+using front2d::PlanKind;
+
+/// Heap entry: lower key first; stale entries (version mismatch) are skipped.
+struct Entry {
+  double key;         ///< selection key (smaller = more constrained)
+  std::uint32_t ver;  ///< version of the front vertex when pushed
+  Index f;            ///< front vertex
+  bool operator>(const Entry& o) const {
+    if (key != o.key) return key > o.key;
+    return f > o.f;  // deterministic tie-break
+  }
+};
+
+std::string where(Vec2 p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+geom::Rect extent_of(const Domain2D& d) {
+  geom::Rect r{{INFINITY, INFINITY}, {-INFINITY, -INFINITY}};
+  for (const auto& l : d.loops)
+    for (const Vec2& p : l.points) {
+      r.lo = {std::min(r.lo.x, p.x), std::min(r.lo.y, p.y)};
+      r.hi = {std::max(r.hi.x, p.x), std::max(r.hi.y, p.y)};
+    }
+  return r;
+}
+
+double mean_segment(const Domain2D& d) {
+  double total = 0;
+  std::size_t n = 0;
+  for (const auto& l : d.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i, ++n)
+      total += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
+  return n ? total / double(n) : 1.0;
+}
+
+/// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
+class QuadMesher {
+ public:
+  QuadMesher(const Domain2D& d, const Fields& fields, const QuadOptions& opt)
+      : domain_(d),
+        fields_(fields),
+        opt_(opt),
+        extent_(extent_of(d)),
+        cell_(mean_segment(d)),
+        front_(std::make_unique<Front>(nodes_, grown_extent(), cell_)) {
+    params_.grid.points = opt.grid_points;
+    params_.grid.refinements = opt.grid_refinements;
+  }
+
+  QuadResult run() {
+    init();
+    std::size_t stall = 0;
+    const std::size_t bound = 50 * (estimate_ + domain_.segment_count()) + 10000;
+    while (front_->size() > 0) {
+      if (++iterations_ > bound)
+        throw MeshingError(domain_.source + ": no progress after " + std::to_string(bound) +
+                           " steps near " + where(last_place_));
+      if (heap_.empty()) requeue_all();
+      const Entry e = heap_.top();
+      heap_.pop();
+      if (!(*front_)[e.f].alive || e.ver != version_[std::size_t(e.f)]) continue;
+      const Index f = e.f;
+      last_place_ = front_->pos(f);
+      if (try_small_loop(f)) {
+        stall = 0;
+        continue;
+      }
+      const auto li = front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5);
+      const Plan plan = front2d::plan_step(*front_, li, params_);
+      if (plan.kind == PlanKind::None) {
+        ++(*front_)[f].failures;
+        push(f);
+        if (++stall > front_->size() + 8) {
+          handle_stall(f);
+          stall = 0;
+        }
+        continue;
+      }
+      stall = 0;
+      commit(li, plan);
+      if (opt_.validate) validate();
+      if (opt_.progress && (stats_.steps & 1023) == 0)
+        opt_.progress(std::min(1.0, double(quads_.size()) / double(std::max<std::size_t>(1, estimate_))));
+    }
+    return finish();
+  }
+
+ private:
+  geom::Rect grown_extent() const {
+    const double m = 0.05 * std::max(extent_.hi.x - extent_.lo.x, extent_.hi.y - extent_.lo.y);
+    return extent_.grown(m + 1e-12);
+  }
+
+  /// Boundary nodes and the initial front (section 3.1); the element-count estimate.
+  void init() {
+    for (const auto& l : domain_.loops) {
+      if (l.points.size() % 2)
+        throw InputError(domain_.source + ": a boundary loop has an odd number of segments (" +
+                         std::to_string(l.points.size()) + "); every loop must be even");
+      std::vector<Index> ids;
+      for (const Vec2& p : l.points) {
+        nodes_.push_back(p);
+        ids.push_back(Index(nodes_.size() - 1));
+      }
+      boundary_.push_back(ids);
+    }
+    estimate_ = estimate_elements();
+    if (estimate_ > opt_.max_elements)
+      throw InputError(domain_.source + ": about " + std::to_string(estimate_) +
+                       " elements would be made (limit " + std::to_string(opt_.max_elements) +
+                       "); use a larger size or raise --max-elements");
+    for (const auto& ids : boundary_) front_->add_loop(ids, 0);
+    requeue_all();
+  }
+
+  /// Domain area over the mean of h^2 sampled on a lattice over the bounding box.
+  std::size_t estimate_elements() const {
+    const int n = 32;
+    double inv = 0;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Vec3 p{extent_.lo.x + (i + 0.5) * (extent_.hi.x - extent_.lo.x) / n,
+                     extent_.lo.y + (j + 0.5) * (extent_.hi.y - extent_.lo.y) / n, 0};
+        const double h = fields_.size(p) * std::sqrt(std::max(1e-6, fields_.aspect(p)));
+        inv += 1.0 / (h * h);
+      }
+    const double e = std::fabs(domain_area(domain_)) * inv / (n * n);
+    return e > 1e15 ? std::size_t(1e15) : std::size_t(e) + 1;
+  }
+
+  /// Selection key (section 3.3: smallest angle = strongest restriction first; then the creation
+  /// priority field when given; postponed after failures).
+  double key(Index f) const {
+    const double deg = front_->angle(f) * 180.0 / M_PI;
+    double k = deg + 360.0 * (*front_)[f].failures;
+    if (fields_.has_priority()) {
+      // Directional generation: the priority level (in units of the local size) dominates, the
+      // angle orders places within a level.
+      const Vec3 p = lift(front_->pos(f));
+      k += 1000.0 * std::floor(fields_.priority(p) / (0.5 * fields_.size(p)));
+    }
+    return k;
+  }
+
+  void push(Index f) {
+    if (std::size_t(f) >= version_.size()) version_.resize(std::size_t(f) + 1, 0);
+    heap_.push({key(f), ++version_[std::size_t(f)], f});
+  }
+
+  void requeue_all() {
+    heap_ = {};
+    for (Index f = 0; f < front_->capacity(); ++f)
+      if ((*front_)[f].alive) push(f);
+  }
+
+  Index new_node(Vec2 p) {
+    nodes_.push_back(p);
+    return Index(nodes_.size() - 1);
+  }
+
+  void commit(const front2d::LocalInfo& li, const Plan& plan) {
+    front2d::NewNodes nn;
+    if (plan.kind == PlanKind::P2) nn.x = new_node(plan.x);
+    if (plan.kind == PlanKind::P3Next || plan.kind == PlanKind::P3Prev) {
+      nn.x = new_node(plan.x);
+      nn.y = new_node(plan.y);
+    }
+    std::vector<Index> touched;
+    const Quad q = front2d::apply_plan(*front_, li, plan, nn, touched);
+    quads_.push_back(q);
+    ++stats_.steps;
+    ++stats_.pattern[front2d::pattern_number(plan.kind)];
+    if (plan.kind == PlanKind::P2Seam) ++stats_.seams;
+    for (Index t : touched)
+      if ((*front_)[t].alive) push(t);
+    if (opt_.trace) {
+      TraceStep s;
+      s.step = stats_.steps;
+      s.action = "pattern" + std::to_string(front2d::pattern_number(plan.kind));
+      if (plan.kind == PlanKind::P2Seam) s.action += "-seam";
+      s.category = name(plan.category);
+      s.angle_deg = li.angle_at(0);
+      s.place = nodes_[std::size_t(q[plan.kind == PlanKind::P1Prev ? 2 : (plan.kind == PlanKind::P3Next ? 0 : 1)])];
+      s.new_nodes = (nn.x != kNone) + (nn.y != kNone);
+      if (nn.x != kNone) s.node = plan.x;
+      s.score = plan.score;
+      s.quad = q;
+      s.front_size = front_->size();
+      opt_.trace(s);
+    }
+  }
+
+  /// Nodes of the loop through f, in order.
+  std::vector<Index> loop_vertices(Index f) const {
+    std::vector<Index> v{f};
+    for (Index g = (*front_)[f].next; g != f; g = (*front_)[g].next) v.push_back(g);
+    return v;
+  }
+
+  /// True when no front vertex outside the loop lies inside it (the loop bounds an empty region).
+  bool loop_is_empty(const std::vector<Index>& fv) const {
+    std::vector<Vec2> poly;
+    geom::Rect r{front_->pos(fv[0]), front_->pos(fv[0])};
+    for (Index g : fv) {
+      const Vec2 p = front_->pos(g);
+      poly.push_back(p);
+      r.lo = {std::min(r.lo.x, p.x), std::min(r.lo.y, p.y)};
+      r.hi = {std::max(r.hi.x, p.x), std::max(r.hi.y, p.y)};
+    }
+    std::vector<Index> near;
+    front_->query(r, near);
+    for (Index s : near) {
+      if (std::find(fv.begin(), fv.end(), s) != fv.end()) continue;
+      const Vec2 p = front_->pos(s);
+      if (std::find(poly.begin(), poly.end(), p) != poly.end()) continue;
+      // Crossing-number test.
+      bool in = false;
+      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Vec2 a = poly[i], b = poly[j];
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+          in = !in;
+      }
+      if (in) return false;
+    }
+    return true;
+  }
+
+  /// Loops of 2 vanish; loops of 6 get the closure templates (issue part 9).
+  bool try_small_loop(Index f) {
+    const auto& F = *front_;
+    if (F[F[f].next].next == f) {  // a loop of 2: both sides of one edge are meshed
+      front2d::remove_loop(*front_, f);
+      ++stats_.closures;
+      return true;
+    }
+    Index g = f;
+    int n = 0;
+    do {
+      g = F[g].next;
+      ++n;
+    } while (g != f && n <= 6);
+    if (n != 6) return false;
+    const auto fv = loop_vertices(f);
+    if (!loop_is_empty(fv)) return false;
+    std::vector<Vec2> pts;
+    for (Index h : fv) pts.push_back(F.pos(h));
+    auto fill = front2d::close_hexagon(pts);
+    if (!fill || fill->min_sj < 0.3) return false;  // let regular steps try first
+    apply_fill(fv, *fill, "closure6");
+    return true;
+  }
+
+  void apply_fill(const std::vector<Index>& fv, const front2d::Fill& fill, const char* action) {
+    std::vector<Index> ids;
+    for (Index g : fv) ids.push_back((*front_)[g].node);
+    for (const Vec2& p : fill.new_points) ids.push_back(new_node(p));
+    for (const auto& q : fill.quads)
+      quads_.push_back({ids[std::size_t(q[0])], ids[std::size_t(q[1])], ids[std::size_t(q[2])],
+                        ids[std::size_t(q[3])]});
+    for (Index g : fv) front_->kill(g);
+    ++stats_.closures;
+    ++stats_.steps;
+    if (opt_.trace) {
+      TraceStep s;
+      s.step = stats_.steps;
+      s.action = action;
+      s.place = front_->pos(fv[0]);
+      s.new_nodes = int(fill.new_points.size());
+      s.front_size = front_->size();
+      opt_.trace(s);
+    }
+  }
+
+  /// Every place of the front failed: fill small loops, else regenerate (hypothesis 5) with a
+  /// growing radius and varied choices; give up after a bounded number of tries.
+  void handle_stall(Index f) {
+    const Vec2 c = front_->pos(f);
+    const auto fv = loop_vertices(f);
+    if (fv.size() <= 64 && loop_is_empty(fv)) {
+      std::vector<Vec2> pts;
+      for (Index h : fv) pts.push_back(front_->pos(h));
+      if (auto fill = front2d::fill_even_loop(pts)) {
+        apply_fill(fv, *fill, "closure-fill");
+        requeue_all();
+        return;
+      }
+    }
+    if (stats_.regenerations >= 40 + estimate_ / 200)
+      throw MeshingError(domain_.source + ": front stuck near " + where(c) + " with " +
+                         std::to_string(front_->size()) + " segments left after " +
+                         std::to_string(stats_.regenerations) + " regenerations");
+    ++stats_.regenerations;
+    const int attempt = ++attempts_near_[key_of(c)];
+    const double radius = (1.0 + attempt) * fields_.size(lift(c));
+    std::vector<Quad> keep;
+    for (const Quad& q : quads_) {
+      bool near = false;
+      for (Index n : q) near |= norm(nodes_[std::size_t(n)] - c) < radius;
+      if (!near) keep.push_back(q);
+    }
+    stats_.removed += quads_.size() - keep.size();
+    quads_ = std::move(keep);
+    // Vary the choices so that the regenerated part does not repeat itself.
+    params_.pattern1_guard = attempt % 2 ? 0.25 : 0.5;
+    params_.front_angle_good = attempt % 3 == 1 ? 60.0 : 75.0;
+    rebuild_front();
+    if (opt_.trace) {
+      TraceStep s;
+      s.step = stats_.steps;
+      s.action = "regenerate";
+      s.place = c;
+      s.front_size = front_->size();
+      opt_.trace(s);
+    }
+  }
+
+  /// Key of the size-cell around p, so that attempts are counted per area.
+  long long key_of(Vec2 p) const {
+    const double h = 4 * fields_.size(lift(p));
+    return (long long)(std::floor(p.x / h)) * 1000003LL + (long long)(std::floor(p.y / h));
+  }
+
+  void rebuild_front() {
+    auto loops = front2d::unmeshed_loops(nodes_, boundary_, quads_);
+    front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
+    version_.clear();
+    for (const auto& l : loops)
+      if (!l.empty()) front_->add_loop(l, 1);
+    requeue_all();
+  }
+
+  void validate() const {
+    const std::string problem = front_->validate();
+    if (!problem.empty()) throw MeshingError(domain_.source + ": front invalid: " + problem);
+    const Quad& q = quads_.back();
+    const std::array<Vec2, 4> p = {nodes_[std::size_t(q[0])], nodes_[std::size_t(q[1])],
+                                   nodes_[std::size_t(q[2])], nodes_[std::size_t(q[3])]};
+    if (fuzzy::quad_scaled_jacobian(p) <= 0)
+      throw MeshingError(domain_.source + ": inverted element made near " + where(p[0]));
+  }
+
+  QuadResult finish() {
+    QuadResult r;
+    Mesh& m = r.mesh;
+    m.kind = MeshKind::Planar;
+    std::vector<Index> map(nodes_.size(), kNone);
+    auto id = [&](Index n) {
+      if (map[std::size_t(n)] == kNone) map[std::size_t(n)] = m.add_node(lift(nodes_[std::size_t(n)]));
+      return map[std::size_t(n)];
+    };
+    for (const auto& b : boundary_)
+      for (Index n : b) id(n);
+    for (const Quad& q : quads_) {
+      m.quads.push_back({id(q[0]), id(q[1]), id(q[2]), id(q[3])});
+      m.quad_tags.push_back(1);
+    }
+    for (std::size_t l = 0; l < boundary_.size(); ++l) {
+      const auto& b = boundary_[l];
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        m.segs.push_back({id(b[i]), id(b[(i + 1) % b.size()])});
+        m.seg_tags.push_back(domain_.loops[l].curve_tags[i]);
+      }
+    }
+    for (const auto& [tag, nm] : domain_.curve_names) m.names[{1, tag}] = nm;
+    if (opt_.smooth_iterations > 0) stats_.smoothed_nodes = smooth_quads(m, opt_.smooth_iterations);
+    r.stats = stats_;
+    return r;
+  }
+
+  const Domain2D& domain_;             ///< the input
+  const Fields& fields_;               ///< size, aspect, priority
+  const QuadOptions& opt_;             ///< run parameters
+  geom::Rect extent_;                  ///< bounding box of the domain
+  double cell_;                        ///< bucket cell size (mean boundary segment)
+  std::vector<Vec2> nodes_;            ///< every node made (boundary first)
+  std::unique_ptr<Front> front_;       ///< the current front
+  std::vector<std::vector<Index>> boundary_;  ///< boundary loops as node ids
+  std::vector<Quad> quads_;            ///< elements made so far
+  front2d::PlanParams params_;         ///< pattern tunables
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  ///< places
+  std::vector<std::uint32_t> version_; ///< per front vertex: latest heap entry
+  std::map<long long, int> attempts_near_;  ///< regeneration attempts per area
+  QuadStats stats_;                    ///< what was done
+  std::size_t estimate_ = 0;           ///< expected element count
+  std::size_t iterations_ = 0;         ///< heap pops (progress bound)
+  Vec2 last_place_;                    ///< for messages
+};
+
+}  // namespace
+
+QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options) {
+  if (domain.loops.empty()) throw InputError(domain.source + ": no boundary loops");
+  if (domain.segment_count() % 2)
+    throw InputError(domain.source + ": odd number of boundary segments (" +
+                     std::to_string(domain.segment_count()) + "); an all-quad mesh needs an even one");
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  QuadResult r;
+  arena.execute([&] { r = QuadMesher(domain, fields, options).run(); });
+  return r;
+}
+
+}  // namespace ila

@@ -1,0 +1,54 @@
+// Optional quality-guarded smoothing (issue part 10): the paper never smooths; we offer it, off by
+// default, and never let it lower the minimum scaled Jacobian around a node.
+#include <algorithm>
+#include <vector>
+
+#include "fuzzy/quad_shape.hpp"
+#include "ila/quad.hpp"
+
+namespace ila {
+
+std::size_t smooth_quads(Mesh& mesh, int iterations) {
+  const std::size_t n = mesh.nodes.size();
+  std::vector<char> fixed(n, 0);
+  for (const Seg& s : mesh.segs) fixed[std::size_t(s[0])] = fixed[std::size_t(s[1])] = 1;
+  // Nodes on free quad edges (a boundary not listed in segs) stay fixed too.
+  std::vector<std::vector<Index>> around(n);  // quads around each node
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+    for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
+  auto corners = [&](Index q) {
+    const Quad& Q = mesh.quads[std::size_t(q)];
+    std::array<Vec2, 4> p;
+    for (int i = 0; i < 4; ++i) p[i] = xy(mesh.nodes[std::size_t(Q[i])]);
+    return p;
+  };
+  auto worst = [&](std::size_t v) {
+    double w = 1;
+    for (Index q : around[v]) w = std::min(w, fuzzy::quad_scaled_jacobian(corners(q)));
+    return w;
+  };
+  std::size_t moves = 0;
+  for (int it = 0; it < iterations; ++it)
+    for (std::size_t v = 0; v < n; ++v) {
+      if (fixed[v] || around[v].empty()) continue;
+      // Area-weighted mean of the centroids of the surrounding quads (a Laplacian on quads that
+      // does not pull nodes across concave neighbourhoods as edge averaging can).
+      Vec2 c{0, 0};
+      double wsum = 0;
+      for (Index q : around[v]) {
+        const auto p = corners(q);
+        const double a = std::max(1e-300, 0.5 * cross(p[2] - p[0], p[3] - p[1]));
+        c = c + a * (0.25 * (p[0] + p[1] + p[2] + p[3]));
+        wsum += a;
+      }
+      c = (1.0 / wsum) * c;
+      const Vec3 old = mesh.nodes[v];
+      const double before = worst(v);
+      mesh.nodes[v] = {c.x, c.y, old.z};
+      if (worst(v) < before) mesh.nodes[v] = old;
+      else ++moves;
+    }
+  return moves;
+}
+
+}  // namespace ila

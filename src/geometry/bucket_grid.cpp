@@ -1,0 +1,71 @@
+#include "geometry/bucket_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ila::geom {
+
+BucketGrid::BucketGrid(Rect extent, double cell) {
+  const double w = std::max(extent.hi.x - extent.lo.x, 1e-300);
+  const double h = std::max(extent.hi.y - extent.lo.y, 1e-300);
+  // Cap the cell count (4M) so that a tiny cell on a huge extent cannot exhaust memory.
+  cell = std::max(cell, std::sqrt(w * h / 4.0e6));
+  if (!(cell > 0) || !std::isfinite(cell)) cell = std::max(w, h);
+  nx_ = std::clamp(int(std::ceil(w / cell)), 1, 1 << 14);
+  ny_ = std::clamp(int(std::ceil(h / cell)), 1, 1 << 14);
+  inv_cell_ = 1.0 / cell;
+  origin_ = extent.lo;
+  cells_.resize(std::size_t(nx_) * std::size_t(ny_));
+}
+
+int BucketGrid::cx(double x) const {
+  const double t = (x - origin_.x) * inv_cell_;
+  if (!(t > 0)) return 0;
+  return t >= nx_ ? nx_ - 1 : int(t);
+}
+int BucketGrid::cy(double y) const {
+  const double t = (y - origin_.y) * inv_cell_;
+  if (!(t > 0)) return 0;
+  return t >= ny_ ? ny_ - 1 : int(t);
+}
+
+void BucketGrid::insert(std::int32_t id, Rect r) {
+  if (std::size_t(id) >= span_.size()) span_.resize(std::size_t(id) + 1);
+  Span s{cx(r.lo.x), cy(r.lo.y), cx(r.hi.x), cy(r.hi.y)};
+  for (int j = s.y0; j <= s.y1; ++j)
+    for (int i = s.x0; i <= s.x1; ++i) cells_[std::size_t(j) * nx_ + i].push_back(id);
+  span_[id] = s;
+}
+
+void BucketGrid::remove(std::int32_t id) {
+  if (!contains(id)) return;
+  const Span s = span_[id];
+  for (int j = s.y0; j <= s.y1; ++j)
+    for (int i = s.x0; i <= s.x1; ++i) {
+      auto& c = cells_[std::size_t(j) * nx_ + i];
+      auto it = std::find(c.begin(), c.end(), id);
+      if (it != c.end()) {
+        *it = c.back();
+        c.pop_back();
+      }
+    }
+  span_[id].x0 = -1;
+}
+
+void BucketGrid::query(Rect r, std::vector<std::int32_t>& out) const {
+  out.clear();
+  const int x0 = cx(r.lo.x), x1 = cx(r.hi.x), y0 = cy(r.lo.y), y1 = cy(r.hi.y);
+  for (int j = y0; j <= y1; ++j)
+    for (int i = x0; i <= x1; ++i) {
+      const auto& c = cells_[std::size_t(j) * nx_ + i];
+      out.insert(out.end(), c.begin(), c.end());
+    }
+  if (x0 != x1 || y0 != y1) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  } else {
+    std::sort(out.begin(), out.end());  // deterministic order for callers
+  }
+}
+
+}  // namespace ila::geom

@@ -1,0 +1,136 @@
+// Exact orientation by expansion arithmetic (Shewchuk 1997): two_diff / two_product split every
+// rounding error off, so the determinant is an exact sum whose sign is that of its largest term.
+#include "geometry/predicates.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace ila::geom {
+namespace {
+
+/// a - b = x + y exactly (x the rounded difference, y its error).
+inline void two_diff(double a, double b, double& x, double& y) {
+  x = a - b;
+  const double bv = a - x;
+  const double av = x + bv;
+  y = (a - av) + (bv - b);
+}
+
+/// a * b = x + y exactly (fused multiply-add gives the error term).
+inline void two_product(double a, double b, double& x, double& y) {
+  x = a * b;
+  y = std::fma(a, b, -x);
+}
+
+/// a + b = x + y exactly.
+inline void two_sum(double a, double b, double& x, double& y) {
+  x = a + b;
+  const double bv = x - a;
+  const double av = x - bv;
+  y = (a - av) + (b - bv);
+}
+
+/// Sign of an exact sum of terms: accumulate into a non-overlapping expansion (grow-expansion)
+/// and return the sign of its most significant non-zero component.
+int exact_sign(const double* terms, int n) {
+  std::array<double, 64> e{};
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    double q = terms[i];
+    int k = 0;
+    for (int j = 0; j < m; ++j) {
+      double s, err;
+      two_sum(q, e[j], s, err);
+      q = s;
+      if (err != 0) e[k++] = err;
+    }
+    e[k++] = q;
+    m = k;
+  }
+  for (int j = m - 1; j >= 0; --j)
+    if (e[j] != 0) return e[j] > 0 ? 1 : -1;
+  return 0;
+}
+
+}  // namespace
+
+int orient2d(Vec2 a, Vec2 b, Vec2 c) {
+  const double detleft = (a.x - c.x) * (b.y - c.y);
+  const double detright = (a.y - c.y) * (b.x - c.x);
+  const double det = detleft - detright;
+  // Shewchuk's ccwerrboundA: the filter is exact whenever |det| exceeds this bound.
+  const double bound = (3.0 + 16.0 * 1.1102230246251565e-16) * 1.1102230246251565e-16 *
+                       (std::fabs(detleft) + std::fabs(detright));
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  // Exact: (ax-cx)(by-cy) - (ay-cy)(bx-cx) with each difference split into hi + lo.
+  double axh, axl, byh, byl, ayh, ayl, bxh, bxl;
+  two_diff(a.x, c.x, axh, axl);
+  two_diff(b.y, c.y, byh, byl);
+  two_diff(a.y, c.y, ayh, ayl);
+  two_diff(b.x, c.x, bxh, bxl);
+  const double l[2][2] = {{axh, axl}, {byh, byl}};
+  const double r[2][2] = {{ayh, ayl}, {bxh, bxl}};
+  double terms[16];
+  int n = 0;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      double x, y;
+      two_product(l[0][i], l[1][j], x, y);
+      terms[n++] = x;
+      terms[n++] = y;
+      two_product(r[0][i], r[1][j], x, y);
+      terms[n++] = -x;
+      terms[n++] = -y;
+    }
+  return exact_sign(terms, n);
+}
+
+namespace {
+/// For collinear p, q, r: r lies within the bounding box of [p, q].
+bool on_segment(Vec2 p, Vec2 q, Vec2 r) {
+  return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+         r.y <= std::max(p.y, q.y);
+}
+}  // namespace
+
+bool segments_intersect(Vec2 p, Vec2 q, Vec2 r, Vec2 s) {
+  const int o1 = orient2d(p, q, r), o2 = orient2d(p, q, s);
+  const int o3 = orient2d(r, s, p), o4 = orient2d(r, s, q);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  if (o1 == 0 && on_segment(p, q, r)) return true;
+  if (o2 == 0 && on_segment(p, q, s)) return true;
+  if (o3 == 0 && on_segment(r, s, p)) return true;
+  if (o4 == 0 && on_segment(r, s, q)) return true;
+  return false;
+}
+
+bool segments_conflict(Vec2 p, Vec2 q, Vec2 r, Vec2 s) {
+  const bool share_pr = p == r, share_ps = p == s, share_qr = q == r, share_qs = q == s;
+  const int shared = int(share_pr) + int(share_ps) + int(share_qr) + int(share_qs);
+  if (shared == 0) return segments_intersect(p, q, r, s);
+  if (shared >= 2) return true;  // the same segment (or degenerate): overlapping
+  // One shared endpoint: conflict only if they overlap collinearly beyond that point.
+  const Vec2 o = share_pr || share_ps ? p : q;  // the shared point
+  const Vec2 u = o == p ? q : p;                // other end of the first segment
+  const Vec2 v = (o == r) ? s : r;              // other end of the second
+  if (orient2d(o, u, v) != 0) return false;
+  return dot(u - o, v - o) > 0;  // same direction: they overlap
+}
+
+double dist2_point_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = dot(ab, ab);
+  double t = l2 > 0 ? dot(p - a, ab) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const Vec2 d = p - (a + t * ab);
+  return dot(d, d);
+}
+
+bool strictly_inside_convex_quad(Vec2 p, Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  return orient2d(a, b, p) > 0 && orient2d(b, c, p) > 0 && orient2d(c, d, p) > 0 &&
+         orient2d(d, a, p) > 0;
+}
+
+}  // namespace ila::geom
