@@ -1,19 +1,23 @@
 // User fields of element size, aspect ratio and creation priority (paper section 3.5 (2)):
 // sampled on a uniform Cartesian background grid enveloping the model, linearly interpolated.
 #pragma once
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ila/domain.hpp"
 #include "ila/geometry.hpp"
 
 namespace ila {
 
 /// "Near curve/surface `entity` the value is `value`, blended into the base value over `distance`"
 /// (FuzzyMesh-style rule). Membership of distance r is 1 for r <= 0 and falls linearly to 0 at
-/// r = distance; the field is base + membership * (value - base), rules combined by taking the
-/// value of the rule with the largest membership (ties: the smaller value).
+/// r = distance; each rule alone gives f_r = base + membership * (value - base). Rules combine
+/// continuously (docs/fields.md): coarsening rules (value > base) by the maximum,
+/// c = max(base, max f_r); refining rules (value < base) by the minimum, f = min(c, min f_r).
+/// So the finest request wins where rules overlap, and the field is continuous everywhere.
 struct FuzzyRule {
   int entity = 0;        ///< curve tag (2-D) or surface tag (3-D) the rule is attached to
   double value = 1;      ///< value on the entity
@@ -29,7 +33,7 @@ struct FieldSpec {
   std::vector<FuzzyRule> rules;   ///< Rules: the rules
 };
 
-/// Everything `--fields FILE` can say (JSON, documented in the README), after CLI overrides.
+/// Everything `--fields FILE` can say (JSON, documented in docs/fields.md), after CLI overrides.
 struct FieldsConfig {
   FieldSpec size;           ///< target element size h
   FieldSpec aspect;         ///< target height/width ratio of new elements (1 = square)
@@ -70,6 +74,10 @@ class GridField {
   double at(Vec3 p) const;
   /// True when the field was sampled.
   bool valid() const { return !values_.empty(); }
+  /// Smallest sample (0 when not sampled).
+  double min_value() const;
+  /// Largest sample (0 when not sampled).
+  double max_value() const;
 
  private:
   void setup(const Box& box, int cells, int dim);
@@ -88,6 +96,12 @@ class Fields {
   /// Throws InputError on bad expressions, non-positive or non-finite sizes.
   static Fields build(const FieldsConfig& config, const Box& box, int dim,
                       const RuleGeometry& geometry, double default_size);
+  /// As above, but an unset size comes from the field `default_size` (e.g. boundary_size_field).
+  static Fields build(const FieldsConfig& config, const Box& box, int dim,
+                      const RuleGeometry& geometry, const GridField& default_size);
+  /// The fields of a 2-D run over a discretised domain: rules refer to its curve tags, an unset
+  /// size is boundary_size_field(domain, config.grid_cells).
+  static Fields from_boundary(const Domain2D& domain, const FieldsConfig& config);
   /// Target element size at p (> 0).
   double size(Vec3 p) const { return size_.at(p); }
   /// Target height/width ratio at p (> 0, 1 = square).
@@ -106,7 +120,26 @@ class Fields {
   GridField aspect_;    ///< aspect ratio samples
   GridField priority_;  ///< creation priority samples (invalid when not given)
   bool has_aspect_ = false;  ///< aspect differs from 1 somewhere
+
+  /// Common part of the build overloads: `default_size` gives the size where it is unset.
+  static Fields build_with(const FieldsConfig& config, const Box& box, int dim,
+                           const RuleGeometry& geometry,
+                           const std::function<double(Vec3)>& default_size);
+  /// Sample one spec on `grid` (already set up) and check its range (> 0 when `positive`).
+  static void fill(GridField& grid, const FieldSpec& spec, int dim, const RuleGeometry& geometry,
+                   const std::string& name, bool positive,
+                   const std::function<double(Vec3)>& fallback);
 };
+
+/// Bounding box of a domain's boundary points (z = 0).
+Box bounding_box(const Domain2D& domain);
+/// The domain's boundary as rule geometry: one entity per curve tag, its segments as polylines.
+RuleGeometry rule_geometry(const Domain2D& domain);
+/// Default interior size of a 2-D domain (no size given): at every grid point the weighted mean
+/// of the boundary segment lengths, weight l / (r^2 + (l/2)^2)^(3/2) for a segment of length l at
+/// distance r. Smooth, equal to the local segment length near the boundary, and always between
+/// the shortest and the longest segment (docs/fields.md).
+GridField boundary_size_field(const Domain2D& domain, int cells);
 
 template <class F>
 GridField GridField::sample(const Box& box, int cells, int dim, F&& f) {
