@@ -93,7 +93,9 @@ class Fields {
  public:
   /// Build from a config. `box` envelops the model, `dim` is 2 or 3, `geometry` is what rules
   /// refer to. Unset size: `default_size` constant; unset aspect: 1; unset priority: none.
-  /// Throws InputError on bad expressions, non-positive or non-finite sizes.
+  /// Throws InputError on bad expressions, non-positive or non-finite sizes (aspects) anywhere in
+  /// the box; grid points outside the box where a value is out of range take the value at the
+  /// nearest point of the box.
   static Fields build(const FieldsConfig& config, const Box& box, int dim,
                       const RuleGeometry& geometry, double default_size);
   /// As above, but an unset size comes from the field `default_size` (e.g. boundary_size_field).
@@ -125,9 +127,9 @@ class Fields {
   static Fields build_with(const FieldsConfig& config, const Box& box, int dim,
                            const RuleGeometry& geometry,
                            const std::function<double(Vec3)>& default_size);
-  /// Sample one spec on `grid` (already set up) and check its range (> 0 when `positive`).
-  static void fill(GridField& grid, const FieldSpec& spec, int dim, const RuleGeometry& geometry,
-                   const std::string& name, bool positive,
+  /// Sample one spec on `grid` (set up over `box`) and check its range (> 0 when `positive`).
+  static void fill(GridField& grid, const FieldSpec& spec, const Box& box, int dim,
+                   const RuleGeometry& geometry, const std::string& name, bool positive,
                    const std::function<double(Vec3)>& fallback);
 };
 

@@ -110,8 +110,8 @@ std::vector<double> rules_values(const GridFrame& g, const FieldSpec& spec, int 
 enum class Range { Positive, Finite };
 
 /// Throw InputError when a sample is out of range, naming the field and the place.
-void check_range(const std::vector<double>& v, const GridFrame& g, int dim, Range range,
-                 const std::string& name) {
+void check_range(const std::vector<double>& v, const GridFrame& g, const Box& box, int dim,
+                 Range range, const std::string& name) {
   for (std::size_t k = 0; k < v.size(); ++k) {
     const bool ok = range == Range::Positive ? (std::isfinite(v[k]) && v[k] > 0)
                                              : std::isfinite(v[k]);
@@ -119,7 +119,10 @@ void check_range(const std::vector<double>& v, const GridFrame& g, int dim, Rang
     const int ix = static_cast<int>(k % g.n[0]);
     const int iy = static_cast<int>((k / g.n[0]) % g.n[1]);
     const int iz = static_cast<int>(k / (static_cast<std::size_t>(g.n[0]) * g.n[1]));
-    const Vec3 p = g.point(ix, iy, iz);
+    // Ring points outside the box carry the value of the nearest box point: report that one.
+    Vec3 p = g.point(ix, iy, iz);
+    p = {std::clamp(p.x, box.lo.x, box.hi.x), std::clamp(p.y, box.lo.y, box.hi.y),
+         dim == 3 ? std::clamp(p.z, box.lo.z, box.hi.z) : p.z};
     const std::string where = dim == 2 ? fmt::format("({:g}, {:g})", p.x, p.y)
                                        : fmt::format("({:g}, {:g}, {:g})", p.x, p.y, p.z);
     const char* want = range == Range::Positive ? "finite and > 0" : "finite";
@@ -130,19 +133,29 @@ void check_range(const std::vector<double>& v, const GridFrame& g, int dim, Rang
 
 }  // namespace
 
-void Fields::fill(GridField& grid, const FieldSpec& spec, int dim, const RuleGeometry& geometry,
-                  const std::string& name, bool positive,
+void Fields::fill(GridField& grid, const FieldSpec& spec, const Box& box, int dim,
+                  const RuleGeometry& geometry, const std::string& name, bool positive,
                   const std::function<double(Vec3)>& fallback) {
   GridFrame g;
   g.origin = grid.origin_;
   g.step = grid.step_;
   for (int a = 0; a < 3; ++a) g.n[a] = grid.n_[a];
   std::vector<double>& v = grid.values_;
+  // Grid points of the ring outside the box where f is out of range take f at the nearest box
+  // point: a field valid on the model is never rejected for values outside it.
+  auto valid = [&](double x) { return positive ? (std::isfinite(x) && x > 0) : std::isfinite(x); };
   auto each = [&](auto&& f) {
     std::size_t k = 0;
     for (int iz = 0; iz < g.n[2]; ++iz)
       for (int iy = 0; iy < g.n[1]; ++iy)
-        for (int ix = 0; ix < g.n[0]; ++ix, ++k) v[k] = f(g.point(ix, iy, iz));
+        for (int ix = 0; ix < g.n[0]; ++ix, ++k) {
+          const Vec3 p = g.point(ix, iy, iz);
+          v[k] = f(p);
+          if (valid(v[k])) continue;
+          const Vec3 q{std::clamp(p.x, box.lo.x, box.hi.x), std::clamp(p.y, box.lo.y, box.hi.y),
+                       dim == 3 ? std::clamp(p.z, box.lo.z, box.hi.z) : p.z};
+          if (!(q == p)) v[k] = f(q);
+        }
   };
   switch (spec.kind) {
     case FieldSpec::Kind::Unset:
@@ -162,7 +175,7 @@ void Fields::fill(GridField& grid, const FieldSpec& spec, int dim, const RuleGeo
       v = rules_values(g, spec, dim, geometry, name);
       break;
   }
-  check_range(v, g, dim, positive ? Range::Positive : Range::Finite, name);
+  check_range(v, g, box, dim, positive ? Range::Positive : Range::Finite, name);
 }
 
 Fields Fields::build(const FieldsConfig& config, const Box& box, int dim,
@@ -185,14 +198,14 @@ Fields Fields::build_with(const FieldsConfig& config, const Box& box, int dim,
                           const std::function<double(Vec3)>& default_size) {
   Fields f;
   f.size_.setup(box, config.grid_cells, dim);
-  fill(f.size_, config.size, dim, geometry, "size", true, default_size);
+  fill(f.size_, config.size, box, dim, geometry, "size", true, default_size);
   f.aspect_ = f.size_;
-  fill(f.aspect_, config.aspect, dim, geometry, "aspect", true, [](Vec3) { return 1.0; });
+  fill(f.aspect_, config.aspect, box, dim, geometry, "aspect", true, [](Vec3) { return 1.0; });
   f.has_aspect_ = config.aspect.kind != FieldSpec::Kind::Unset &&
                   (f.aspect_.min_value() != 1.0 || f.aspect_.max_value() != 1.0);
   if (config.priority.kind != FieldSpec::Kind::Unset) {
     f.priority_ = f.size_;
-    fill(f.priority_, config.priority, dim, geometry, "priority", false,
+    fill(f.priority_, config.priority, box, dim, geometry, "priority", false,
          [](Vec3) { return 0.0; });
   }
   return f;
