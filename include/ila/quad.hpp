@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "ila/domain.hpp"
 #include "ila/fields.hpp"
@@ -32,16 +33,21 @@ struct QuadOptions {
   int grid_refinements = 2;     ///< zoom-ins of the grid around the best point
   int threads = 0;              ///< TBB threads for placement (0 = all); output does not depend on it
   int smooth_iterations = 0;    ///< quality-guarded smoothing passes after meshing (0 = off)
+  int max_regenerations = -1;   ///< regeneration events allowed (-1 = automatic, by size)
   bool validate = false;        ///< run front/mesh validators between steps (debug)
   std::size_t max_elements = 20'000'000;  ///< refuse beyond this estimated element count
   std::function<void(const TraceStep&)> trace;      ///< called after every step when set
   std::function<void(double fraction)> progress;     ///< called now and then with area done
+  /// Called before a MeshingError is thrown, with the quads made so far (planar mesh) and the
+  /// remaining front loops, so that the state can be dumped for inspection (--dump-on-failure).
+  std::function<void(const Mesh& partial, const std::vector<std::vector<Vec2>>& front)> on_failure;
 };
 
 /// What happened during a run.
 struct QuadStats {
   std::size_t steps = 0;           ///< generation steps
   std::size_t pattern[4] = {0, 0, 0, 0};  ///< quads made by patterns 0..3
+  std::size_t collapses = 0;       ///< sharp front notches sewn shut (our rule below 45 deg)
   std::size_t seams = 0;           ///< steps that joined the front to a non-adjacent front node
   std::size_t closures = 0;        ///< loops closed by templates (4, 6 segments, fallback)
   std::size_t regenerations = 0;   ///< regeneration events (hypothesis 5)

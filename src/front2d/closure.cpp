@@ -29,6 +29,33 @@ double worst(const std::vector<Vec2>& loop, const Fill& f) {
   return w;
 }
 
+/// Laplacian smoothing of a fill's new nodes (each to the mean of its quad neighbours), a move
+/// kept only when the fill's worst quad does not get worse; sets min_sj.
+void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
+  const int n = int(loop.size());
+    // Laplacian smoothing of the new nodes (each to the mean of its quad neighbours), a move kept
+    // only when the fill's worst quad does not get worse.
+    std::vector<std::vector<int>> nb(f.new_points.size());
+    for (const auto& q : f.quads)
+      for (int i = 0; i < 4; ++i)
+        if (q[i] >= n) {
+          nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
+          nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
+        }
+    double w = worst(loop, f);
+    for (int it = 0; it < 20; ++it)
+      for (std::size_t k = 0; k < f.new_points.size(); ++k) {
+        Vec2 s{0, 0};
+        for (int j : nb[k]) s = s + corner(loop, f, j);
+        const Vec2 old = f.new_points[k];
+        f.new_points[k] = (1.0 / double(nb[k].size())) * s;
+        const double w2 = worst(loop, f);
+        if (w2 >= w || w < 0) w = w2;
+        else f.new_points[k] = old;
+      }
+  f.min_sj = w;
+}
+
 }  // namespace
 
 std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop) {
@@ -118,6 +145,23 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
   const int n = int(loop.size());
   if (n < 4 || n % 2) return std::nullopt;
   std::optional<Fill> best;
+  if (n == 4) {
+    // The loop is its own quad; failing that, the "window frame": an inner quad and four around
+    // it (a 4-loop has no fill with 2-4 quads), which also splits a flat or reflex corner.
+    Fill f;
+    f.quads.push_back({0, 1, 2, 3});
+    f.min_sj = worst(loop, f);
+    if (f.min_sj >= 0.3) return f;
+    if (f.min_sj > 0) best = f;
+    Fill g;
+    Vec2 c{0, 0};
+    for (const Vec2& p : loop) c = c + 0.25 * p;
+    for (const Vec2& p : loop) g.new_points.push_back(0.5 * (p + c));
+    for (int i = 0; i < 4; ++i) g.quads.push_back({i, (i + 1) % 4, 4 + (i + 1) % 4, 4 + i});
+    smooth_fill(loop, g);
+    if (g.min_sj > 0 && (!best || g.min_sj > best->min_sj)) best = g;
+    return best;
+  }
   for (int off = 0; off < 2; ++off) {
     std::vector<int> super;
     for (int i = off; i < n; i += 2) super.push_back(i);
@@ -151,27 +195,7 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
       f.quads.push_back({b, mbc, g, mab});
       f.quads.push_back({c, mca, g, mbc});
     }
-    // Laplacian smoothing of the new nodes (each to the mean of its quad neighbours), a move kept
-    // only when the fill's worst quad does not get worse.
-    std::vector<std::vector<int>> nb(f.new_points.size());
-    for (const auto& q : f.quads)
-      for (int i = 0; i < 4; ++i)
-        if (q[i] >= n) {
-          nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
-          nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
-        }
-    double w = worst(loop, f);
-    for (int it = 0; it < 20; ++it)
-      for (std::size_t k = 0; k < f.new_points.size(); ++k) {
-        Vec2 s{0, 0};
-        for (int j : nb[k]) s = s + corner(loop, f, j);
-        const Vec2 old = f.new_points[k];
-        f.new_points[k] = (1.0 / double(nb[k].size())) * s;
-        const double w2 = worst(loop, f);
-        if (w2 >= w || w < 0) w = w2;
-        else f.new_points[k] = old;
-      }
-    f.min_sj = w;
+    smooth_fill(loop, f);
     if (f.min_sj > 0 && (!best || f.min_sj > best->min_sj)) best = std::move(f);
   }
   return best;

@@ -35,9 +35,13 @@ struct Ctx {
   Vec2 P(int o) const { return f.pos(li.at(o)); }
   /// Membership of a remaining front angle (radians).
   double mu_angle(double a) const { return fuzzy::lower_membership(a, pp.front_angle_good * kDeg); }
-  /// Membership of a new node's clearance from the front.
+  /// Membership of a new node's clearance d from the rest of the front: the gap it leaves will
+  /// be bridged later by an element about d high (a virtual element of the step), so d near l0 or
+  /// beyond 2 l0 is good, a sliver gap is bad.
   double mu_clear(Vec2 x, const std::array<Index, 4>& consumed) const {
-    return fuzzy::lower_membership(clearance(f, li, x, consumed), pp.clearance_good * target.size);
+    const double d = clearance(f, li, x, consumed), h = target.size * target.aspect;
+    return std::max(fuzzy::ratio_membership(d / h, pp.widths.size),
+                    fuzzy::lower_membership(d, pp.clearance_good * h));
   }
 };
 
@@ -228,7 +232,7 @@ Plan plan_step(const Front& front, const LocalInfo& li, const PlanParams& params
     Plan p2 = pattern2(c);
     if (params.allow_seams) {
       const Vec2 around = p2.kind != PlanKind::None ? p2.x : c.P(-1) + c.P(1) - c.P(0);
-      Plan s = pattern2_seam(c, around, 0.6 * li.size);
+      Plan s = pattern2_seam(c, around, 1.5 * li.size);
       if (s.score > p2.score) p2 = s;
     }
     if (p1.kind != PlanKind::None && p1.score >= params.pattern1_guard * p2.score) {

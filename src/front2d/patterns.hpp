@@ -44,7 +44,7 @@ struct PlanParams {
   fuzzy::MembershipWidths widths;     ///< membership widths
   double pattern1_guard = 0.5;        ///< pattern 1 wins unless pattern 2 scores 1/guard times more
   double front_angle_good = 75.0;     ///< remaining front angles below this (deg) are penalised
-  double clearance_good = 0.5;        ///< new nodes closer than this * l0 to the front penalised
+  double clearance_good = 2.0;        ///< gaps beyond this * l0 are fine whatever their size
   bool allow_seams = true;            ///< may join to non-adjacent front vertices
 };
 

@@ -63,6 +63,9 @@ double mean_segment(const Domain2D& d) {
   return n ? total / double(n) : 1.0;
 }
 
+/// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse).
+constexpr double kCollapseAngle = 35.0 * M_PI / 180.0;
+
 /// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
 class QuadMesher {
  public:
@@ -83,7 +86,7 @@ class QuadMesher {
     const std::size_t bound = 50 * (estimate_ + domain_.segment_count()) + 10000;
     while (front_->size() > 0) {
       if (++iterations_ > bound)
-        throw MeshingError(domain_.source + ": no progress after " + std::to_string(bound) +
+        fail(domain_.source + ": no progress after " + std::to_string(bound) +
                            " steps near " + where(last_place_));
       if (heap_.empty()) requeue_all();
       const Entry e = heap_.top();
@@ -92,6 +95,10 @@ class QuadMesher {
       const Index f = e.f;
       last_place_ = front_->pos(f);
       if (try_small_loop(f)) {
+        stall = 0;
+        continue;
+      }
+      if (front_->angle(f) < kCollapseAngle && try_collapse(f)) {
         stall = 0;
         continue;
       }
@@ -129,8 +136,8 @@ class QuadMesher {
                          std::to_string(l.points.size()) + "); every loop must be even");
       std::vector<Index> ids;
       for (const Vec2& p : l.points) {
-        nodes_.push_back(p);
-        ids.push_back(Index(nodes_.size() - 1));
+        ids.push_back(new_node(p));
+        is_boundary_.back() = 1;
       }
       boundary_.push_back(ids);
     }
@@ -158,17 +165,20 @@ class QuadMesher {
     return e > 1e15 ? std::size_t(1e15) : std::size_t(e) + 1;
   }
 
-  /// Selection key (section 3.3: smallest angle = strongest restriction first; then the creation
-  /// priority field when given; postponed after failures).
+  /// Selection key. Section 3.3: the most restricted place (smallest angle) first; section 3.5
+  /// (2c): creation priority. Default priority is boundary-inward: the layer (rows from the
+  /// boundary) dominates, so the front advances row by row and meets itself nearly parallel;
+  /// sharp angles (< 60 deg) are always taken first, wherever they are. A user priority field
+  /// (directional, "as water fills a vase") replaces the layer. Failed places are postponed.
   double key(Index f) const {
     const double deg = front_->angle(f) * 180.0 / M_PI;
     double k = deg + 360.0 * (*front_)[f].failures;
+    double level = (*front_)[f].layer;
     if (fields_.has_priority()) {
-      // Directional generation: the priority level (in units of the local size) dominates, the
-      // angle orders places within a level.
       const Vec3 p = lift(front_->pos(f));
-      k += 1000.0 * std::floor(fields_.priority(p) / (0.5 * fields_.size(p)));
+      level = std::floor(fields_.priority(p) / (0.5 * fields_.size(p)));
     }
+    if (deg >= 60.0) k += 1000.0 * level;
     return k;
   }
 
@@ -185,7 +195,20 @@ class QuadMesher {
 
   Index new_node(Vec2 p) {
     nodes_.push_back(p);
+    node_quads_.emplace_back();
+    is_boundary_.push_back(0);
     return Index(nodes_.size() - 1);
+  }
+
+  void add_quad(const Quad& q) {
+    quads_.push_back(q);
+    for (Index n : q) node_quads_[std::size_t(n)].push_back(Index(quads_.size() - 1));
+  }
+
+  void rebuild_adjacency() {
+    for (auto& l : node_quads_) l.clear();
+    for (std::size_t i = 0; i < quads_.size(); ++i)
+      for (Index n : quads_[i]) node_quads_[std::size_t(n)].push_back(Index(i));
   }
 
   void commit(const front2d::LocalInfo& li, const Plan& plan) {
@@ -197,7 +220,7 @@ class QuadMesher {
     }
     std::vector<Index> touched;
     const Quad q = front2d::apply_plan(*front_, li, plan, nn, touched);
-    quads_.push_back(q);
+    add_quad(q);
     ++stats_.steps;
     ++stats_.pattern[front2d::pattern_number(plan.kind)];
     if (plan.kind == PlanKind::P2Seam) ++stats_.seams;
@@ -218,6 +241,86 @@ class QuadMesher {
       s.front_size = front_->size();
       opt_.trace(s);
     }
+  }
+
+  /// Our rule for front angles under 45 deg that are not input corners (section 3.3 says nothing):
+  /// the two sides of the notch are sewn together. The neighbours p1 and n1 of the sharp vertex v
+  /// become one node (at their midpoint, or at the one on the input boundary), the doubled edge
+  /// leaves the front, and every quad around the merged node must stay valid.
+  bool try_collapse(Index f) {
+    Front& F = *front_;
+    const Index p1 = F[f].prev, n1 = F[f].next;
+    const Index a = F[p1].node, b = F[n1].node;
+    if (a == b || F[F[n1].next].node == a) return false;
+    const bool fa = is_boundary_[std::size_t(a)], fb = is_boundary_[std::size_t(b)];
+    if (fa && fb) return false;
+    if (node_quads_[std::size_t(a)].empty() && node_quads_[std::size_t(b)].empty()) return false;
+    // b must occur on the front only at n1 (no pinch through it).
+    std::vector<Index> near;
+    F.query(geom::Rect::of(F.pos(n1), F.pos(n1)).grown(1e-12), near);
+    for (Index s : near)
+      if (F[s].alive && s != n1 && (F[s].node == b || F[F[s].next].node == b)) {
+        if (s == f) continue;
+        return false;
+      }
+    const Vec2 target = fa ? nodes_[std::size_t(a)] : fb ? nodes_[std::size_t(b)]
+                                                          : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
+    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * fields_.size(lift(target)))
+      return false;
+    // Try it: move a to target, replace b by a in b's quads, check every quad around.
+    const Vec2 old_a = nodes_[std::size_t(a)];
+    std::vector<Index> qb = node_quads_[std::size_t(b)];
+    std::vector<Quad> saved;
+    for (Index q : qb) saved.push_back(quads_[std::size_t(q)]);
+    nodes_[std::size_t(a)] = target;
+    for (Index q : qb)
+      for (Index& n : quads_[std::size_t(q)]) if (n == b) n = a;
+    bool ok = true;
+    for (const auto* list : {&node_quads_[std::size_t(a)], &qb})
+      for (Index q : *list) {
+        const Quad& Q = quads_[std::size_t(q)];
+        const std::array<Vec2, 4> p = {nodes_[std::size_t(Q[0])], nodes_[std::size_t(Q[1])],
+                                       nodes_[std::size_t(Q[2])], nodes_[std::size_t(Q[3])]};
+        ok = ok && fuzzy::quad_scaled_jacobian(p) > 0.15;
+      }
+    // The moved node's other front segments must not cross anything.
+    if (ok) {
+      const Index n2 = F[n1].next, p2 = F[p1].prev;
+      const Vec2 q2 = F.pos(n2), r2 = F.pos(p2);
+      near.clear();
+      F.query(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9), near);
+      for (Index s : near) {
+        if (!F[s].alive || s == p2 || s == p1 || s == f || s == n1) continue;
+        const Vec2 u = F.pos(s), w = F.pos(F[s].next);
+        if (geom::segments_conflict(target, q2, u, w) || geom::segments_conflict(r2, target, u, w))
+          ok = false;
+      }
+    }
+    if (!ok) {
+      nodes_[std::size_t(a)] = old_a;
+      for (std::size_t i = 0; i < qb.size(); ++i) quads_[std::size_t(qb[i])] = saved[i];
+      return false;
+    }
+    for (Index q : qb) node_quads_[std::size_t(a)].push_back(q);
+    node_quads_[std::size_t(b)].clear();
+    if (fb) is_boundary_[std::size_t(a)] = 1;
+    // Front: p2 -> p1 -> v -> n1 -> n2 becomes p2 -> p1(=a) -> n2.
+    const Index n2 = F[n1].next;
+    F.kill(f);
+    F.kill(n1);
+    F.link(p1, n2);
+    F.set_node(p1, a);
+    ++stats_.collapses;
+    for (Index t : {F[p1].prev, p1, n2}) push(t);
+    if (opt_.trace) {
+      TraceStep s;
+      s.step = ++stats_.steps;
+      s.action = "collapse";
+      s.place = F.pos(p1);
+      s.front_size = F.size();
+      opt_.trace(s);
+    }
+    return true;
   }
 
   /// Nodes of the loop through f, in order.
@@ -285,8 +388,8 @@ class QuadMesher {
     for (Index g : fv) ids.push_back((*front_)[g].node);
     for (const Vec2& p : fill.new_points) ids.push_back(new_node(p));
     for (const auto& q : fill.quads)
-      quads_.push_back({ids[std::size_t(q[0])], ids[std::size_t(q[1])], ids[std::size_t(q[2])],
-                        ids[std::size_t(q[3])]});
+      add_quad({ids[std::size_t(q[0])], ids[std::size_t(q[1])], ids[std::size_t(q[2])],
+                ids[std::size_t(q[3])]});
     for (Index g : fv) front_->kill(g);
     ++stats_.closures;
     ++stats_.steps;
@@ -315,8 +418,10 @@ class QuadMesher {
         return;
       }
     }
-    if (stats_.regenerations >= 40 + estimate_ / 200)
-      throw MeshingError(domain_.source + ": front stuck near " + where(c) + " with " +
+    const std::size_t limit = opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations)
+                                                          : 40 + estimate_ / 200;
+    if (stats_.regenerations >= limit)
+      fail(domain_.source + ": front stuck near " + where(c) + " with " +
                          std::to_string(front_->size()) + " segments left after " +
                          std::to_string(stats_.regenerations) + " regenerations");
     ++stats_.regenerations;
@@ -330,6 +435,7 @@ class QuadMesher {
     }
     stats_.removed += quads_.size() - keep.size();
     quads_ = std::move(keep);
+    rebuild_adjacency();
     // Vary the choices so that the regenerated part does not repeat itself.
     params_.pattern1_guard = attempt % 2 ? 0.25 : 0.5;
     params_.front_angle_good = attempt % 3 == 1 ? 60.0 : 75.0;
@@ -357,6 +463,30 @@ class QuadMesher {
     for (const auto& l : loops)
       if (!l.empty()) front_->add_loop(l, 1);
     requeue_all();
+  }
+
+  /// Report the state (on_failure) and throw.
+  [[noreturn]] void fail(const std::string& message) {
+    if (opt_.on_failure) {
+      Mesh partial;
+      partial.kind = MeshKind::Planar;
+      for (const Vec2& p : nodes_) partial.add_node(lift(p));
+      partial.quads = quads_;
+      partial.normalise_tags();
+      std::vector<std::vector<Vec2>> loops;
+      std::vector<char> seen(std::size_t(front_->capacity()), 0);
+      for (Index f = 0; f < front_->capacity(); ++f) {
+        if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
+        std::vector<Vec2> loop;
+        for (Index g : loop_vertices(f)) {
+          seen[std::size_t(g)] = 1;
+          loop.push_back(front_->pos(g));
+        }
+        loops.push_back(std::move(loop));
+      }
+      opt_.on_failure(partial, loops);
+    }
+    throw MeshingError(message);
   }
 
   void validate() const {
@@ -406,6 +536,8 @@ class QuadMesher {
   std::unique_ptr<Front> front_;       ///< the current front
   std::vector<std::vector<Index>> boundary_;  ///< boundary loops as node ids
   std::vector<Quad> quads_;            ///< elements made so far
+  std::vector<std::vector<Index>> node_quads_;  ///< quads around each node
+  std::vector<char> is_boundary_;      ///< node lies on the input boundary (never moves)
   front2d::PlanParams params_;         ///< pattern tunables
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  ///< places
   std::vector<std::uint32_t> version_; ///< per front vertex: latest heap entry

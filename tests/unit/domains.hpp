@@ -1,0 +1,64 @@
+// Domains made in code for the 2-D mesher tests: polygons split into segments of about h.
+#pragma once
+#include <cmath>
+#include <vector>
+
+#include "ila/domain.hpp"
+
+namespace ila::shapes {
+
+/// A loop through `corners` (closed), each side split into round(len / h) segments (>= 1);
+/// if the loop ends up odd, its longest side gets one more segment.
+inline BoundaryLoop polygon_loop(const std::vector<Vec2>& corners, double h, int tag) {
+  const std::size_t n = corners.size();
+  std::vector<int> k(n);
+  int total = 0;
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double l = norm(corners[(i + 1) % n] - corners[i]);
+    k[i] = std::max(1, int(std::lround(l / h)));
+    total += k[i];
+    if (l / k[i] > norm(corners[(longest + 1) % n] - corners[longest]) / k[longest]) longest = i;
+  }
+  if (total % 2) ++k[longest];
+  BoundaryLoop loop;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j = 0; j < k[i]; ++j) {
+      const double t = double(j) / k[i];
+      loop.points.push_back((1 - t) * corners[i] + t * corners[(i + 1) % n]);
+      loop.curve_tags.push_back(tag + int(i));
+    }
+  return loop;
+}
+
+/// A circle of radius r around c with m segments (m even), counter-clockwise (cw = clockwise).
+inline BoundaryLoop circle_loop(Vec2 c, double r, int m, bool cw, int tag) {
+  BoundaryLoop loop;
+  for (int i = 0; i < m; ++i) {
+    const double a = 2 * M_PI * (cw ? -i : i) / m;
+    loop.points.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+    loop.curve_tags.push_back(tag);
+  }
+  return loop;
+}
+
+/// Rectangle [0,w]x[0,h] split with size s.
+inline Domain2D rectangle(double w, double hgt, double s) {
+  Domain2D d;
+  d.source = "rectangle";
+  d.loops.push_back(polygon_loop({{0, 0}, {w, 0}, {w, hgt}, {0, hgt}}, s, 1));
+  return d;
+}
+
+/// Square plate [0,L]^2 with a central circular hole of radius r, size s.
+inline Domain2D plate_with_hole(double L, double r, double s) {
+  Domain2D d;
+  d.source = "plate-with-hole";
+  d.loops.push_back(polygon_loop({{0, 0}, {L, 0}, {L, L}, {0, L}}, s, 1));
+  int m = std::max(8, int(std::lround(2 * M_PI * r / s)));
+  m += m % 2;
+  d.loops.push_back(circle_loop({L / 2, L / 2}, r, m, true, 5));
+  return d;
+}
+
+}  // namespace ila::shapes

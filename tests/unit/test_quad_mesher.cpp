@@ -1,0 +1,114 @@
+// 2-D ILA mesher on domains made in code: valid all-quad, area kept, quality floors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <cstdlib>
+
+#include "domains.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "ila/quad.hpp"
+
+using namespace ila;
+
+namespace {
+
+struct Summary {
+  double min_sj = 1, mean_sj = 0, area = 0;
+  bool conforming = true;
+  double irregular = 0;
+};
+
+Summary summarise(const Mesh& m) {
+  Summary s;
+  std::map<std::pair<Index, Index>, int> edges;
+  std::vector<int> valence(m.nodes.size(), 0);
+  for (const Quad& q : m.quads) {
+    std::array<Vec2, 4> p;
+    for (int i = 0; i < 4; ++i) p[i] = xy(m.nodes[std::size_t(q[i])]);
+    const double sj = fuzzy::quad_scaled_jacobian(p);
+    s.min_sj = std::min(s.min_sj, sj);
+    s.mean_sj += sj;
+    s.area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
+    for (int i = 0; i < 4; ++i) {
+      ++edges[std::minmax(q[i], q[(i + 1) % 4])];
+      ++valence[std::size_t(q[i])];
+    }
+  }
+  s.mean_sj /= double(std::max<std::size_t>(1, m.quads.size()));
+  std::set<Index> bnd;
+  for (const auto& [e, c] : edges) {
+    if (c > 2) s.conforming = false;
+    if (c == 1) bnd.insert(e.first), bnd.insert(e.second);
+  }
+  int interior = 0, irregular = 0;
+  for (std::size_t v = 0; v < valence.size(); ++v)
+    if (valence[v] && !bnd.count(Index(v))) {
+      ++interior;
+      irregular += valence[v] != 4;
+    }
+  s.irregular = interior ? double(irregular) / interior : 0;
+  return s;
+}
+
+void dump_state(const Mesh& m, const std::vector<std::vector<Vec2>>& front);
+Fields constant_fields(const Domain2D& d, double h) { return Fields::constant(h, bounding_box(d), 2); }
+
+}  // namespace
+
+TEST(QuadMesher, RectangleIsStructured) {
+  const Domain2D d = shapes::rectangle(4, 2, 0.25);
+  QuadOptions opt;
+  opt.validate = true;
+  const auto r = mesh_quad(d, constant_fields(d, 0.25), opt);
+  const Summary s = summarise(r.mesh);
+  EXPECT_TRUE(s.conforming);
+  EXPECT_NEAR(s.area, 8.0, 1e-9);
+  EXPECT_GT(s.min_sj, 0.9);
+  EXPECT_EQ(r.mesh.quads.size(), 128u);
+}
+
+TEST(QuadMesher, PlateWithHole) {
+  const Domain2D d = shapes::plate_with_hole(10, 2, 0.5);
+  QuadOptions opt;
+  opt.validate = true;
+  opt.on_failure = dump_state;
+  if (const char* r = std::getenv("ILA_MAX_REGEN")) opt.max_regenerations = std::atoi(r);
+  const auto r = mesh_quad(d, constant_fields(d, 0.5), opt);
+  const Summary s = summarise(r.mesh);
+  EXPECT_TRUE(s.conforming);
+  EXPECT_NEAR(s.area, domain_area(d), 1e-9);
+  EXPECT_GT(s.min_sj, 0.3);
+  RecordProperty("min_sj", std::to_string(s.min_sj));
+  std::printf("plate: quads %zu min %.3f mean %.3f irregular %.3f regen %zu seams %zu p=%zu/%zu/%zu/%zu\n",
+              r.mesh.quads.size(), s.min_sj, s.mean_sj, s.irregular, r.stats.regenerations,
+              r.stats.seams, r.stats.pattern[0], r.stats.pattern[1], r.stats.pattern[2],
+              r.stats.pattern[3]);
+}
+
+// Debug aid: ILA_DUMP=path writes the state of a failed run as JSON (scripts/dev/plot_state.py).
+#include <cstdlib>
+#include <fstream>
+namespace {
+void dump_state(const Mesh& m, const std::vector<std::vector<Vec2>>& front) {
+  const char* path = std::getenv("ILA_DUMP");
+  if (!path) return;
+  std::ofstream o(path);
+  o << "{\"nodes\":[";
+  for (std::size_t i = 0; i < m.nodes.size(); ++i)
+    o << (i ? "," : "") << "[" << m.nodes[i].x << "," << m.nodes[i].y << "]";
+  o << "],\"quads\":[";
+  for (std::size_t i = 0; i < m.quads.size(); ++i)
+    o << (i ? "," : "") << "[" << m.quads[i][0] << "," << m.quads[i][1] << "," << m.quads[i][2]
+      << "," << m.quads[i][3] << "]";
+  o << "],\"front\":[";
+  for (std::size_t l = 0; l < front.size(); ++l) {
+    o << (l ? "," : "") << "[";
+    for (std::size_t i = 0; i < front[l].size(); ++i)
+      o << (i ? "," : "") << "[" << front[l][i].x << "," << front[l][i].y << "]";
+    o << "]";
+  }
+  o << "]}\n";
+}
+}  // namespace
