@@ -152,14 +152,14 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
     f.quads.push_back({0, 1, 2, 3});
     f.min_sj = worst(loop, f);
     if (f.min_sj >= 0.3) return f;
-    if (f.min_sj > 0) best = f;
+    if (f.min_sj > 0) best.emplace(std::move(f));
     Fill g;
     Vec2 c{0, 0};
     for (const Vec2& p : loop) c = c + 0.25 * p;
     for (const Vec2& p : loop) g.new_points.push_back(0.5 * (p + c));
     for (int i = 0; i < 4; ++i) g.quads.push_back({i, (i + 1) % 4, 4 + (i + 1) % 4, 4 + i});
     smooth_fill(loop, g);
-    if (g.min_sj > 0 && (!best || g.min_sj > best->min_sj)) best = g;
+    if (g.min_sj > 0 && (!best || g.min_sj > best->min_sj)) best.emplace(std::move(g));
     return best;
   }
   for (int off = 0; off < 2; ++off) {
