@@ -1,0 +1,77 @@
+// A tiny ASCII msh 4.1 reader for the quality tests only (the real readers live in src/io): nodes,
+// lines, quads and hexes; kind from the elements and z, as read_mesh documents it.
+#pragma once
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "ila/mesh.hpp"
+
+namespace ila::test {
+
+/// Read an ASCII msh 4.1 file written by gmsh (or by tests/data/quality/make_fixtures.py).
+inline Mesh read_msh41(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  Mesh m;
+  std::map<long, Index> index;  // node tag -> node index
+  std::string word;
+  while (in >> word) {
+    if (word == "$Nodes") {
+      long blocks = 0, count = 0, lo = 0, hi = 0;
+      in >> blocks >> count >> lo >> hi;
+      for (long b = 0; b < blocks; ++b) {
+        int dim = 0, tag = 0, parametric = 0;
+        long n = 0;
+        in >> dim >> tag >> parametric >> n;
+        std::vector<long> tags(static_cast<std::size_t>(n));
+        for (auto& t : tags) in >> t;
+        for (long t : tags) {
+          Vec3 p;
+          in >> p.x >> p.y >> p.z;
+          double uv = 0;
+          for (int k = 0; parametric && k < dim; ++k) in >> uv;
+          index[t] = m.add_node(p);
+        }
+      }
+    } else if (word == "$Elements") {
+      long blocks = 0, count = 0, lo = 0, hi = 0;
+      in >> blocks >> count >> lo >> hi;
+      for (long b = 0; b < blocks; ++b) {
+        int dim = 0, tag = 0, type = 0;
+        long n = 0;
+        in >> dim >> tag >> type >> n;
+        const int nodes = type == 1 ? 2 : type == 3 ? 4 : type == 5 ? 8 : type == 15 ? 1 : -1;
+        if (nodes < 0) throw std::runtime_error(path + ": unsupported element type");
+        for (long e = 0; e < n; ++e) {
+          long etag = 0, v[8] = {};
+          in >> etag;
+          for (int k = 0; k < nodes; ++k) in >> v[k];
+          if (type == 1) {
+            m.segs.push_back({index.at(v[0]), index.at(v[1])});
+            m.seg_tags.push_back(tag);
+          } else if (type == 3) {
+            m.quads.push_back({index.at(v[0]), index.at(v[1]), index.at(v[2]), index.at(v[3])});
+            m.quad_tags.push_back(tag);
+          } else if (type == 5) {
+            Hex h;
+            for (int k = 0; k < 8; ++k) h[k] = index.at(v[k]);
+            m.hexes.push_back(h);
+            m.hex_tags.push_back(tag);
+          }
+        }
+      }
+    }
+  }
+  if (!m.hexes.empty()) {
+    m.kind = MeshKind::Volume;
+  } else {
+    bool flat = true;
+    for (const Vec3& p : m.nodes) flat = flat && p.z == 0;
+    m.kind = flat ? MeshKind::Planar : MeshKind::Surface;
+  }
+  return m;
+}
+
+}  // namespace ila::test
