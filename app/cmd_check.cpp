@@ -1,6 +1,7 @@
 // ila check MESH: validity verdict and quality figures of a quad mesh, quad surface or hex mesh,
 // with the referee's (tools/meshcheck) rules. Exit 0 valid, 1 invalid, 2 unreadable.
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
