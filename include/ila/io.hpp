@@ -16,6 +16,13 @@ Mesh read_mesh(const std::string& path);
 /// .obj, .off (quad surfaces and planar meshes), .inp (Abaqus). Orientation is made consistent.
 void write_mesh(const Mesh& mesh, const std::string& path);
 
+/// Choices a writer cannot take from the extension alone.
+struct WriteOptions {
+  int msh_version = 41;  ///< Gmsh format of .msh output: 41 (4.1) or 22 (2.2); .msh22 forces 22
+};
+/// write_mesh with explicit options (throws InputError on an unsupported msh_version).
+void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options);
+
 /// Size function for boundary discretisation; empty = use the sizes written in the geometry.
 using SizeFunction = std::function<double(Vec2)>;
 /// Read a planar geometry (.geo, .step/.stp, .iges/.igs, .brep, .json polygon) and discretise its

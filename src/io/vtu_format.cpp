@@ -1,0 +1,391 @@
+// VTK XML unstructured grid (.vtu): inline ASCII arrays are read and written; inline base64
+// "binary" arrays without compression are read too. Appended and compressed data are rejected.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "io/format_detail.hpp"
+
+namespace ila::io {
+
+namespace {
+
+/// One XML start or end tag.
+struct XmlTag {
+  std::string name;                          ///< element name
+  bool closing = false;                      ///< "</name>"
+  bool empty = false;                        ///< "<name ... />"
+  std::map<std::string, std::string> attrs;  ///< attributes
+  std::size_t content = 0;                   ///< offset just after '>'
+};
+
+/// A minimal XML tag scanner over the file text (no DTDs, entities are left as they are).
+class XmlScanner {
+ public:
+  explicit XmlScanner(Cursor& c) : c_(c) {}
+  /// The next tag; false at end of file.
+  bool next(XmlTag& tag) {
+    std::string_view t = c_.text();
+    while (true) {
+      std::size_t lt = t.find('<', c_.pos());
+      if (lt == std::string_view::npos) return false;
+      c_.seek(lt);
+      auto skip = [&](std::string_view open, std::string_view close) {
+        if (t.substr(lt, open.size()) != open) return false;
+        c_.seek(lt + open.size());
+        if (!c_.skip_past(close)) c_.fail("unterminated XML markup");
+        return true;
+      };
+      if (skip("<?", "?>") || skip("<!--", "-->") || skip("<![CDATA[", "]]>") || skip("<!", ">"))
+        continue;
+      break;
+    }
+    tag = XmlTag{};
+    std::size_t p = c_.pos() + 1;
+    if (p < t.size() && t[p] == '/') {
+      tag.closing = true;
+      ++p;
+    }
+    auto name_char = [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == ':' || ch == '-' ||
+             ch == '.';
+    };
+    std::size_t b = p;
+    while (p < t.size() && name_char(t[p])) ++p;
+    if (p == b) c_.fail("malformed XML tag");
+    tag.name = std::string(t.substr(b, p - b));
+    while (true) {
+      while (p < t.size() && std::isspace(static_cast<unsigned char>(t[p]))) ++p;
+      if (p >= t.size()) c_.fail("unterminated XML tag");
+      if (t[p] == '>') {
+        ++p;
+        break;
+      }
+      if (t[p] == '/' && p + 1 < t.size() && t[p + 1] == '>') {
+        tag.empty = true;
+        p += 2;
+        break;
+      }
+      std::size_t ab = p;
+      while (p < t.size() && name_char(t[p])) ++p;
+      if (p == ab) c_.fail("malformed XML attribute");
+      std::string key(t.substr(ab, p - ab));
+      while (p < t.size() && std::isspace(static_cast<unsigned char>(t[p]))) ++p;
+      if (p >= t.size() || t[p] != '=') c_.fail("malformed XML attribute");
+      ++p;
+      while (p < t.size() && std::isspace(static_cast<unsigned char>(t[p]))) ++p;
+      if (p >= t.size() || (t[p] != '"' && t[p] != '\'')) c_.fail("malformed XML attribute");
+      char q = t[p++];
+      std::size_t vb = p;
+      while (p < t.size() && t[p] != q) ++p;
+      if (p >= t.size()) c_.fail("unterminated XML attribute");
+      tag.attrs[key] = std::string(t.substr(vb, p - vb));
+      ++p;
+    }
+    c_.seek(p);
+    tag.content = p;
+    return true;
+  }
+
+ private:
+  Cursor& c_;  ///< the file
+};
+
+/// Decode base64 text (whitespace ignored); false on a bad character.
+bool base64(std::string_view in, std::string& out) {
+  unsigned acc = 0;
+  int bits = 0;
+  for (char ch : in) {
+    int v;
+    if (ch >= 'A' && ch <= 'Z')
+      v = ch - 'A';
+    else if (ch >= 'a' && ch <= 'z')
+      v = ch - 'a' + 26;
+    else if (ch >= '0' && ch <= '9')
+      v = ch - '0' + 52;
+    else if (ch == '+')
+      v = 62;
+    else if (ch == '/')
+      v = 63;
+    else if (ch == '=' || std::isspace(static_cast<unsigned char>(ch)))
+      continue;
+    else
+      return false;
+    acc = (acc << 6) | static_cast<unsigned>(v);
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<char>((acc >> bits) & 0xffu));
+    }
+  }
+  return true;
+}
+
+/// Size in bytes of a VTK XML scalar type name (0 when unknown).
+std::size_t type_size(const std::string& t) {
+  if (t == "Int8" || t == "UInt8") return 1;
+  if (t == "Int16" || t == "UInt16") return 2;
+  if (t == "Int32" || t == "UInt32" || t == "Float32") return 4;
+  if (t == "Int64" || t == "UInt64" || t == "Float64") return 8;
+  return 0;
+}
+
+/// "Read every value" for ArrayReader::values.
+constexpr std::size_t kAll = static_cast<std::size_t>(-1);
+
+/// Reads the numbers of one DataArray element.
+struct ArrayReader {
+  Cursor& c;                ///< the file
+  const XmlTag& tag;        ///< the DataArray tag
+  std::string header_type;  ///< UInt32 or UInt64 (size prefix of binary blocks)
+  bool compressed = false;  ///< the file declares a compressor
+
+  /// Exactly n values as doubles (finite); every value of the array when n is kAll.
+  std::vector<double> values(std::size_t n) {
+    auto it = tag.attrs.find("format");
+    std::string format = it == tag.attrs.end() ? "ascii" : it->second;
+    std::string type = tag.attrs.count("type") ? tag.attrs.at("type") : "";
+    std::vector<double> v;
+    if (format == "ascii") {
+      c.seek(tag.content);
+      if (n == kAll) {
+        while (!c.at_end() && c.text()[c.pos()] != '<') v.push_back(c.real("array value"));
+        return v;
+      }
+      c.check_count(n, 2, "number of array values");
+      v.reserve(n);
+      for (std::size_t i = 0; i < n; ++i) v.push_back(c.real("array value"));
+      return v;
+    }
+    if (format == "appended")
+      c.fail(
+          "appended VTU data is not supported; save the .vtu with ASCII (or inline binary) data");
+    if (format != "binary")
+      c.fail(fmt::format("unknown DataArray format '{}'", format.substr(0, 20)));
+    if (compressed) c.fail("compressed VTU data is not supported; save the .vtu with ASCII data");
+    std::size_t size = type_size(type), head = header_type == "UInt64" ? 8 : 4;
+    if (size == 0) c.fail(fmt::format("unsupported DataArray type '{}'", type.substr(0, 20)));
+    std::size_t end = c.text().find('<', tag.content);
+    if (end == std::string_view::npos) c.fail("unterminated DataArray");
+    std::string bytes;
+    if (!base64(c.text().substr(tag.content, end - tag.content), bytes))
+      c.fail("bad base64 data in DataArray");
+    if (n == kAll) {
+      std::uint64_t bytes_declared = 0;
+      if (bytes.size() >= head) std::memcpy(&bytes_declared, bytes.data(), head);
+      n = static_cast<std::size_t>(bytes_declared / size);
+    }
+    if (n > bytes.size() / size || bytes.size() < head + n * size)
+      c.fail("binary DataArray shorter than its declared size");
+    const char* p = bytes.data() + head;
+    v.reserve(n);
+    for (std::size_t i = 0; i < n; ++i, p += size) {
+      double x = 0;
+      auto get = [&](auto z) {
+        std::memcpy(&z, p, sizeof z);
+        x = static_cast<double>(z);
+      };
+      if (type == "Int8")
+        get(std::int8_t{});
+      else if (type == "UInt8")
+        get(std::uint8_t{});
+      else if (type == "Int16")
+        get(std::int16_t{});
+      else if (type == "UInt16")
+        get(std::uint16_t{});
+      else if (type == "Int32")
+        get(std::int32_t{});
+      else if (type == "UInt32")
+        get(std::uint32_t{});
+      else if (type == "Int64")
+        get(std::int64_t{});
+      else if (type == "UInt64")
+        get(std::uint64_t{});
+      else if (type == "Float32")
+        get(float{});
+      else
+        get(double{});
+      if (!std::isfinite(x)) c.fail("NaN or infinite value in DataArray");
+      v.push_back(x);
+    }
+    return v;
+  }
+};
+
+std::size_t attr_count(Cursor& c, const XmlTag& t, const char* key, std::size_t min_bytes) {
+  auto it = t.attrs.find(key);
+  if (it == t.attrs.end()) c.fail(fmt::format("<{}> without {}", t.name, key));
+  Cursor num(it->second, c.path());
+  long long n = num.integer(key);
+  if (n < 0) c.fail(fmt::format("negative {}", key));
+  c.check_count(static_cast<std::size_t>(n), min_bytes, key);
+  return static_cast<std::size_t>(n);
+}
+
+}  // namespace
+
+Mesh read_vtu(std::string_view text, const std::string& path) {
+  Cursor c(text, path);
+  XmlScanner xml(c);
+  XmlTag t;
+  if (!xml.next(t) || t.name != "VTKFile") c.fail_file("not a VTK XML file (no <VTKFile>)");
+  if (t.attrs["type"] != "UnstructuredGrid")
+    c.fail_file(fmt::format("VTK XML type '{}' not supported (UnstructuredGrid)",
+                            t.attrs["type"].substr(0, 30)));
+  if (t.attrs.count("byte_order") && t.attrs["byte_order"] != "LittleEndian")
+    c.fail_file("big-endian VTU data is not supported");
+  ArrayReader proto{c, t, t.attrs.count("header_type") ? t.attrs["header_type"] : "UInt32",
+                    t.attrs.count("compressor") > 0};
+  std::size_t npoints = 0, ncells = 0;
+  bool piece = false;
+  std::vector<double> points, conn, offsets, types, tags;
+  bool tag_named = false;
+  std::vector<std::string> stack;
+  while (xml.next(t)) {
+    if (t.closing) {
+      if (!stack.empty() && stack.back() == t.name) stack.pop_back();
+      if (t.name == "Piece") break;  // only the first piece is read
+      continue;
+    }
+    if (t.name == "AppendedData")
+      c.fail("appended VTU data is not supported; save the .vtu with ASCII data");
+    if (t.name == "Piece") {
+      if (piece) break;
+      piece = true;
+      npoints = attr_count(c, t, "NumberOfPoints", 6);
+      ncells = attr_count(c, t, "NumberOfCells", 4);
+    }
+    if (t.name != "DataArray") {
+      if (!t.empty) stack.push_back(t.name);
+      continue;
+    }
+    std::string parent = stack.empty() ? "" : stack.back();
+    std::string name = t.attrs.count("Name") ? t.attrs["Name"] : "";
+    const XmlTag here = t;
+    ArrayReader ar{c, here, proto.header_type, proto.compressed};
+    if (parent == "Points") {
+      points = ar.values(3 * npoints);
+    } else if (parent == "Cells" && name == "connectivity") {
+      conn = ar.values(kAll);
+    } else if (parent == "Cells" && name == "offsets") {
+      offsets = ar.values(ncells);
+    } else if (parent == "Cells" && name == "types") {
+      types = ar.values(ncells);
+    } else if (parent == "CellData" && (name == "tag" || (name == "gmsh:physical" && !tag_named))) {
+      tags = ar.values(ncells);
+      tag_named = name == "tag";
+    }
+    if (!here.empty && !c.skip_past("</DataArray>")) c.fail("unterminated DataArray");
+  }
+  if (!piece) c.fail_file("no <Piece> in the file");
+  if (points.size() != 3 * npoints) c.fail_file("no <Points> array");
+  if (types.size() != ncells || offsets.size() != ncells)
+    c.fail_file("missing cell offsets or types");
+  MeshBuilder b(path);
+  for (std::size_t i = 0; i < npoints; ++i)
+    b.add_node(static_cast<long long>(i), {points[3 * i], points[3 * i + 1], points[3 * i + 2]});
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < ncells; ++i) {
+    double end = offsets[i];
+    if (end < static_cast<double>(start) || end > static_cast<double>(conn.size()))
+      c.fail_file(fmt::format("cell {} has bad offset {}", i, end));
+    auto e = static_cast<std::size_t>(end);
+    std::size_t k = e - start;
+    long long v[8];
+    auto t_ = static_cast<long long>(types[i]);
+    auto need = [&](std::size_t want) {
+      if (k != want)
+        c.fail_file(fmt::format("cell {} of type {} has {} points, not {}", i, t_, k, want));
+      for (std::size_t j = 0; j < k; ++j) {
+        double x = conn[start + j];
+        if (x < 0 || x >= static_cast<double>(npoints))
+          c.fail_file(fmt::format("cell {} refers to point {} of {}", i, x, npoints));
+        v[j] = static_cast<long long>(x);
+      }
+    };
+    int tag = tags.empty() ? 0 : static_cast<int>(std::lround(std::clamp(tags[i], -2e9, 2e9)));
+    auto id = static_cast<long long>(i);
+    switch (t_) {
+      case 1:
+      case 2:
+        break;
+      case 3:
+        need(2);
+        b.add_element(Shape::Line, id, v, tag);
+        break;
+      case 9:
+        need(4);
+        b.add_element(Shape::Quad, id, v, tag);
+        break;
+      case 12:
+        need(8);
+        b.add_element(Shape::Hex, id, v, tag);
+        break;
+      case 5:
+        b.reject("triangles");
+        break;
+      case 7:
+        b.reject(fmt::format("polygons with {} points", k));
+        break;
+      case 10:
+        b.reject("tetrahedra");
+        break;
+      case 13:
+        b.reject("wedges");
+        break;
+      case 14:
+        b.reject("pyramids");
+        break;
+      default:
+        b.reject(fmt::format("cells of VTK type {}", t_));
+        break;
+    }
+    start = e;
+  }
+  return b.finish();
+}
+
+std::string write_vtu(const Mesh& m) {
+  std::size_t n = m.segs.size() + m.quads.size() + m.hexes.size();
+  std::string out =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+      "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n";
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", m.nodes.size(), n);
+  out += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec3& p : m.nodes)
+    fmt::format_to(o, "{} {} {}\n", format_real(p.x), format_real(p.y), format_real(p.z));
+  out += "</DataArray>\n</Points>\n<Cells>\n";
+  out += "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  auto cells = [&](const auto& block) {
+    for (const auto& e : block) {
+      for (std::size_t i = 0; i < e.size(); ++i) {
+        if (i) out += ' ';
+        fmt::format_to(o, "{}", e[i]);
+      }
+      out += '\n';
+    }
+  };
+  cells(m.segs);
+  cells(m.quads);
+  cells(m.hexes);
+  out += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  std::size_t off = 0;
+  for (std::size_t i = 0; i < m.segs.size(); ++i) fmt::format_to(o, "{}\n", off += 2);
+  for (std::size_t i = 0; i < m.quads.size(); ++i) fmt::format_to(o, "{}\n", off += 4);
+  for (std::size_t i = 0; i < m.hexes.size(); ++i) fmt::format_to(o, "{}\n", off += 8);
+  out += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < m.segs.size(); ++i) out += "3\n";
+  for (std::size_t i = 0; i < m.quads.size(); ++i) out += "9\n";
+  for (std::size_t i = 0; i < m.hexes.size(); ++i) out += "12\n";
+  out += "</DataArray>\n</Cells>\n<CellData Scalars=\"tag\">\n";
+  out += "<DataArray type=\"Int32\" Name=\"tag\" format=\"ascii\">\n";
+  for (const auto* t : {&m.seg_tags, &m.quad_tags, &m.hex_tags})
+    for (int v : *t) fmt::format_to(o, "{}\n", v);
+  out += "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return out;
+}
+
+}  // namespace ila::io
