@@ -124,7 +124,7 @@ FieldsConfig parse_fields_json(const std::string& text, const std::string& sourc
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     r.fail("invalid JSON: " + tidy_json_error(e.what()));
   }
   if (!doc.is_object()) r.fail("fields must be a JSON object, not " + type_name(doc));
