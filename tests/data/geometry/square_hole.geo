@@ -1,0 +1,22 @@
+// 4 x 3 rectangle with a circular hole of radius 0.5; sides and hole as physical curves.
+lc = 0.5;
+Point(1) = {0, 0, 0, lc};
+Point(2) = {4, 0, 0, lc};
+Point(3) = {4, 3, 0, lc};
+Point(4) = {0, 3, 0, lc};
+Point(5) = {2, 1.5, 0, lc};
+Point(6) = {2.5, 1.5, 0, lc};
+Point(7) = {1.5, 1.5, 0, lc};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 1};
+Circle(5) = {6, 5, 7};
+Circle(6) = {7, 5, 6};
+Curve Loop(1) = {1, 2, 3, 4};
+Curve Loop(2) = {5, 6};
+Plane Surface(1) = {1, 2};
+Physical Curve("wall") = {1, 3};
+Physical Curve("inlet") = {4};
+Physical Curve("hole") = {5, 6};
+Physical Surface("fluid") = {1};

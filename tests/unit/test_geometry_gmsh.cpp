@@ -1,0 +1,132 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "ila/error.hpp"
+#include "ila/io.hpp"
+
+using namespace ila;
+
+namespace {
+
+const std::string kDir = std::string(ILA_TEST_DATA) + "/geometry/";
+constexpr double kPi = 3.14159265358979323846;
+
+/// The InputError message of reading `file` from tests/data/geometry, or "" when accepted.
+std::string error_of(const std::string& file, const SizeFunction& size = {}) {
+  try {
+    read_geometry_2d(kDir + file, size);
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(kDir + file + ": ", 0), 0u) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    return msg.substr(kDir.size() + file.size() + 2);
+  }
+  return "";
+}
+
+std::map<int, int> per_curve(const Domain2D& d) {
+  std::map<int, int> n;
+  for (const auto& l : d.loops)
+    for (int t : l.curve_tags) ++n[t];
+  return n;
+}
+
+/// The domain is the 4 x 3 plate minus a polygon inscribed in the radius 0.5 hole (n-gon area).
+void expect_plate_area(const Domain2D& d) {
+  ASSERT_EQ(d.loops.size(), 2u);
+  const double hole = -signed_area(d.loops[1].points);
+  const double n = static_cast<double>(d.loops[1].points.size());
+  EXPECT_NEAR(domain_area(d), 12 - hole, 1e-9);
+  EXPECT_LE(hole, kPi * 0.25);
+  EXPECT_GE(hole, 0.25 * n / 2 * std::sin(2 * kPi / n) * 0.9);
+}
+
+/// Outer loop counter-clockwise, holes clockwise, even count, tags from `tags` only.
+void expect_valid(const Domain2D& d) {
+  ASSERT_FALSE(d.loops.empty());
+  EXPECT_EQ(d.segment_count() % 2, 0u);
+  EXPECT_GT(signed_area(d.loops[0].points), 0);
+  for (std::size_t l = 1; l < d.loops.size(); ++l) EXPECT_LT(signed_area(d.loops[l].points), 0);
+  for (const auto& l : d.loops) EXPECT_EQ(l.points.size(), l.curve_tags.size());
+}
+
+}  // namespace
+
+TEST(GeometryGmsh, GeoWithHoleAndPhysicalCurves) {
+  const Domain2D d = read_geometry_2d(kDir + "square_hole.geo", {});
+  expect_valid(d);
+  ASSERT_EQ(d.loops.size(), 2u);
+  expect_plate_area(d);
+  std::set<int> outer(d.loops[0].curve_tags.begin(), d.loops[0].curve_tags.end());
+  std::set<int> hole(d.loops[1].curve_tags.begin(), d.loops[1].curve_tags.end());
+  EXPECT_EQ(outer, (std::set<int>{1, 2, 3, 4}));
+  EXPECT_EQ(hole, (std::set<int>{5, 6}));
+  EXPECT_EQ(d.curve_names.at(1), "wall");
+  EXPECT_EQ(d.curve_names.at(3), "wall");
+  EXPECT_EQ(d.curve_names.at(4), "inlet");
+  EXPECT_EQ(d.curve_names.at(5), "hole");
+  EXPECT_EQ(d.curve_names.count(2), 0u);
+  // The file's size (lc = 0.5): 8 segments on the 4-long bottom side.
+  EXPECT_EQ(per_curve(d).at(1), 8);
+  for (const Vec2 p : d.loops[1].points) EXPECT_NEAR(norm(p - Vec2{2, 1.5}), 0.5, 1e-9);
+}
+
+TEST(GeometryGmsh, SizeFunctionReplacesFileSizes) {
+  const Domain2D d = read_geometry_2d(kDir + "square_hole.geo", [](Vec2) { return 0.25; });
+  expect_valid(d);
+  const auto n = per_curve(d);
+  EXPECT_EQ(n.at(1), 16);
+  EXPECT_EQ(n.at(2), 12);
+  expect_plate_area(d);
+  for (const Vec2 p : d.loops[1].points) EXPECT_NEAR(norm(p - Vec2{2, 1.5}), 0.5, 1e-9);
+  // Graded: segments along the bottom grow with x.
+  const Domain2D g =
+      read_geometry_2d(kDir + "square_hole.geo", [](Vec2 p) { return 0.05 + 0.1 * p.x; });
+  expect_valid(g);
+  std::vector<double> lengths;
+  const auto& l = g.loops[0];
+  for (std::size_t i = 0; i < l.points.size(); ++i)
+    if (l.curve_tags[i] == 1) lengths.push_back(norm(l.points[(i + 1) % l.points.size()] - l.points[i]));
+  ASSERT_GT(lengths.size(), 5u);
+  EXPECT_GT(lengths.back(), 3 * lengths.front());
+}
+
+TEST(GeometryGmsh, OddCountIsMadeEvenAndOrientationFixed) {
+  // 3 + 3 + 3 + 2 segments, curve loop clockwise in the file.
+  const Domain2D d = read_geometry_2d(kDir + "odd_square.geo", {});
+  expect_valid(d);
+  EXPECT_EQ(d.segment_count(), 12u);
+  EXPECT_EQ(per_curve(d).at(4), 3);  // its 0.5-long segments were the longest
+  EXPECT_NEAR(domain_area(d), 1.0, 1e-12);
+}
+
+TEST(GeometryGmsh, StepAndBrepLoad) {
+  for (const char* f : {"plate_disk.step", "plate_disk.brep"}) {
+    const Domain2D d = read_geometry_2d(kDir + f, [](Vec2) { return 0.2; });
+    expect_valid(d);
+    EXPECT_EQ(d.loops.size(), 2u) << f;
+    expect_plate_area(d);
+    EXPECT_EQ(d.loops[1].points.size(), 16u) << f;  // circumference pi at size 0.2
+  }
+}
+
+TEST(GeometryGmsh, BadModelsAreRejectedWithOneLine) {
+  EXPECT_NE(error_of("syntax_error.geo").find("syntax error"), std::string::npos)
+      << error_of("syntax_error.geo");
+  EXPECT_EQ(error_of("box.step"), "has 1 volume; ila quad needs a planar 2-D geometry");
+  EXPECT_EQ(error_of("no_surface.geo"),
+            "has no surface; ila quad needs one planar surface (e.g. a Plane Surface)");
+  EXPECT_EQ(error_of("two_surfaces.geo"), "has 2 surfaces; only one is supported for now");
+  EXPECT_EQ(error_of("tilted.geo").rfind("surface 1 is not in a plane z = const", 0), 0u);
+  EXPECT_EQ(error_of("square_hole.geo", [](Vec2 p) { return p.x > 3 ? -1.0 : 0.5; })
+                .rfind("size is -1 at (", 0),
+            0u);
+  EXPECT_EQ(error_of("square_hole.geo", [](Vec2) { return 1e-9; }).rfind("the size is too small", 0),
+            0u);
+  // The SDK was finalised after each error: a good file still reads.
+  EXPECT_EQ(error_of("square_hole.geo"), "");
+}
