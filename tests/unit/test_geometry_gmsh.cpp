@@ -130,3 +130,21 @@ TEST(GeometryGmsh, BadModelsAreRejectedWithOneLine) {
   // The SDK was finalised after each error: a good file still reads.
   EXPECT_EQ(error_of("square_hole.geo"), "");
 }
+
+TEST(GeometryGmsh, ResplitKeepsPointsOnTheTrueCurve) {
+  // 8 + 3 segments is odd; the arc's chords are the longest, so the arc gets a 4th segment, with
+  // its new points evaluated on the circle (not on the old chords) and evenly spaced.
+  const Domain2D d = read_geometry_2d(kDir + "half_disk.geo", {});
+  expect_valid(d);
+  const auto n = per_curve(d);
+  EXPECT_EQ(n.at(2), 8);
+  ASSERT_EQ(n.at(1), 4);
+  const auto& l = d.loops[0];
+  for (std::size_t i = 0; i < l.points.size(); ++i) {
+    EXPECT_NEAR(l.points[i].y >= 1e-12 ? norm(l.points[i]) : 1.0, 1.0, 1e-9);
+    if (l.curve_tags[i] == 1) {
+      EXPECT_NEAR(norm(l.points[(i + 1) % l.points.size()] - l.points[i]), 2 * std::sin(kPi / 8),
+                  1e-6);
+    }
+  }
+}
