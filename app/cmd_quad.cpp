@@ -1,12 +1,214 @@
-// ila quad (placeholder until implemented).
+// ila quad GEOMETRY -o OUT: all-quad meshing of a planar domain with 2-D ILA.
+#include <cstdio>
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "commands.hpp"
 #include "ila/error.hpp"
+#include "ila/fields.hpp"
+#include "ila/io.hpp"
+#include "ila/quad.hpp"
+#include "ila/quality.hpp"
+#include "ila/svg.hpp"
 
 namespace ila::app {
-Command add_quad(CLI::App& root, const Common&) {
+namespace {
+
+/// Options of `ila quad`.
+struct QuadArgs {
+  std::string geometry;          ///< input geometry (.geo, .step, .brep, .iges, .json)
+  std::string out;               ///< output mesh
+  std::optional<double> size;    ///< --size H
+  std::string size_expr;         ///< --size-expr EXPR
+  std::string fields;            ///< --fields FILE
+  int smooth = 0;                ///< --smooth N
+  std::string svg;               ///< --svg FILE
+  std::string report;            ///< --report FILE (JSON)
+  std::string trace;             ///< --trace FILE (JSON lines)
+  std::string dump;              ///< --dump-on-failure DIR
+  std::size_t max_elements = 20'000'000;  ///< --max-elements N
+  bool validate = false;         ///< --validate: run validators between steps
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Fields config from --fields, then --size / --size-expr on top (the flags override the file).
+FieldsConfig fields_config(const QuadArgs& a) {
+  FieldsConfig cfg;
+  if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
+  if (a.size) {
+    if (!(*a.size > 0) || !std::isfinite(*a.size))
+      throw InputError("--size: must be a positive number, got " + std::to_string(*a.size));
+    cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
+  } else if (!a.size_expr.empty()) {
+    validate_expression(a.size_expr, "--size-expr");
+    cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
+  }
+  return cfg;
+}
+
+nlohmann::json quality_json(const QualityReport& r) {
+  nlohmann::json j = to_json(r);
+  return {{"valid", j["valid"]},
+          {"scaled_jacobian", j["scaled_jacobian"]},
+          {"min_angle", j.value("min_angle", nlohmann::json())},
+          {"max_angle", j.value("max_angle", nlohmann::json())},
+          {"edge_ratio", j.value("edge_ratio", nlohmann::json())},
+          {"irregular_interior_vertices", r.irregular_fraction},
+          {"size_within_0.7_1.4", r.size ? nlohmann::json(r.size->within) : nlohmann::json()}};
+}
+
+void write_state(const std::string& dir, const Mesh& partial,
+                 const std::vector<std::vector<Vec2>>& front) {
+  write_mesh(partial, dir + "/partial.vtu");
+  Mesh f;
+  f.kind = MeshKind::Planar;
+  for (const auto& loop : front) {
+    const Index first = Index(f.nodes.size());
+    for (const Vec2& p : loop) f.add_node(lift(p));
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      f.segs.push_back({first + Index(i), first + Index((i + 1) % loop.size())});
+  }
+  f.normalise_tags();
+  write_mesh(f, dir + "/front.vtk");
+}
+
+}  // namespace
+
+Command add_quad(CLI::App& root, const Common& common) {
+  auto a = std::make_shared<QuadArgs>();
   Command c;
-  c.sub = root.add_subcommand("quad", "(not yet implemented)");
-  c.run = [] () -> int { throw InputError("ila quad: not implemented yet"); };
+  c.sub = root.add_subcommand("quad", "All-quadrilateral mesh of a planar domain (2-D ILA)");
+  c.sub->add_option("GEOMETRY", a->geometry, ".geo, .step/.stp, .iges/.igs, .brep or .json")
+      ->required();
+  c.sub->add_option("-o,--output", a->out, "Output mesh (format by extension)")->required();
+  auto* size = c.sub->add_option("--size", a->size, "Constant target element size");
+  auto* expr = c.sub->add_option("--size-expr", a->size_expr, "Size as an expression in x, y, z");
+  size->excludes(expr);
+  c.sub->add_option("--fields", a->fields, "JSON file of size / aspect / priority fields");
+  c.sub->add_option("--smooth", a->smooth, "Quality-guarded smoothing passes (default 0)")
+      ->check(CLI::Range(0, 1000));
+  c.sub->add_option("--svg", a->svg, "Picture of the mesh coloured by scaled Jacobian");
+  c.sub->add_option("--report", a->report, "Write the run report as JSON");
+  c.sub->add_option("--trace", a->trace, "Write every step (JSON lines) for replay/animation");
+  c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
+  c.sub->add_option("--max-elements", a->max_elements, "Refuse runs estimated above this");
+  c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
+  c.run = [a, &common]() -> int {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FieldsConfig cfg = fields_config(*a);
+    // Boundary discretisation follows the size field when one is given (constants and
+    // expressions directly; rules need the curves, so the boundary is read once to build them).
+    SizeFunction boundary_size;
+    std::optional<Fields> pre;
+    if (cfg.size.kind == FieldSpec::Kind::Rules) {
+      pre = Fields::from_boundary(read_geometry_2d(a->geometry, {}), cfg);
+      boundary_size = [&pre](Vec2 p) { return pre->size(lift(p)); };
+    } else if (cfg.size.kind != FieldSpec::Kind::Unset) {
+      Domain2D probe = read_geometry_2d(a->geometry, {});
+      pre = Fields::from_boundary(probe, cfg);
+      boundary_size = [&pre](Vec2 p) { return pre->size(lift(p)); };
+    }
+    const Domain2D domain = read_geometry_2d(a->geometry, boundary_size);
+    const Fields fields = Fields::from_boundary(domain, cfg);
+    QuadOptions opt;
+    opt.threads = common.threads;
+    opt.validate = a->validate;
+    opt.max_elements = a->max_elements;
+    std::string trace_text;
+    if (!a->trace.empty())
+      opt.trace = [&trace_text](const TraceStep& s) {
+        nlohmann::json j = {{"step", s.step},          {"action", s.action},
+                            {"category", s.category},  {"angle", s.angle_deg},
+                            {"place", {s.place.x, s.place.y}}, {"new_nodes", s.new_nodes},
+                            {"score", s.score},        {"quad", s.quad},
+                            {"front", s.front_size}};
+        if (s.new_nodes) j["node"] = {s.node.x, s.node.y};
+        trace_text += j.dump() + "\n";
+      };
+    if (progress_wanted(common))
+      opt.progress = [](double f) { std::fprintf(stderr, "\rila quad: %3.0f%%", 100 * f); };
+    if (!a->dump.empty())
+      opt.on_failure = [dir = a->dump](const Mesh& m, const std::vector<std::vector<Vec2>>& f) {
+        write_state(dir, m, f);
+        std::fprintf(stderr, "ila: state written to %s/partial.vtu and %s/front.vtk\n",
+                     dir.c_str(), dir.c_str());
+      };
+    QuadResult result = mesh_quad(domain, fields, opt);
+    if (opt.progress) std::fprintf(stderr, "\r               \r");
+    QualityOptions qo;
+    qo.file = a->out;
+    qo.size = [&fields](Vec3 p) { return fields.size(p); };
+    const QualityReport raw = check_mesh(result.mesh, qo);
+    std::optional<QualityReport> smoothed;
+    if (a->smooth > 0) {
+      result.stats.smoothed_nodes = smooth_quads(result.mesh, a->smooth);
+      smoothed = check_mesh(result.mesh, qo);
+    }
+    const QualityReport& final_q = smoothed ? *smoothed : raw;
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!final_q.valid)
+      throw MeshingError(a->geometry + ": produced an invalid mesh: " +
+                         (final_q.problems.empty() ? "?" : final_q.problems.front()));
+    write_mesh(result.mesh, a->out);
+    if (!a->svg.empty()) {
+      SvgOptions so;
+      so.title = a->geometry;
+      write_file_atomic(a->svg, mesh_to_svg(result.mesh, so));
+    }
+    if (!a->trace.empty()) write_file_atomic(a->trace, trace_text);
+    const auto& st = result.stats;
+    if (!a->report.empty()) {
+      nlohmann::json j = {
+          {"geometry", a->geometry},
+          {"output", a->out},
+          {"nodes", result.mesh.nodes.size()},
+          {"elements", result.mesh.quads.size()},
+          {"boundary_segments", domain.segment_count()},
+          {"seconds", secs},
+          {"patterns", {st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3]}},
+          {"seams", st.seams},
+          {"collapses", st.collapses},
+          {"closures", st.closures},
+          {"regenerations", st.regenerations},
+          {"removed_by_regeneration", st.removed},
+          {"quality", quality_json(raw)}};
+      if (smoothed) {
+        j["quality_smoothed"] = quality_json(*smoothed);
+        j["smoothed_moves"] = st.smoothed_nodes;
+      }
+      write_file_atomic(a->report, j.dump(1) + "\n");
+    }
+    if (!common.quiet) {
+      std::printf("ila quad %s -> %s\n", a->geometry.c_str(), a->out.c_str());
+      std::printf("  nodes %zu, quads %zu, boundary segments %zu, %.3f s\n",
+                  result.mesh.nodes.size(), result.mesh.quads.size(), domain.segment_count(),
+                  secs);
+      std::printf("  patterns 0/1/2/3: %zu/%zu/%zu/%zu, seams %zu, collapses %zu, closures %zu, "
+                  "regenerations %zu\n",
+                  st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams,
+                  st.collapses, st.closures, st.regenerations);
+      auto line = [](const char* what, const QualityReport& r) {
+        std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",
+                    what, r.scaled_jacobian.min, r.scaled_jacobian.mean,
+                    100 * r.irregular_fraction, r.size ? 100 * r.size->within : 0.0);
+      };
+      line("quality", raw);
+      if (smoothed) line("smoothed", *smoothed);
+    }
+    return 0;
+  };
   return c;
 }
+
 }  // namespace ila::app

@@ -17,7 +17,7 @@ struct BoundaryLoop {
 
 /// A planar domain: loops[0] is the outer boundary (counter-clockwise), the rest are holes
 /// (clockwise), so the domain is always on the left of every segment.
-/// Invariant after read_geometry_2d: the total number of segments is even (an all-quad mesh
+/// Invariant after read_geometry_2d: every loop has an even number of segments (an all-quad mesh
 /// needs it), loops are simple and disjoint.
 struct Domain2D {
   std::vector<BoundaryLoop> loops;          ///< outer loop first, then holes

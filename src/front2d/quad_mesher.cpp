@@ -250,21 +250,20 @@ class QuadMesher {
   bool try_collapse(Index f) {
     Front& F = *front_;
     const Index p1 = F[f].prev, n1 = F[f].next;
-    const Index a = F[p1].node, b = F[n1].node;
+    Index a = F[p1].node, b = F[n1].node;
     if (a == b || F[F[n1].next].node == a) return false;
     const bool fa = is_boundary_[std::size_t(a)], fb = is_boundary_[std::size_t(b)];
     if (fa && fb) return false;
+    // a survives (and keeps p1's front vertex), b disappears: a boundary node always survives.
+    if (fb) std::swap(a, b);
     if (node_quads_[std::size_t(a)].empty() && node_quads_[std::size_t(b)].empty()) return false;
-    // b must occur on the front only at n1 (no pinch through it).
+    // b must occur on the front only at p1 / n1 (no pinch through it).
     std::vector<Index> near;
-    F.query(geom::Rect::of(F.pos(n1), F.pos(n1)).grown(1e-12), near);
+    F.query(geom::Rect::of(nodes_[std::size_t(b)], nodes_[std::size_t(b)]).grown(1e-12), near);
     for (Index s : near)
-      if (F[s].alive && s != n1 && (F[s].node == b || F[F[s].next].node == b)) {
-        if (s == f) continue;
-        return false;
-      }
-    const Vec2 target = fa ? nodes_[std::size_t(a)] : fb ? nodes_[std::size_t(b)]
-                                                          : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
+      if (F[s].alive && s != n1 && s != p1 && s != f && F[s].node == b) return false;
+    const Vec2 target = fa || fb ? nodes_[std::size_t(a)]
+                                 : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
     if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * fields_.size(lift(target)))
       return false;
     // Try it: move a to target, replace b by a in b's quads, check every quad around.
@@ -303,7 +302,6 @@ class QuadMesher {
     }
     for (Index q : qb) node_quads_[std::size_t(a)].push_back(q);
     node_quads_[std::size_t(b)].clear();
-    if (fb) is_boundary_[std::size_t(a)] = 1;
     // Front: p2 -> p1 -> v -> n1 -> n2 becomes p2 -> p1(=a) -> n2.
     const Index n2 = F[n1].next;
     F.kill(f);

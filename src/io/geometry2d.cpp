@@ -351,28 +351,29 @@ void check_and_orient(std::vector<BoundaryLoop>& loops, const std::string& sourc
 
 Domain2D assemble(PieceLoops loops, const CurveSize& h, std::map<int, std::string> names,
                   const std::string& source) {
-  std::size_t total = 0;
-  double length = 0;
-  for (const auto& loop : loops)
+  // Every loop is made even, not only the total: the front splits and merges loops, and a
+  // region bounded by an odd loop can never be closed with quads (the mesher relies on it).
+  for (auto& loop : loops) {
+    std::size_t total = 0;
+    double length = 0;
     for (const auto& p : loop) {
       total += p.points.size() - 1;
       for (std::size_t i = 0; i + 1 < p.points.size(); ++i)
         length += norm(p.points[i + 1] - p.points[i]);
     }
-  if (total % 2 == 1) {
+    if (total % 2 == 0) continue;
     // One more segment on the curve whose worst segment is longest relative to its target.
     const double mean = total > 0 ? length / static_cast<double>(total) : 1.0;
     Piece* worst = nullptr;
     double worst_ratio = -1;
-    for (auto& loop : loops)
-      for (auto& p : loop)
-        for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
-          const Vec2 a = p.points[i], b = p.points[i + 1];
-          double target = h ? h(0.5 * (a + b), p.tag) : 0.0;
-          if (!(target > 0 && std::isfinite(target))) target = mean;
-          const double ratio = norm(b - a) / target;
-          if (ratio > worst_ratio && p.resplit) worst_ratio = ratio, worst = &p;
-        }
+    for (auto& p : loop)
+      for (std::size_t i = 0; i + 1 < p.points.size(); ++i) {
+        const Vec2 a = p.points[i], b = p.points[i + 1];
+        double target = h ? h(0.5 * (a + b), p.tag) : 0.0;
+        if (!(target > 0 && std::isfinite(target))) target = mean;
+        const double ratio = norm(b - a) / target;
+        if (ratio > worst_ratio && p.resplit) worst_ratio = ratio, worst = &p;
+      }
     if (worst == nullptr) throw InputError(source + ": cannot make the segment count even");
     worst->points = worst->resplit(worst->points.size());  // n segments -> n + 1
   }
