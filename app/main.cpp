@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   std::vector<Command> commands = {add_check(root, common), add_convert(root, common),
                                    add_quad(root, common), add_refine(root, common)};
+  // --quiet and --threads may also be given after the verb (`ila quad F -o M -q`).
+  for (auto& c : commands) c.sub->fallthrough();
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
