@@ -84,7 +84,9 @@ std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop) {
       const double w = worst(loop, g);
       return w > 0 ? w : 0.0;
     };
-    auto pl = fuzzy::grid_search(frame, {11, 2, 1 << 20}, score);
+    fuzzy::GridOptions go;
+    go.grain = std::size_t(1) << 20;  // serial: templates are rare and tiny
+    auto pl = fuzzy::grid_search(frame, go, score);
     if (!pl) continue;
     f.new_points = {pl->point};
     keep(f);

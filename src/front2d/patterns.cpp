@@ -101,11 +101,13 @@ Plan pattern2(const Ctx& c) {
     if (mu < 1e-12) return 0.0;
     mu *= c.mu_angle(front_angle(p2, p1, x)) * c.mu_angle(front_angle(x, n1, n2));
     mu *= c.mu_clear(x, consumed);
-    if (mu < 1e-12) return 0.0;
-    ElementCheck e{q, (1u << 2) | (1u << 3), consumed};
-    return feasible(c.f, c.li, e) ? mu : 0.0;
+    return mu < 1e-12 ? 0.0 : mu;
   };
-  auto best = fuzzy::grid_search(frame, c.pp.grid, score);
+  auto ok = [&](Vec2 x) {
+    ElementCheck e{{p1, v, n1, x}, (1u << 2) | (1u << 3), consumed};
+    return feasible(c.f, c.li, e);
+  };
+  auto best = fuzzy::grid_search(frame, c.pp.grid, score, ok);
   if (!best) return {};
   Plan p = make(PlanKind::P2, {p1, v, n1, best->point}, best->score);
   p.x = best->point;
@@ -182,17 +184,22 @@ Plan pattern3(const Ctx& c, int k, int side) {
     mu *= c.mu_angle(side > 0 ? front_angle(o, v, x) : front_angle(x, v, o));
     mu *= c.mu_angle(side > 0 ? front_angle(y, a, a2) : front_angle(a2, a, y));
     mu *= c.mu_clear(x, consumed) * c.mu_clear(y, consumed);
-    if (mu < 1e-12) return 0.0;
-    ElementCheck e{q, fresh, consumed};
-    return feasible(c.f, c.li, e) ? mu : 0.0;
+    return mu < 1e-12 ? 0.0 : mu;
+  };
+  auto ok = [&](Vec2 x, Vec2 y) {
+    ElementCheck e{quad_of(x, y), fresh, consumed};
+    return feasible(c.f, c.li, e);
   };
   const double ext = 0.5 * std::max(height, dl);
   fuzzy::LocalFrame fx{v + height * u, ext * u, ext * perp(u)};
-  auto bx = fuzzy::grid_search(fx, c.pp.grid, [&](Vec2 x) { return base_score(x, a + (x - v)); });
+  auto bx = fuzzy::grid_search(
+      fx, c.pp.grid, [&](Vec2 x) { return base_score(x, a + (x - v)); },
+      [&](Vec2 x) { return ok(x, a + (x - v)); });
   if (!bx) return {};
   const Vec2 x = bx->point;
   fuzzy::LocalFrame fy{a + (x - v), ext * u, ext * perp(u)};
-  auto by = fuzzy::grid_search(fy, c.pp.grid, [&](Vec2 y) { return base_score(x, y); });
+  auto by = fuzzy::grid_search(
+      fy, c.pp.grid, [&](Vec2 y) { return base_score(x, y); }, [&](Vec2 y) { return ok(x, y); });
   if (!by) return {};
   Plan p = make(side > 0 ? PlanKind::P3Next : PlanKind::P3Prev, quad_of(x, by->point), by->score);
   p.x = x;

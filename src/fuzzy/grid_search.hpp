@@ -5,6 +5,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -25,6 +27,7 @@ struct LocalFrame {
 /// Resolution of the search.
 struct GridOptions {
   int points = 11;        ///< grid points per axis (odd, >= 3)
+  int refine_points = 5;  ///< grid points per axis of each zoomed grid (odd, >= 3)
   int refinements = 2;    ///< zoom-ins around the best point, each to the neighbouring cells
   std::size_t grain = 64; ///< TBB grain: grid points per task (small grids stay serial)
 };
@@ -35,23 +38,29 @@ struct Placement {
   double score = 0;  ///< superposed membership there (> 0)
 };
 
-/// Maximise score(point) over the grid of `frame`, refined `refinements` times. score must be
-/// thread-safe and return 0 for infeasible points (intersection, outside, inverted). Scores are
-/// computed in parallel; the argmax is taken serially with the lowest grid index winning ties, so
-/// the result is the same for any thread count. Empty when every point scores 0.
-template <class Score>
+/// Maximise score(point) over the feasible points of the grid of `frame`, refined `refinements`
+/// times. score must be thread-safe; feasible(point) says whether a new node may go there
+/// (no intersection, inside, not inverted): infeasible points count as 0 (paper section 3.5).
+/// Scores are computed in parallel; feasibility is then tested in descending order of score, so
+/// the first feasible point is the argmax of the zeroed distribution while only a few points pay
+/// for the intersection test. Ties go to the lowest grid index, so the result is the same for any
+/// thread count. Empty when no point with a positive score is feasible.
+template <class Score, class Feasible>
 std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions& opt,
-                                     Score&& score) {
-  const int n = opt.points < 3 ? 3 : opt.points;
-  std::vector<double> values(std::size_t(n) * n);
+                                     Score&& score, Feasible&& feasible) {
+  std::vector<double> values;
+  std::vector<std::uint32_t> order;
   LocalFrame f = frame;
   std::optional<Placement> best;
   for (int level = 0; level <= opt.refinements; ++level) {
+    const int n = std::max(3, level == 0 ? opt.points : opt.refine_points);
+    values.assign(std::size_t(n) * n, 0.0);
+    order.resize(values.size());
     const double step = 2.0 / (n - 1);
-    auto eval = [&](std::size_t k) {
-      const int i = int(k % n), j = int(k / n);
-      values[k] = score(f.at(-1.0 + i * step, -1.0 + j * step));
+    auto point = [&](std::size_t k) {
+      return f.at(-1.0 + int(k % n) * step, -1.0 + int(k / n) * step);
     };
+    auto eval = [&](std::size_t k) { values[k] = score(point(k)); };
     if (values.size() > opt.grain)
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), opt.grain),
                         [&](const tbb::blocked_range<std::size_t>& r) {
@@ -59,19 +68,35 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
                         });
     else
       for (std::size_t k = 0; k < values.size(); ++k) eval(k);
-    std::size_t arg = values.size();
-    double v = 0;
+    std::size_t m = 0;
     for (std::size_t k = 0; k < values.size(); ++k)
-      if (values[k] > v) v = values[k], arg = k;
-    if (arg == values.size()) break;  // nothing feasible at this level: keep the coarser best
-    const Vec2 p = f.at(-1.0 + int(arg % n) * step, -1.0 + int(arg / n) * step);
-    if (!best || v > best->score) best = Placement{p, v};
+      if (values[k] > 0) order[m++] = std::uint32_t(k);
+    std::sort(order.begin(), order.begin() + std::ptrdiff_t(m), [&](std::uint32_t a, std::uint32_t b) {
+      return values[a] != values[b] ? values[a] > values[b] : a < b;
+    });
+    std::optional<Placement> here;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec2 p = point(order[i]);
+      if (feasible(p)) {
+        here = Placement{p, values[order[i]]};
+        break;
+      }
+    }
+    if (!here) break;  // nothing feasible at this level: keep the coarser best
+    if (!best || here->score > best->score) best = here;
     // Zoom onto the cells around the best point.
     f.origin = best->point;
     f.e1 = step * f.e1;
     f.e2 = step * f.e2;
   }
   return best;
+}
+
+/// grid_search where every point is feasible.
+template <class Score>
+std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions& opt,
+                                     Score&& score) {
+  return grid_search(frame, opt, score, [](Vec2) { return true; });
 }
 
 }  // namespace ila::fuzzy

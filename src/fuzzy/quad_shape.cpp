@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fuzzy/membership.hpp"
 
 namespace ila::fuzzy {
 
@@ -39,29 +38,38 @@ double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& t,
   if (!q.convex || q.sqrt_area <= 0) return 0.0;
   const double* s = q.s;
   if (s[0] <= 0 || s[1] <= 0 || s[2] <= 0 || s[3] <= 0) return 0.0;
-  double mu = 1.0;
+  // Every membership is exp(-t^2), so the product is exp(-sum t^2): one exp per quad.
+  double sum = 0;
+  auto ratio = [&sum](double r, double width) {
+    const double u = std::log(r) / width;
+    sum += u * u;
+  };
   // (a) ratios of opposite edges
-  mu *= ratio_membership(s[0] / s[2], w.opposite_edges);
-  mu *= ratio_membership(s[1] / s[3], w.opposite_edges);
+  ratio(s[0] / s[2], w.opposite_edges);
+  ratio(s[1] / s[3], w.opposite_edges);
   // (b) ratio of diagonals
-  mu *= ratio_membership(q.diag_ratio, w.diagonals);
+  if (!(q.diag_ratio > 0)) return 0.0;
+  ratio(q.diag_ratio, w.diagonals);
   // (c) square root of area against the target (aspect-scaled) size
   if (t.weight_size) {
-    mu *= ratio_membership(q.sqrt_area / (t.size * std::sqrt(t.aspect)), w.size);
+    ratio(q.sqrt_area / (t.size * std::sqrt(t.aspect)), w.size);
     // Height (sides S2, S4, across the front) against aspect * l0: the aspect-ratio control.
-    mu *= ratio_membership(0.5 * (s[1] + s[3]) / (t.aspect * t.size), w.height);
+    ratio(0.5 * (s[1] + s[3]) / (t.aspect * t.size), w.height);
   }
   // (d) ratios of opposite angles
-  mu *= ratio_membership(q.theta[0] / q.theta[2], w.opposite_angles);
-  mu *= ratio_membership(q.theta[1] / q.theta[3], w.opposite_angles);
+  ratio(q.theta[0] / q.theta[2], w.opposite_angles);
+  ratio(q.theta[1] / q.theta[3], w.opposite_angles);
   // (e) average of the ratios of opposite edges
-  mu *= ratio_membership(0.5 * (s[0] / s[2] + s[1] / s[3]), w.mean_edge_ratio);
+  ratio(0.5 * (s[0] / s[2] + s[1] / s[3]), w.mean_edge_ratio);
   // (f) ratio of sums of adjacent edges
-  mu *= ratio_membership((s[0] + s[1]) / (s[2] + s[3]), w.sum_ratio);
+  ratio((s[0] + s[1]) / (s[2] + s[3]), w.sum_ratio);
   // Ours: every corner against a right angle. Corners fixed by the front are constant over the
   // grid and do not move the argmax; free corners are pulled towards 90 degrees (min angle).
-  for (double th : q.theta) mu *= angle_membership(th, M_PI / 2, w.right_angle);
-  return mu;
+  for (double th : q.theta) {
+    const double d = (th - M_PI / 2) / w.right_angle;
+    sum += d * d;
+  }
+  return std::exp(-sum);
 }
 
 double quad_scaled_jacobian(const std::array<Vec2, 4>& p) {
