@@ -19,26 +19,27 @@ namespace ila {
 /// c = max(base, max f_r); refining rules (value < base) by the minimum, f = min(c, min f_r).
 /// So the finest request wins where rules overlap, and the field is continuous everywhere.
 struct FuzzyRule {
-  int entity = 0;        ///< curve tag (2-D) or surface tag (3-D) the rule is attached to
-  double value = 1;      ///< value on the entity
-  double distance = 1;   ///< blending distance (> 0)
+  int entity = 0;       ///< curve tag (2-D) or surface tag (3-D) the rule is attached to
+  double value = 1;     ///< value on the entity
+  double distance = 1;  ///< blending distance (> 0)
 };
 
-/// How one field is given: a constant, a muparser expression in x, y, z, or fuzzy rules over a base.
+/// How one field is given: a constant, a muparser expression in x, y, z, or fuzzy rules over a
+/// base.
 struct FieldSpec {
   enum class Kind { Unset, Constant, Expression, Rules };
-  Kind kind = Kind::Unset;        ///< Unset: the mesher's default applies
-  double value = 0;               ///< Constant: the value; Rules: the base value away from rules
-  std::string expression;         ///< Expression: muparser text in x, y, z
-  std::vector<FuzzyRule> rules;   ///< Rules: the rules
+  Kind kind = Kind::Unset;       ///< Unset: the mesher's default applies
+  double value = 0;              ///< Constant: the value; Rules: the base value away from rules
+  std::string expression;        ///< Expression: muparser text in x, y, z
+  std::vector<FuzzyRule> rules;  ///< Rules: the rules
 };
 
 /// Everything `--fields FILE` can say (JSON, documented in docs/fields.md), after CLI overrides.
 struct FieldsConfig {
-  FieldSpec size;           ///< target element size h
-  FieldSpec aspect;         ///< target height/width ratio of new elements (1 = square)
-  FieldSpec priority;       ///< creation priority: lower values are meshed first
-  int grid_cells = 64;      ///< background cells along the longest side of the bounding box
+  FieldSpec size;       ///< target element size h
+  FieldSpec aspect;     ///< target height/width ratio of new elements (1 = square)
+  FieldSpec priority;   ///< creation priority: lower values are meshed first
+  int grid_cells = 64;  ///< background cells along the longest side of the bounding box
 };
 
 /// Parse a fields JSON document; `source` names the file in error messages (InputError).
@@ -50,8 +51,8 @@ void validate_expression(const std::string& expression, const std::string& what)
 /// surface points in 3-D), as points in space.
 struct RuleGeometry {
   struct Entity {
-    int tag = 0;                          ///< curve / surface tag
-    std::vector<std::vector<Vec3>> lines; ///< polylines lying on the entity
+    int tag = 0;                           ///< curve / surface tag
+    std::vector<std::vector<Vec3>> lines;  ///< polylines lying on the entity
   };
   std::vector<Entity> entities;  ///< every taggable entity
 };
@@ -118,9 +119,9 @@ class Fields {
   static Fields constant(double h, const Box& box, int dim);
 
  private:
-  GridField size_;      ///< element size samples
-  GridField aspect_;    ///< aspect ratio samples
-  GridField priority_;  ///< creation priority samples (invalid when not given)
+  GridField size_;           ///< element size samples
+  GridField aspect_;         ///< aspect ratio samples
+  GridField priority_;       ///< creation priority samples (invalid when not given)
   bool has_aspect_ = false;  ///< aspect differs from 1 somewhere
 
   /// Common part of the build overloads: `default_size` gives the size where it is unset.

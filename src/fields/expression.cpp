@@ -38,9 +38,9 @@ std::string describe(const mu::Parser::exception_type& e, const std::string& tex
 
 /// The parser and the storage its variables point to (kept together so they never dangle).
 struct Expression::Impl {
-  double x = 0;     ///< variable x
-  double y = 0;     ///< variable y
-  double z = 0;     ///< variable z
+  double x = 0;       ///< variable x
+  double y = 0;       ///< variable y
+  double z = 0;       ///< variable z
   mu::Parser parser;  ///< compiled expression reading x, y, z
   std::string text;   ///< source text, for messages
   std::string what;   ///< what the expression is, for messages

@@ -1,16 +1,17 @@
 // Building the three user fields on the background grid: constants, expressions, fuzzy rules,
 // and the default size interpolated from a boundary discretisation.
+#include "ila/fields.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 
 #include "fields/expression.hpp"
 #include "ila/error.hpp"
-#include "ila/fields.hpp"
 
 namespace ila {
 
@@ -27,8 +28,8 @@ double segment_distance(Vec3 p, Vec3 a, Vec3 b) {
 
 /// Grid geometry of a GridField, passed around while rules are evaluated.
 struct GridFrame {
-  Vec3 origin;      ///< grid point (0, 0, 0)
-  double step = 1;  ///< spacing
+  Vec3 origin;           ///< grid point (0, 0, 0)
+  double step = 1;       ///< spacing
   int n[3] = {1, 1, 1};  ///< points per axis
   /// Position of grid point (ix, iy, iz).
   Vec3 point(int ix, int iy, int iz) const {
@@ -113,8 +114,8 @@ enum class Range { Positive, Finite };
 void check_range(const std::vector<double>& v, const GridFrame& g, const Box& box, int dim,
                  Range range, const std::string& name) {
   for (std::size_t k = 0; k < v.size(); ++k) {
-    const bool ok = range == Range::Positive ? (std::isfinite(v[k]) && v[k] > 0)
-                                             : std::isfinite(v[k]);
+    const bool ok =
+        range == Range::Positive ? (std::isfinite(v[k]) && v[k] > 0) : std::isfinite(v[k]);
     if (ok) continue;
     const int ix = static_cast<int>(k % g.n[0]);
     const int iy = static_cast<int>((k / g.n[0]) % g.n[1]);
@@ -126,8 +127,8 @@ void check_range(const std::vector<double>& v, const GridFrame& g, const Box& bo
     const std::string where = dim == 2 ? fmt::format("({:g}, {:g})", p.x, p.y)
                                        : fmt::format("({:g}, {:g}, {:g})", p.x, p.y, p.z);
     const char* want = range == Range::Positive ? "finite and > 0" : "finite";
-    throw InputError(fmt::format("{} field is {:g} at {}; it must be {} everywhere", name, v[k],
-                                 where, want));
+    throw InputError(
+        fmt::format("{} field is {:g} at {}; it must be {} everywhere", name, v[k], where, want));
   }
 }
 

@@ -23,7 +23,9 @@ struct Reporter {
 };
 
 /// JSON type name for messages.
-std::string type_name(const json& j) { return j.type_name(); }
+std::string type_name(const json& j) {
+  return j.type_name();
+}
 
 /// A finite number or fail.
 double number(const json& j, const std::string& what, const Reporter& r) {

@@ -1,5 +1,7 @@
 // read_geometry_2d: format dispatch, boundary discretisation (graded, even segment count) and the
 // validity checks every planar domain passes (simple disjoint loops, holes inside, orientation).
+#include "io/geometry2d.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <filesystem>
 #include <limits>
 
-#include "io/geometry2d.hpp"
 #include "ila/error.hpp"
 
 namespace ila {
@@ -35,8 +36,8 @@ double checked_size(const std::function<double(Vec2)>& h, Vec2 p, const std::str
 }
 
 /// Sample 1/h along the polyline with about `samples` trapezoids in all.
-Table integrate(const std::vector<Vec2>& line, const std::function<double(Vec2)>& h,
-                double samples, const std::string& source) {
+Table integrate(const std::vector<Vec2>& line, const std::function<double(Vec2)>& h, double samples,
+                const std::string& source) {
   Table t;
   double length = 0;
   for (std::size_t k = 0; k + 1 < line.size(); ++k) length += norm(line[k + 1] - line[k]);
@@ -74,9 +75,10 @@ Table size_table(const std::vector<Vec2>& line, const std::function<double(Vec2)
 /// Turn a number of segments from ∫ ds / h into a count, refusing absurd ones.
 std::size_t segment_count(double integral, const std::string& source) {
   if (!(integral < kMaxSegments))
-    throw InputError(fmt::format("{}: the size is too small: the boundary would need more than "
-                                 "{:g} segments",
-                                 source, kMaxSegments));
+    throw InputError(
+        fmt::format("{}: the size is too small: the boundary would need more than "
+                    "{:g} segments",
+                    source, kMaxSegments));
   return static_cast<std::size_t>(std::max(1.0, std::round(integral)));
 }
 
@@ -86,8 +88,12 @@ std::string loop_name(std::size_t k) {
 }
 
 /// Orientation of c relative to a-b: > 0 left, < 0 right, 0 collinear.
-double orient(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
-int sign(double v) { return (v > 0) - (v < 0); }
+double orient(Vec2 a, Vec2 b, Vec2 c) {
+  return cross(b - a, c - a);
+}
+int sign(double v) {
+  return (v > 0) - (v < 0);
+}
 /// p (collinear with a-b) lies within the segment's box.
 bool within(Vec2 a, Vec2 b, Vec2 p) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
@@ -117,10 +123,10 @@ Contact contact(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 /// One boundary segment for the intersection test.
 struct Segment {
-  Vec2 a, b;              ///< end points
-  std::uint32_t loop;     ///< loop index
-  std::uint32_t index;    ///< segment index within its loop
-  int x0, x1, y0, y1;     ///< bucket range
+  Vec2 a, b;            ///< end points
+  std::uint32_t loop;   ///< loop index
+  std::uint32_t index;  ///< segment index within its loop
+  int x0, x1, y0, y1;   ///< bucket range
 };
 
 /// Throw for the first pair of boundary segments that cross, touch or fold back. Segments are
@@ -213,8 +219,7 @@ bool inside(const std::vector<Vec2>& poly, Vec2 p) {
   bool in = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     const Vec2 a = poly[i], b = poly[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x))
-      in = !in;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x)) in = !in;
   }
   return in;
 }
@@ -243,9 +248,8 @@ double size_integral(const std::vector<Vec2>& line, const std::function<double(V
   return size_table(line, h, source).I.back();
 }
 
-std::vector<double> equal_split(const std::vector<Vec2>& line,
-                                const std::function<double(Vec2)>& h, std::size_t n,
-                                const std::string& source) {
+std::vector<double> equal_split(const std::vector<Vec2>& line, const std::function<double(Vec2)>& h,
+                                std::size_t n, const std::string& source) {
   const Table t = size_table(line, h, source);
   std::vector<double> s(n + 1, 0.0);
   s[n] = t.s.back();
@@ -267,7 +271,8 @@ std::vector<LinePosition> locate(const std::vector<Vec2>& line, const std::vecto
   double start = 0;  // arc length at line[k]
   const std::size_t last = line.size() >= 2 ? line.size() - 2 : 0;
   for (const double pos : s) {
-    while (k < last && start + norm(line[k + 1] - line[k]) < pos) start += norm(line[k + 1] - line[k]), ++k;
+    while (k < last && start + norm(line[k + 1] - line[k]) < pos)
+      start += norm(line[k + 1] - line[k]), ++k;
     const double l = line.size() >= 2 ? norm(line[k + 1] - line[k]) : 0.0;
     out.push_back({k, l > 0 ? std::clamp((pos - start) / l, 0.0, 1.0) : 0.0});
   }
@@ -293,8 +298,8 @@ void check_and_orient(std::vector<BoundaryLoop>& loops, const std::string& sourc
     const auto& pts = loops[l].points;
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y))
-        throw InputError(fmt::format("{}: {} has a non-finite point (number {})", source,
-                                     loop_name(l), i + 1));
+        throw InputError(
+            fmt::format("{}: {} has a non-finite point (number {})", source, loop_name(l), i + 1));
   }
   // Choose the outer loop before naming loops in messages.
   if (find_outer) {
@@ -306,8 +311,8 @@ void check_and_orient(std::vector<BoundaryLoop>& loops, const std::string& sourc
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const auto& pts = loops[l].points;
     if (pts.size() < 3)
-      throw InputError(fmt::format("{}: {} has {} distinct points; a loop needs at least 3",
-                                   source, loop_name(l), pts.size()));
+      throw InputError(fmt::format("{}: {} has {} distinct points; a loop needs at least 3", source,
+                                   loop_name(l), pts.size()));
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (pts[i] == pts[(i + 1) % pts.size()])
         throw InputError(fmt::format("{}: {} has a zero-length {} {} at ({:g}, {:g})", source,
@@ -461,9 +466,10 @@ Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size) {
   if (ext == ".geo" || ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" ||
       ext == ".brep" || ext == ".brp")
     return geometry::read_geometry_gmsh(path, size);
-  throw InputError(fmt::format("{}: unknown geometry format \"{}\" (expected .json, .geo, "
-                               ".step, .stp, .iges, .igs or .brep)",
-                               path, ext));
+  throw InputError(
+      fmt::format("{}: unknown geometry format \"{}\" (expected .json, .geo, "
+                  ".step, .stp, .iges, .igs or .brep)",
+                  path, ext));
 }
 
 }  // namespace ila

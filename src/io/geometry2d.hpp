@@ -14,10 +14,10 @@ namespace ila::geometry {
 
 /// A polygon read from JSON, before discretisation: ring edges are the curves.
 struct PolygonInput {
-  std::vector<BoundaryLoop> rings;          ///< outer ring first; edge i has tag curve_tags[i]
-  std::optional<double> size;               ///< "size": default target size of every edge
-  std::map<int, double> curve_sizes;        ///< "curve_sizes": target size per edge tag
-  std::map<int, std::string> curve_names;   ///< "curve_names": name per edge tag
+  std::vector<BoundaryLoop> rings;         ///< outer ring first; edge i has tag curve_tags[i]
+  std::optional<double> size;              ///< "size": default target size of every edge
+  std::map<int, double> curve_sizes;       ///< "curve_sizes": target size per edge tag
+  std::map<int, std::string> curve_names;  ///< "curve_names": name per edge tag
 };
 
 /// Parse a JSON polygon file (array of rings, or the object form of docs/geometry-json.md).
@@ -30,8 +30,8 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size);
 
 /// One curve of a loop, discretised, in the loop's direction, with a way to redo it.
 struct Piece {
-  int tag = 0;                 ///< curve tag of every segment
-  std::vector<Vec2> points;    ///< start to end, both included (closed curve: end == start)
+  int tag = 0;               ///< curve tag of every segment
+  std::vector<Vec2> points;  ///< start to end, both included (closed curve: end == start)
   /// Re-discretise the curve into n segments (same end points and direction).
   std::function<std::vector<Vec2>(std::size_t n)> resplit;
 };
@@ -47,9 +47,8 @@ double size_integral(const std::vector<Vec2>& line, const std::function<double(V
                      const std::string& source);
 /// Arc-length positions s_0 = 0 < ... < s_n = length splitting the polyline into n pieces of
 /// equal ∫ ds / h.
-std::vector<double> equal_split(const std::vector<Vec2>& line,
-                                const std::function<double(Vec2)>& h, std::size_t n,
-                                const std::string& source);
+std::vector<double> equal_split(const std::vector<Vec2>& line, const std::function<double(Vec2)>& h,
+                                std::size_t n, const std::string& source);
 /// Where an arc-length position falls on a polyline.
 struct LinePosition {
   std::size_t segment = 0;  ///< index of the polyline segment holding it

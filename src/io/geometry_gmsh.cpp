@@ -70,12 +70,21 @@ class Session {
   std::lock_guard<std::mutex> lock_;  ///< held for the session's lifetime
 };
 
+/// A Gmsh message for `path` without a leading "'PATH', " (the caller names the file itself).
+std::string without_path(std::string e, const std::string& path) {
+  const std::string prefix = "'" + path + "', ";
+  if (e.rfind(prefix, 0) == 0) e.erase(0, prefix.size());
+  const auto newline = e.find('\n');
+  if (newline != std::string::npos) e.erase(newline);
+  return e;
+}
+
 /// One boundary curve after 1-D meshing, in the curve's own direction.
 struct CurveMesh {
-  int tag = 0;                         ///< geometric curve tag
-  std::vector<std::size_t> nodes;      ///< node tags, start to end
-  std::vector<Vec2> points;            ///< node positions
-  std::vector<double> params;          ///< curve parameter per node (empty: not monotone)
+  int tag = 0;                     ///< geometric curve tag
+  std::vector<std::size_t> nodes;  ///< node tags, start to end
+  std::vector<Vec2> points;        ///< node positions
+  std::vector<double> params;      ///< curve parameter per node (empty: not monotone)
 };
 
 /// "1 volume" / "3 volumes".
@@ -96,7 +105,8 @@ CurveMesh curve_mesh(int tag, const std::string& path) {
   for (std::size_t e = 0; e + 1 < nt.size(); e += 2) {
     if (c.nodes.empty()) c.nodes.push_back(nt[e]);
     if (c.nodes.back() != nt[e])
-      throw InputError(fmt::format("{}: curve {}: its mesh is not one chain of segments", path, tag));
+      throw InputError(
+          fmt::format("{}: curve {}: its mesh is not one chain of segments", path, tag));
     c.nodes.push_back(nt[e + 1]);
   }
   std::vector<std::size_t> tags;
@@ -138,7 +148,8 @@ std::vector<Vec2> resplit_curve(const CurveMesh& c, std::size_t n, const SizeFun
     // Density one segment per current segment, so n' segments keep the grading of the old n.
     const std::size_t old = c.points.size() - 1;
     std::vector<double> cum(1, 0.0);
-    for (std::size_t i = 0; i < old; ++i) cum.push_back(cum.back() + norm(c.points[i + 1] - c.points[i]));
+    for (std::size_t i = 0; i < old; ++i)
+      cum.push_back(cum.back() + norm(c.points[i + 1] - c.points[i]));
     for (std::size_t j = 0; j <= n; ++j) {
       const double t = static_cast<double>(j) * static_cast<double>(old) / static_cast<double>(n);
       const std::size_t i = std::min(static_cast<std::size_t>(t), old - 1);
@@ -150,7 +161,8 @@ std::vector<Vec2> resplit_curve(const CurveMesh& c, std::size_t n, const SizeFun
   if (!c.params.empty()) {
     std::vector<double> u;
     for (const auto& p : at)
-      u.push_back(c.params[p.segment] + p.fraction * (c.params[p.segment + 1] - c.params[p.segment]));
+      u.push_back(c.params[p.segment] +
+                  p.fraction * (c.params[p.segment + 1] - c.params[p.segment]));
     std::vector<double> xyz;
     gmsh::model::getValue(1, c.tag, u, xyz);
     for (std::size_t i = 0; 3 * i + 2 < xyz.size(); ++i)
@@ -179,9 +191,10 @@ PieceLoops chain_loops(const std::vector<CurveMesh>& curves, const SizeFunction&
     if (list.size() != 2) {
       const CurveMesh& c = curves[list[0]];
       const Vec2 p = c.nodes.front() == node ? c.points.front() : c.points.back();
-      throw InputError(fmt::format("{}: the surface boundary is not a set of closed loops: {} "
-                                   "curve ends meet at ({:g}, {:g})",
-                                   path, list.size(), p.x, p.y));
+      throw InputError(
+          fmt::format("{}: the surface boundary is not a set of closed loops: {} "
+                      "curve ends meet at ({:g}, {:g})",
+                      path, list.size(), p.x, p.y));
     }
   auto make_piece = [&](std::size_t i, bool reversed) {
     Piece p;
@@ -227,8 +240,9 @@ int the_surface(const std::string& path) {
                                  count(volumes.size(), "volume")));
   gmsh::model::getEntities(surfaces, 2);
   if (surfaces.empty())
-    throw InputError(path + ": has no surface; ila quad needs one planar surface (e.g. a Plane "
-                            "Surface)");
+    throw InputError(path +
+                     ": has no surface; ila quad needs one planar surface (e.g. a Plane "
+                     "Surface)");
   if (surfaces.size() > 1)
     throw InputError(fmt::format("{}: has {}; only one is supported for now", path,
                                  count(surfaces.size(), "surface")));
@@ -237,9 +251,10 @@ int the_surface(const std::string& path) {
   gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
   const double extent = std::max(x1 - x0, y1 - y0);
   if (!(z1 - z0 <= 1e-6 * extent))
-    throw InputError(fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "
-                                 "{:g}); ila quad needs a planar 2-D geometry",
-                                 path, tag, z0, z1));
+    throw InputError(
+        fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "
+                    "{:g}); ila quad needs a planar 2-D geometry",
+                    path, tag, z0, z1));
   return tag;
 }
 
@@ -254,19 +269,21 @@ void check_size_budget(const std::vector<int>& curves, const SizeFunction& size,
     for (int k = 0; k <= 64; ++k) u.push_back(lo[0] + (hi[0] - lo[0]) * k / 64.0);
     gmsh::model::getValue(1, c, u, xyz);
     std::vector<Vec2> line;
-    for (std::size_t i = 0; 3 * i + 1 < xyz.size(); ++i) line.push_back({xyz[3 * i], xyz[3 * i + 1]});
+    for (std::size_t i = 0; 3 * i + 1 < xyz.size(); ++i)
+      line.push_back({xyz[3 * i], xyz[3 * i + 1]});
     total += size_integral(line, size, path);
   }
   if (!(total < 1e7))
-    throw InputError(path + ": the size is too small: the boundary would need more than 1e+07 "
-                            "segments");
+    throw InputError(path +
+                     ": the size is too small: the boundary would need more than 1e+07 "
+                     "segments");
 }
 
 /// Everything under one session; SDK failures surface as non-InputError exceptions.
 Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
   gmsh::open(path);
   if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + e);
+    throw InputError(path + ": " + without_path(e, path));
   const int surface = the_surface(path);
   gmsh::vectorpair boundary;
   gmsh::model::getBoundary({{2, surface}}, boundary, false, false, false);
@@ -282,15 +299,15 @@ Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
       const double h = size({x, y});
       if (std::isfinite(h) && h > 0) return h;
       if (!bad_size)
-        bad_size = fmt::format("{}: size is {:g} at ({:g}, {:g}); it must be finite and > 0",
-                               path, h, x, y);
+        bad_size = fmt::format("{}: size is {:g} at ({:g}, {:g}); it must be finite and > 0", path,
+                               h, x, y);
       return 1e22;
     });
   }
   gmsh::model::mesh::generate(1);
   if (bad_size) throw InputError(*bad_size);
   if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + e);
+    throw InputError(path + ": " + without_path(e, path));
   std::vector<CurveMesh> curves;
   for (const int c : curve_tags) {
     CurveMesh m = curve_mesh(c, path);
@@ -330,9 +347,7 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
     // The SDK throws after logging; its message is the useful part.
     std::string e = Session::first_error();
     if (e.empty()) e = "Gmsh could not read it";
-    const auto newline = e.find('\n');
-    if (newline != std::string::npos) e.erase(newline);
-    throw InputError(path + ": " + e);
+    throw InputError(path + ": " + without_path(e, path));
   }
 }
 

@@ -84,7 +84,8 @@ PolygonInput read_polygon_json(const std::string& path) {
   } catch (const json::exception& e) {
     std::string msg = e.what();
     const auto close = msg.find("] ");
-    if (msg.rfind("[json.exception.", 0) == 0 && close != std::string::npos) msg.erase(0, close + 2);
+    if (msg.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
+      msg.erase(0, close + 2);
     r.fail("invalid JSON: " + msg);
   }
   std::vector<const json*> rings;
@@ -111,9 +112,10 @@ PolygonInput read_polygon_json(const std::string& path) {
         if (!v.is_object()) r.fail("\"curve_names\" must be an object {\"tag\": name}");
         names = &v;
       } else {
-        r.fail(fmt::format("unknown key \"{}\" (expected outer, holes, size, curve_sizes, "
-                           "curve_names)",
-                           key));
+        r.fail(
+            fmt::format("unknown key \"{}\" (expected outer, holes, size, curve_sizes, "
+                        "curve_names)",
+                        key));
       }
     }
     if (!have_outer) r.fail("missing \"outer\" ring");

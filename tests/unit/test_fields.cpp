@@ -70,7 +70,8 @@ RC_GTEST_PROP(GridField, BilinearIsExactOnRandomLinearFunctions, ()) {
   const GridField g = GridField::sample(box, cells, 2, f);
   const double s = *rc::gen::inRange(0, 1000) / 1000.0, t = *rc::gen::inRange(0, 1000) / 1000.0;
   const Vec3 p{box.lo.x + s * w, box.lo.y + t * h, 0};
-  RC_ASSERT(std::abs(g.at(p) - f(p)) <= 1e-9 * (1 + std::abs(a) + std::abs(b) * w + std::abs(c) * h));
+  RC_ASSERT(std::abs(g.at(p) - f(p)) <=
+            1e-9 * (1 + std::abs(a) + std::abs(b) * w + std::abs(c) * h));
 }
 
 TEST(GridField, ClampedOutsideAndCoversGrownBox) {
@@ -154,8 +155,11 @@ TEST(Fields, RejectsNonPositiveOrNonFiniteSizes) {
   EXPECT_EQ(error_of([&] { Fields::build(p, box, 2, {}, 1.0); }).rfind("priority field", 0), 0u);
   EXPECT_NE(error_of([&] { Fields::build(FieldsConfig{}, box, 2, {}, 0.0); }), "");
   EXPECT_NE(error_of([] { size_config(R"({"size": -1})"); }), "");
-  EXPECT_NE(error_of([] { size_config(R"({"size": {"base": 1, "rules": [{"curve": 1,
-            "value": 0, "distance": 1}]}})"); }), "");
+  EXPECT_NE(error_of([] {
+              size_config(R"({"size": {"base": 1, "rules": [{"curve": 1,
+            "value": 0, "distance": 1}]}})");
+            }),
+            "");
 }
 
 TEST(Fields, RulesBlendLinearlyOverDistance) {
@@ -265,8 +269,9 @@ TEST(FieldsJson, BadDocumentsGiveOneLineNamingTheFile) {
   }
   EXPECT_EQ(error_of([] { size_config(R"({"sise": 1})"); }),
             "f.json: unknown key \"sise\" (expected size, aspect, priority, grid_cells)");
-  EXPECT_EQ(error_of([] { size_config("{\"size\": "); }).rfind("f.json: invalid JSON: parse error", 0),
-            0u);
+  EXPECT_EQ(
+      error_of([] { size_config("{\"size\": "); }).rfind("f.json: invalid JSON: parse error", 0),
+      0u);
 }
 
 TEST(BoundarySizeField, BoundedSmoothAndLocal) {

@@ -90,7 +90,8 @@ TEST(GeometryGmsh, SizeFunctionReplacesFileSizes) {
   std::vector<double> lengths;
   const auto& l = g.loops[0];
   for (std::size_t i = 0; i < l.points.size(); ++i)
-    if (l.curve_tags[i] == 1) lengths.push_back(norm(l.points[(i + 1) % l.points.size()] - l.points[i]));
+    if (l.curve_tags[i] == 1)
+      lengths.push_back(norm(l.points[(i + 1) % l.points.size()] - l.points[i]));
   ASSERT_GT(lengths.size(), 5u);
   EXPECT_GT(lengths.back(), 3 * lengths.front());
 }
@@ -115,8 +116,7 @@ TEST(GeometryGmsh, StepAndBrepLoad) {
 }
 
 TEST(GeometryGmsh, BadModelsAreRejectedWithOneLine) {
-  EXPECT_NE(error_of("syntax_error.geo").find("syntax error"), std::string::npos)
-      << error_of("syntax_error.geo");
+  EXPECT_EQ(error_of("syntax_error.geo"), "line 2: syntax error (;)");
   EXPECT_EQ(error_of("box.step"), "has 1 volume; ila quad needs a planar 2-D geometry");
   EXPECT_EQ(error_of("no_surface.geo"),
             "has no surface; ila quad needs one planar surface (e.g. a Plane Surface)");
@@ -125,8 +125,8 @@ TEST(GeometryGmsh, BadModelsAreRejectedWithOneLine) {
   EXPECT_EQ(error_of("square_hole.geo", [](Vec2 p) { return p.x > 3 ? -1.0 : 0.5; })
                 .rfind("size is -1 at (", 0),
             0u);
-  EXPECT_EQ(error_of("square_hole.geo", [](Vec2) { return 1e-9; }).rfind("the size is too small", 0),
-            0u);
+  EXPECT_EQ(
+      error_of("square_hole.geo", [](Vec2) { return 1e-9; }).rfind("the size is too small", 0), 0u);
   // The SDK was finalised after each error: a good file still reads.
   EXPECT_EQ(error_of("square_hole.geo"), "");
 }

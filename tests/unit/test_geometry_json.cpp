@@ -1,6 +1,5 @@
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
@@ -149,8 +148,7 @@ TEST(GeometryJson, SharedPolygonsLoadWithEvenCounts) {
   EXPECT_EQ(hilbert.loops.size(), 1u);
   EXPECT_EQ(hilbert.segment_count() % 2, 0u);
   EXPECT_GT(hilbert.segment_count(), 4 * 1000u);
-  EXPECT_NEAR(domain_area(hilbert), domain_area(read_geometry_2d(dir + "hilbert.json", {})),
-              1e-9);
+  EXPECT_NEAR(domain_area(hilbert), domain_area(read_geometry_2d(dir + "hilbert.json", {})), 1e-9);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(seconds, 2.0);
@@ -161,7 +159,8 @@ TEST(GeometryJson, LargeLoopsAreCheckedFast) {
   std::string text = "[[";
   const int teeth = 5000;
   for (int i = 0; i < teeth; ++i)
-    text += fmt::format("[{}, 0], [{}, 10], [{}, 10], [{}, 1], ", 2 * i, 2 * i, 2 * i + 1, 2 * i + 1);
+    text +=
+        fmt::format("[{}, 0], [{}, 10], [{}, 10], [{}, 1], ", 2 * i, 2 * i, 2 * i + 1, 2 * i + 1);
   text += fmt::format("[{}, 1], [{}, -1], [0, -1]]]", 2 * teeth, 2 * teeth);
   const std::string path = write_temp("comb.json", text);
   const auto t0 = std::chrono::steady_clock::now();
@@ -206,8 +205,8 @@ TEST(GeometryJson, BadPolygonsAreRejectedWithOneLine) {
             "curve_sizes refers to curve 4, but the curves are 1..3");
   EXPECT_EQ(error_of("[[[0, 0], [1, 0], [0, 1]]]", [](Vec2) { return 0.0; }),
             "size is 0 at (0, 0); it must be finite and > 0");
-  EXPECT_EQ(error_of("[[[0, 0], [1, 0], [0, 1]]]", constant(1e-9)).rfind("the size is too small", 0),
-            0u);
+  EXPECT_EQ(
+      error_of("[[[0, 0], [1, 0], [0, 1]]]", constant(1e-9)).rfind("the size is too small", 0), 0u);
   EXPECT_EQ(error_of("[]"), "no rings");
   EXPECT_EQ(error_of("3"), "a polygon must be an array of rings or an object with \"outer\"");
 }
