@@ -63,6 +63,10 @@ struct Box {
   Vec3 hi;  ///< maximum corner
 };
 
+class GridField;
+/// Default interior size of a 2-D domain (declared again with its documentation below).
+GridField boundary_size_field(const Domain2D& domain, int cells);
+
 /// A scalar field on the uniform background grid, interpolated (bi/tri)linearly.
 class GridField {
  public:
@@ -87,6 +91,7 @@ class GridField {
   int n_[3] = {0, 0, 0};        ///< grid points per axis
   std::vector<double> values_;  ///< values, x fastest
   friend class Fields;
+  friend GridField boundary_size_field(const Domain2D& domain, int cells);
 };
 
 /// The three user fields of a run. Build once per run; thread-safe to query.

@@ -3,6 +3,7 @@
 #include "ila/fields.hpp"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -259,31 +260,95 @@ RuleGeometry rule_geometry(const Domain2D& domain) {
 }
 
 GridField boundary_size_field(const Domain2D& domain, int cells) {
+  /// A boundary segment prepared for the weighted mean.
   struct Segment {
-    Vec2 a, b;      ///< end points
-    double length;  ///< |b - a|
+    Vec2 a;           ///< start
+    Vec2 ab;          ///< end - start
+    double inv_len2;  ///< 1 / |ab|^2
+    double length;    ///< |ab|
+    double soft2;     ///< (|ab| / 2)^2, the softening of the distance
+  };
+  /// Segments grouped by a coarse bucket grid, with the sums a far point needs.
+  struct Cluster {
+    std::vector<std::size_t> members;  ///< indices into segs
+    double length = 0;                 ///< sum of l
+    double length2 = 0;                ///< sum of l^2
+    double soft2 = 0;                  ///< length-weighted mean softening
+    Vec2 centre;                       ///< length-weighted centre of the segment midpoints
+    double radius = 0;                 ///< farthest segment end from the centre
   };
   std::vector<Segment> segs;
   for (const auto& l : domain.loops)
     for (std::size_t i = 0; i < l.points.size(); ++i) {
-      const Vec2 a = l.points[i], b = l.points[(i + 1) % l.points.size()];
-      if (norm(b - a) > 0) segs.push_back({a, b, norm(b - a)});
+      const Vec2 a = l.points[i], ab = l.points[(i + 1) % l.points.size()] - a;
+      const double len2 = dot(ab, ab);
+      if (len2 > 0) segs.push_back({a, ab, 1.0 / len2, std::sqrt(len2), 0.25 * len2});
     }
   if (segs.empty()) throw InputError(domain.source + ": no boundary segments");
-  return GridField::sample(bounding_box(domain), cells, 2, [&](Vec3 q) {
-    const Vec2 p = xy(q);
-    double wsum = 0, lsum = 0;
-    for (const Segment& s : segs) {
-      const double r = segment_distance(lift(p), lift(s.a), lift(s.b));
-      // Softened by half the segment length: finite at r = 0, dominated by the closest
-      // segments near the boundary, a smooth mean far away. Cubic decay keeps it local in 2-D.
-      const double r2 = r * r + 0.25 * s.length * s.length;
-      const double w = s.length / (r2 * std::sqrt(r2));
-      wsum += w;
-      lsum += w * s.length;
+  const Box box = bounding_box(domain);
+  // About 16 segments per cluster, at most 64 x 64 clusters.
+  const double extent = std::max({box.hi.x - box.lo.x, box.hi.y - box.lo.y, 1e-300});
+  const int per_side =
+      std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size()) / 16.0)), 1, 64);
+  const double csize = extent / per_side;
+  std::map<std::pair<int, int>, Cluster> by_cell;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const Vec2 mid = segs[k].a + 0.5 * segs[k].ab;
+    const auto key = std::make_pair(static_cast<int>((mid.x - box.lo.x) / csize),
+                                    static_cast<int>((mid.y - box.lo.y) / csize));
+    Cluster& c = by_cell[key];
+    c.members.push_back(k);
+    c.length += segs[k].length;
+    c.length2 += segs[k].length * segs[k].length;
+    c.soft2 += segs[k].length * segs[k].soft2;
+    c.centre = c.centre + segs[k].length * mid;
+  }
+  std::vector<Cluster> clusters;
+  for (auto& [key, c] : by_cell) {
+    c.centre = (1.0 / c.length) * c.centre;
+    c.soft2 /= c.length;
+    for (const std::size_t k : c.members)
+      c.radius =
+          std::max({c.radius, norm(segs[k].a - c.centre), norm(segs[k].a + segs[k].ab - c.centre)});
+    clusters.push_back(std::move(c));
+  }
+  GridField g;
+  g.setup(box, cells, 2);
+  // w = l / r2^(3/2) with r2 = distance^2 + (l/2)^2; only squared distances and one square root
+  // per term. A cluster seen from farther than 6 times its radius acts as one segment of its
+  // total length at its centre: the kernel varies by a few percent across it there, the result
+  // stays a weighted mean of segment lengths (so within [min, max]), and the cost per grid point
+  // drops from all segments to the clusters plus the nearby segments. Rows run in parallel.
+  tbb::parallel_for(0, g.n_[1], [&](int iy) {
+    const double y = g.origin_.y + iy * g.step_;
+    for (int ix = 0; ix < g.n_[0]; ++ix) {
+      const Vec2 p{g.origin_.x + ix * g.step_, y};
+      double wsum = 0, lsum = 0;
+      for (const Cluster& c : clusters) {
+        const Vec2 pc = p - c.centre;
+        const double d2 = dot(pc, pc);
+        if (d2 > 36.0 * c.radius * c.radius) {
+          const double r2 = d2 + c.soft2;
+          const double f = 1.0 / (r2 * std::sqrt(r2));
+          wsum += c.length * f;
+          lsum += c.length2 * f;
+          continue;
+        }
+        for (const std::size_t k : c.members) {
+          const Segment& s = segs[k];
+          const Vec2 ap = p - s.a;
+          const double t = std::clamp(dot(ap, s.ab) * s.inv_len2, 0.0, 1.0);
+          const Vec2 q = ap - t * s.ab;
+          const double r2 = dot(q, q) + s.soft2;
+          const double w = s.length / (r2 * std::sqrt(r2));
+          wsum += w;
+          lsum += w * s.length;
+        }
+      }
+      g.values_[static_cast<std::size_t>(iy) * g.n_[0] + ix] = lsum / wsum;
     }
-    return lsum / wsum;
   });
+  return g;
 }
 
 }  // namespace ila

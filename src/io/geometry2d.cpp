@@ -67,6 +67,7 @@ Table size_table(const std::vector<Vec2>& line, const std::function<double(Vec2)
                  const std::string& source) {
   double samples = 64.0 + static_cast<double>(line.size());
   Table t = integrate(line, h, samples, source);
+  if (!(t.I.back() < kMaxSegments)) return t;  // the caller refuses it: no need to refine
   const double wanted = std::min(8.0 * t.I.back(), 4e6);
   if (wanted > samples) t = integrate(line, h, wanted, source);
   return t;
