@@ -32,6 +32,8 @@ std::string describe(const mu::Parser::exception_type& e, const std::string& tex
     const auto column = std::min<std::size_t>(static_cast<std::size_t>(pos) + 1, text.size() + 1);
     msg += fmt::format(" at position {}", column);
   }
+  for (char& c : msg)  // the expression itself may span lines; the message must not
+    if (c == '\n' || c == '\r') c = ' ';
   return msg;
 }
 }  // namespace

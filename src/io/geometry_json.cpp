@@ -86,6 +86,8 @@ PolygonInput read_polygon_json(const std::string& path) {
     const auto close = msg.find("] ");
     if (msg.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
       msg.erase(0, close + 2);
+    for (char& ch : msg)
+      if (ch == '\n' || ch == '\r') ch = ' ';
     r.fail("invalid JSON: " + msg);
   }
   std::vector<const json*> rings;

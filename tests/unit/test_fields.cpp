@@ -297,3 +297,11 @@ TEST(BoundarySizeField, BoundedSmoothAndLocal) {
   const Fields f = Fields::from_boundary(d, FieldsConfig{});
   EXPECT_NEAR(f.size({5, 5, 0}), g.at({5, 5, 0}), 1e-9);
 }
+
+TEST(FieldsJson, MultiLineInputStillGivesOneLine) {
+  const std::string e = error_of([] { size_config("{\"size\": \"x+\\n*2\"}"); });
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_NE(e.find("size expression"), std::string::npos) << e;
+  const std::string j = error_of([] { size_config("{\"size\":\n\n  [1,\n  }"); });
+  EXPECT_EQ(j.find('\n'), std::string::npos) << j;
+}
