@@ -352,3 +352,13 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
 }
 
 }  // namespace ila::geometry
+
+#if defined(__SANITIZE_ADDRESS__)
+// Gmsh and OpenCASCADE keep a few one-time tables alive past finalize (STEP reader drivers,
+// Malloc'd option tables). They are not ours and not per call: tell LeakSanitizer, so that
+// sanitizer runs of everything reading CAD stay meaningful.
+extern "C" __attribute__((used, visibility("default"))) const char* __lsan_default_suppressions() {
+  return "leak:libgmsh.so\nleak:libTKernel.so\nleak:libTKVCAF.so\nleak:libTKXSBase.so\n"
+         "leak:libTKSTEP\nleak:libTKIGES\n";
+}
+#endif
