@@ -83,6 +83,10 @@ TEST(GeometryGmsh, SizeFunctionReplacesFileSizes) {
   EXPECT_EQ(n.at(2), 12);
   expect_plate_area(d);
   for (const Vec2 p : d.loops[1].points) EXPECT_NEAR(norm(p - Vec2{2, 1.5}), 0.5, 1e-9);
+  // Coarser than the file's lc too: the file's sizes are off, not combined by a minimum.
+  const Domain2D c = read_geometry_2d(kDir + "square_hole.geo", [](Vec2) { return 1.0; });
+  expect_valid(c);
+  EXPECT_EQ(per_curve(c).at(1), 4);
   // Graded: segments along the bottom grow with x.
   const Domain2D g =
       read_geometry_2d(kDir + "square_hole.geo", [](Vec2 p) { return 0.05 + 0.1 * p.x; });
