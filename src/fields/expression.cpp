@@ -32,15 +32,17 @@ std::string describe(const mu::Parser::exception_type& e, const std::string& tex
     const auto column = std::min<std::size_t>(static_cast<std::size_t>(pos) + 1, text.size() + 1);
     msg += fmt::format(" at position {}", column);
   }
+  for (char& c : msg)  // the expression itself may span lines; the message must not
+    if (c == '\n' || c == '\r') c = ' ';
   return msg;
 }
 }  // namespace
 
 /// The parser and the storage its variables point to (kept together so they never dangle).
 struct Expression::Impl {
-  double x = 0;     ///< variable x
-  double y = 0;     ///< variable y
-  double z = 0;     ///< variable z
+  double x = 0;       ///< variable x
+  double y = 0;       ///< variable y
+  double z = 0;       ///< variable z
   mu::Parser parser;  ///< compiled expression reading x, y, z
   std::string text;   ///< source text, for messages
   std::string what;   ///< what the expression is, for messages
