@@ -16,17 +16,29 @@ Vec2 corner(const std::vector<Vec2>& loop, const Fill& f, int k) {
   return k < n ? loop[std::size_t(k)] : f.new_points[std::size_t(k - n)];
 }
 
-/// Worst scaled Jacobian of a fill; -1 when a quad is not strictly convex.
+/// Worst scaled Jacobian of a fill; -1 when a quad is not strictly convex or the quads do not
+/// tile the loop (their areas must add up to the loop's: catches overlaps and missed parts).
 double worst(const std::vector<Vec2>& loop, const Fill& f) {
-  double w = 1;
+  double w = 1, area = 0, loop_area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) loop_area += cross(loop[i], loop[(i + 1) % loop.size()]);
+  loop_area *= 0.5;
   for (const auto& q : f.quads) {
     const std::array<Vec2, 4> p = {corner(loop, f, q[0]), corner(loop, f, q[1]),
                                    corner(loop, f, q[2]), corner(loop, f, q[3])};
     for (int i = 0; i < 4; ++i)
       if (geom::orient2d(p[i], p[(i + 1) % 4], p[(i + 2) % 4]) <= 0) return -1;
     w = std::min(w, fuzzy::quad_scaled_jacobian(p));
+    area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
   }
+  if (std::fabs(area - loop_area) > 1e-9 * std::fabs(loop_area)) return -1;
   return w;
+}
+
+/// True when the loop visits no position twice (a pinched loop is two regions, not one).
+bool simple_vertices(const std::vector<Vec2>& loop) {
+  std::vector<Vec2> s = loop;
+  std::sort(s.begin(), s.end(), [](Vec2 a, Vec2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  return std::adjacent_find(s.begin(), s.end()) == s.end();
 }
 
 /// Laplacian smoothing of a fill's new nodes (each to the mean of its quad neighbours), a move
@@ -59,7 +71,7 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
 }  // namespace
 
 std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop) {
-  if (loop.size() != 6) return std::nullopt;
+  if (loop.size() != 6 || !simple_vertices(loop)) return std::nullopt;
   std::optional<Fill> best;
   auto keep = [&](Fill f) {
     f.min_sj = worst(loop, f);
@@ -145,7 +157,7 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Vec
 
 std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
   const int n = int(loop.size());
-  if (n < 4 || n % 2) return std::nullopt;
+  if (n < 4 || n % 2 || !simple_vertices(loop)) return std::nullopt;
   std::optional<Fill> best;
   if (n == 4) {
     // The loop is its own quad; failing that, the "window frame": an inner quad and four around

@@ -96,10 +96,12 @@ class QuadMesher {
       last_place_ = front_->pos(f);
       if (try_small_loop(f)) {
         stall = 0;
+        if (opt_.validate) validate();
         continue;
       }
       if (front_->angle(f) < kCollapseAngle && try_collapse(f)) {
         stall = 0;
+        if (opt_.validate) validate();
         continue;
       }
       const auto li = front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5);
@@ -266,6 +268,8 @@ class QuadMesher {
                                  : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
     if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * fields_.size(lift(target)))
       return false;
+    // In a small loop, the sewing must shrink the loop, never turn it inside out.
+    const double area_before = small_loop_area(f);
     // Try it: move a to target, replace b by a in b's quads, check every quad around.
     const Vec2 old_a = nodes_[std::size_t(a)];
     std::vector<Index> qb = node_quads_[std::size_t(b)];
@@ -295,6 +299,13 @@ class QuadMesher {
           ok = false;
       }
     }
+    if (ok && std::isfinite(area_before)) {
+      // The loop after sewing: p1 (at target) -> n2 -> ... -> p2 -> p1.
+      std::vector<Vec2> pts{target};
+      for (Index g = F[n1].next; g != p1; g = F[g].next) pts.push_back(g == f ? target : F.pos(g));
+      const double after = signed_area(pts);
+      if ((after > 0) != (area_before > 0) || std::fabs(after) > std::fabs(area_before)) ok = false;
+    }
     if (!ok) {
       nodes_[std::size_t(a)] = old_a;
       for (std::size_t i = 0; i < qb.size(); ++i) quads_[std::size_t(qb[i])] = saved[i];
@@ -319,6 +330,16 @@ class QuadMesher {
       opt_.trace(s);
     }
     return true;
+  }
+
+  /// Signed area of the loop through f when it has at most 64 segments, else NaN.
+  double small_loop_area(Index f) const {
+    std::vector<Vec2> pts{front_->pos(f)};
+    for (Index g = (*front_)[f].next; g != f; g = (*front_)[g].next) {
+      if (pts.size() > 64) return NAN;
+      pts.push_back(front_->pos(g));
+    }
+    return signed_area(pts);
   }
 
   /// Nodes of the loop through f, in order.
@@ -406,25 +427,17 @@ class QuadMesher {
   /// growing radius and varied choices; give up after a bounded number of tries.
   void handle_stall(Index f) {
     const Vec2 c = front_->pos(f);
-    const auto fv = loop_vertices(f);
-    if (fv.size() <= 64 && loop_is_empty(fv)) {
-      std::vector<Vec2> pts;
-      for (Index h : fv) pts.push_back(front_->pos(h));
-      if (auto fill = front2d::fill_even_loop(pts)) {
-        apply_fill(fv, *fill, "closure-fill");
-        requeue_all();
-        return;
-      }
-    }
+    if (fill_loops(0.2)) return;
     const std::size_t limit = opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations)
                                                           : 40 + estimate_ / 200;
+    if (stats_.regenerations >= limit && fill_loops(0.0)) return;  // last resort: any valid fill
     if (stats_.regenerations >= limit)
       fail(domain_.source + ": front stuck near " + where(c) + " with " +
                          std::to_string(front_->size()) + " segments left after " +
                          std::to_string(stats_.regenerations) + " regenerations");
     ++stats_.regenerations;
     const int attempt = ++attempts_near_[key_of(c)];
-    const double radius = (1.0 + attempt) * fields_.size(lift(c));
+    const double radius = (1.0 + std::min(attempt, 4)) * fields_.size(lift(c));
     std::vector<Quad> keep;
     for (const Quad& q : quads_) {
       bool near = false;
@@ -446,6 +459,27 @@ class QuadMesher {
       s.front_size = front_->size();
       opt_.trace(s);
     }
+  }
+
+  /// Fill every loop that is small, empty and simple with fill_even_loop when the fill's worst
+  /// quad beats `min_sj`; true when any loop was closed.
+  bool fill_loops(double min_sj) {
+    bool any = false;
+    std::vector<char> seen(std::size_t(front_->capacity()), 0);
+    for (Index g = 0; g < front_->capacity(); ++g) {
+      if (!(*front_)[g].alive || seen[std::size_t(g)]) continue;
+      const auto fv = loop_vertices(g);
+      for (Index h : fv) seen[std::size_t(h)] = 1;
+      if (fv.size() > 256 || !loop_is_empty(fv)) continue;
+      std::vector<Vec2> pts;
+      for (Index h : fv) pts.push_back(front_->pos(h));
+      auto fill = front2d::fill_even_loop(pts);
+      if (!fill || fill->min_sj <= min_sj) continue;
+      apply_fill(fv, *fill, "closure-fill");
+      any = true;
+    }
+    if (any) requeue_all();
+    return any;
   }
 
   /// Key of the size-cell around p, so that attempts are counted per area.
@@ -490,6 +524,41 @@ class QuadMesher {
   void validate() const {
     const std::string problem = front_->validate();
     if (!problem.empty()) throw MeshingError(domain_.source + ": front invalid: " + problem);
+    // No two front segments cross (they may share end nodes).
+    std::vector<Index> near;
+    for (Index f = 0; f < front_->capacity(); ++f) {
+      if (!(*front_)[f].alive) continue;
+      const Vec2 a = front_->pos(f), b = front_->pos((*front_)[f].next);
+      front_->query(geom::Rect::of(a, b), near);
+      for (Index g : near) {
+        if (g <= f || !(*front_)[g].alive) continue;
+        const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
+        if (geom::segments_conflict(a, b, c, d) && !(a == d && b == c))
+          throw MeshingError(domain_.source + ": front crosses itself near " + where(a) +
+                             " after step " + std::to_string(stats_.steps));
+      }
+    }
+    // The front bounds exactly what is not meshed: loop areas + quad areas = domain area.
+    double area = 0;
+    for (const Quad& q : quads_)
+      area += 0.5 * cross(nodes_[std::size_t(q[2])] - nodes_[std::size_t(q[0])],
+                          nodes_[std::size_t(q[3])] - nodes_[std::size_t(q[1])]);
+    std::vector<char> seen(std::size_t(front_->capacity()), 0);
+    for (Index f = 0; f < front_->capacity(); ++f) {
+      if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
+      std::vector<Vec2> pts;
+      for (Index g : loop_vertices(f)) {
+        seen[std::size_t(g)] = 1;
+        pts.push_back(front_->pos(g));
+      }
+      area += signed_area(pts);
+    }
+    const double want = domain_area(domain_);
+    if (std::fabs(area - want) > 1e-9 * std::fabs(want))
+      throw MeshingError(domain_.source + ": front and elements do not tile the domain (area " +
+                         std::to_string(area) + " != " + std::to_string(want) + ") after step " +
+                         std::to_string(stats_.steps));
+    if (quads_.empty()) return;
     const Quad& q = quads_.back();
     const std::array<Vec2, 4> p = {nodes_[std::size_t(q[0])], nodes_[std::size_t(q[1])],
                                    nodes_[std::size_t(q[2])], nodes_[std::size_t(q[3])]};
