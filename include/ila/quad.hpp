@@ -34,6 +34,7 @@ struct QuadOptions {
   int threads = 0;              ///< TBB threads for placement (0 = all); output does not depend on it
   int smooth_iterations = 0;    ///< quality-guarded smoothing passes after meshing (0 = off)
   int max_regenerations = -1;   ///< regeneration events allowed (-1 = automatic, by size)
+  bool fallback = true;         ///< finish stuck runs with the subdivision closure (last resort)
   bool validate = false;        ///< run front/mesh validators between steps (debug)
   std::size_t max_elements = 20'000'000;  ///< refuse beyond this estimated element count
   std::function<void(const TraceStep&)> trace;      ///< called after every step when set
@@ -53,6 +54,7 @@ struct QuadStats {
   std::size_t regenerations = 0;   ///< regeneration events (hypothesis 5)
   std::size_t removed = 0;         ///< quads removed by regeneration
   std::size_t smoothed_nodes = 0;  ///< node moves accepted by smoothing
+  bool subdivision_closure = false;  ///< the run finished by the last resort (coarse ILA + split)
 };
 
 /// Result of a run: the mesh (planar, counter-clockwise quads, boundary segments tagged by curve)

@@ -89,7 +89,10 @@ std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop) {
     for (const Vec2& p : loop) c = c + (1.0 / 6) * p;
     double ext = 0;
     for (const Vec2& p : loop) ext = std::max(ext, norm(p - c));
-    fuzzy::LocalFrame frame{c, {0.6 * ext, 0}, {0, 0.6 * ext}};
+    // Axes follow the loop (not the coordinate axes), so a rotated loop gets the rotated fill.
+    const Vec2 d = loop[1] - loop[0];
+    const Vec2 u = (0.6 * ext / std::max(norm(d), 1e-300)) * d;
+    fuzzy::LocalFrame frame{c, u, perp(u)};
     auto score = [&](Vec2 x) {
       Fill g = f;
       g.new_points = {x};

@@ -25,8 +25,11 @@ bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e) {
       if (!(e.new_edges >> i & 1u)) continue;
       if (geom::segments_conflict(q[i], q[(i + 1) % 4], a, b)) return false;
     }
-    // A front node strictly inside the element: it would swallow part of the front.
+    // A front node strictly inside the element: it would swallow part of the front. A segment
+    // whose ends both lie on the element's boundary (e.g. a diagonal) is covered by it when its
+    // midpoint is inside.
     if (geom::strictly_inside_convex_quad(a, q[0], q[1], q[2], q[3])) return false;
+    if (geom::strictly_inside_convex_quad(0.5 * (a + b), q[0], q[1], q[2], q[3])) return false;
   }
   return true;
 }

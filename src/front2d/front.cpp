@@ -1,5 +1,6 @@
 #include "front2d/front.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -49,6 +50,18 @@ void Front::kill(Index f) {
   v_[f].alive = false;
   grid_.remove(f);
   --alive_;
+}
+
+void Front::query(geom::Rect r, std::vector<Index>& out) const {
+  grid_.query(r, out);
+  std::size_t k = 0;
+  for (Index s : out) {
+    const Vec2 a = pos(s), b = pos(v_[s].next);
+    if (std::max(a.x, b.x) >= r.lo.x && std::min(a.x, b.x) <= r.hi.x &&
+        std::max(a.y, b.y) >= r.lo.y && std::min(a.y, b.y) <= r.hi.y)
+      out[k++] = s;
+  }
+  out.resize(k);
 }
 
 double Front::angle(Index f) const {

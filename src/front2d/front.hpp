@@ -46,8 +46,10 @@ class Front {
   Index capacity() const { return Index(v_.size()); }
   /// Number of alive front vertices (= front segments).
   std::size_t size() const { return alive_; }
-  /// Segments whose bounding boxes meet r: their start vertex ids.
-  void query(geom::Rect r, std::vector<Index>& out) const { grid_.query(r, out); }
+  /// Segments whose bounding boxes meet r: their start vertex ids, in id order. Exactly those
+  /// (not every segment of the bucket cells), so that what a step sees does not depend on how
+  /// the cells fall (rotating the input rotates the output).
+  void query(geom::Rect r, std::vector<Index>& out) const;
   /// Length of the loop through f (walks it).
   std::size_t loop_length(Index f) const;
   /// Steps from a to b walking `next` (or -1 if b is not reached within the loop).

@@ -6,7 +6,7 @@
 namespace ila::front2d {
 
 LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, int k,
-                             double reach) {
+                             double reach, double size_scale) {
   LocalInfo li;
   li.v = v;
   k = std::max(k, 2);  // patterns look at least two vertices each way
@@ -21,7 +21,7 @@ LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, 
   }
   li.centre = k;
   const Vec2 p = front.pos(v);
-  li.size = fields.size(lift(p));
+  li.size = size_scale * fields.size(lift(p));
   li.aspect = fields.aspect(lift(p));
   // Every element a step can make lies within ~2 sizes of v (new nodes are placed within the
   // grid around the ideal point, existing corners are chain vertices 1-2 steps away).

@@ -27,7 +27,8 @@ struct LocalInfo {
 
 /// Gather the local information at v. `reach` is how far (in multiples of the local size) the
 /// nearby-segment search extends around the chain's neighbourhood of v.
+/// `size_scale` multiplies the size field (the last-resort closure meshes at twice the size).
 LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, int neighbourhood,
-                             double reach);
+                             double reach, double size_scale = 1.0);
 
 }  // namespace ila::front2d

@@ -13,6 +13,7 @@
 
 #include "front2d/closure.hpp"
 #include "front2d/front_update.hpp"
+#include "front2d/outcome.hpp"
 #include "front2d/rebuild.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
@@ -23,6 +24,7 @@ namespace ila {
 namespace {
 
 using front2d::Front;
+using front2d::Outcome;
 using front2d::Plan;
 using front2d::PlanKind;
 
@@ -69,10 +71,15 @@ constexpr double kCollapseAngle = 35.0 * M_PI / 180.0;
 /// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
 class QuadMesher {
  public:
-  QuadMesher(const Domain2D& d, const Fields& fields, const QuadOptions& opt)
+  /// `scale` multiplies the size field; with `leftover_ok` a stuck run returns what it made and
+  /// the loops left instead of failing (the coarse pass of the last-resort closure).
+  QuadMesher(const Domain2D& d, const Fields& fields, const QuadOptions& opt, double scale = 1.0,
+             bool leftover_ok = false)
       : domain_(d),
         fields_(fields),
         opt_(opt),
+        scale_(scale),
+        leftover_ok_(leftover_ok),
         extent_(extent_of(d)),
         cell_(mean_segment(d)),
         front_(std::make_unique<Front>(nodes_, grown_extent(), cell_)) {
@@ -80,7 +87,22 @@ class QuadMesher {
     params_.grid.refinements = opt.grid_refinements;
   }
 
-  QuadResult run() {
+  Outcome run() {
+    try {
+      return advance();
+    } catch (const Stuck&) {
+      return outcome(true);
+    }
+  }
+
+ private:
+  /// Thrown by fail() in leftover mode.
+  struct Stuck {};
+
+  /// Target size at p.
+  double h(Vec2 p) const { return scale_ * fields_.size(lift(p)); }
+
+  Outcome advance() {
     init();
     std::size_t stall = 0;
     const std::size_t bound = 50 * (estimate_ + domain_.segment_count()) + 10000;
@@ -104,7 +126,7 @@ class QuadMesher {
         if (opt_.validate) validate();
         continue;
       }
-      const auto li = front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5);
+      const auto li = front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
       const Plan plan = front2d::plan_step(*front_, li, params_);
       if (plan.kind == PlanKind::None) {
         ++(*front_)[f].failures;
@@ -121,10 +143,9 @@ class QuadMesher {
       if (opt_.progress && (stats_.steps & 1023) == 0)
         opt_.progress(std::min(1.0, double(quads_.size()) / double(std::max<std::size_t>(1, estimate_))));
     }
-    return finish();
+    return outcome(false);
   }
 
- private:
   geom::Rect grown_extent() const {
     const double m = 0.05 * std::max(extent_.hi.x - extent_.lo.x, extent_.hi.y - extent_.lo.y);
     return extent_.grown(m + 1e-12);
@@ -133,7 +154,7 @@ class QuadMesher {
   /// Boundary nodes and the initial front (section 3.1); the element-count estimate.
   void init() {
     for (const auto& l : domain_.loops) {
-      if (l.points.size() % 2)
+      if (l.points.size() % 2 && !leftover_ok_)
         throw InputError(domain_.source + ": a boundary loop has an odd number of segments (" +
                          std::to_string(l.points.size()) + "); every loop must be even");
       std::vector<Index> ids;
@@ -160,8 +181,8 @@ class QuadMesher {
       for (int i = 0; i < n; ++i) {
         const Vec3 p{extent_.lo.x + (i + 0.5) * (extent_.hi.x - extent_.lo.x) / n,
                      extent_.lo.y + (j + 0.5) * (extent_.hi.y - extent_.lo.y) / n, 0};
-        const double h = fields_.size(p) * std::sqrt(std::max(1e-6, fields_.aspect(p)));
-        inv += 1.0 / (h * h);
+        const double hp = scale_ * fields_.size(p) * std::sqrt(std::max(1e-6, fields_.aspect(p)));
+        inv += 1.0 / (hp * hp);
       }
     const double e = std::fabs(domain_area(domain_)) * inv / (n * n);
     return e > 1e15 ? std::size_t(1e15) : std::size_t(e) + 1;
@@ -178,7 +199,7 @@ class QuadMesher {
     double level = (*front_)[f].layer;
     if (fields_.has_priority()) {
       const Vec3 p = lift(front_->pos(f));
-      level = std::floor(fields_.priority(p) / (0.5 * fields_.size(p)));
+      level = std::floor(fields_.priority(p) / (0.5 * scale_ * fields_.size(p)));
     }
     if (deg >= 60.0) k += 1000.0 * level;
     return k;
@@ -259,14 +280,21 @@ class QuadMesher {
     // a survives (and keeps p1's front vertex), b disappears: a boundary node always survives.
     if (fb) std::swap(a, b);
     if (node_quads_[std::size_t(a)].empty() && node_quads_[std::size_t(b)].empty()) return false;
-    // b must occur on the front only at p1 / n1 (no pinch through it).
+    // a and b must occur on the front only at p1 / n1 (moving a pinch node would move
+    // segments elsewhere that the checks below do not see).
     std::vector<Index> near;
-    F.query(geom::Rect::of(nodes_[std::size_t(b)], nodes_[std::size_t(b)]).grown(1e-12), near);
-    for (Index s : near)
-      if (F[s].alive && s != n1 && s != p1 && s != f && F[s].node == b) return false;
+    for (Index node : {a, b}) {
+      F.query(geom::Rect::of(nodes_[std::size_t(node)], nodes_[std::size_t(node)]).grown(1e-12),
+              near);
+      for (Index s : near)
+        if (F[s].alive && s != n1 && s != p1 && s != f &&
+            (F[s].node == node || F[F[s].next].node == node) && F[s].next != p1 &&
+            F[s].next != n1)
+          return false;
+    }
     const Vec2 target = fa || fb ? nodes_[std::size_t(a)]
                                  : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
-    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * fields_.size(lift(target)))
+    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(target))
       return false;
     // In a small loop, the sewing must shrink the loop, never turn it inside out.
     const double area_before = small_loop_area(f);
@@ -436,8 +464,12 @@ class QuadMesher {
                          std::to_string(front_->size()) + " segments left after " +
                          std::to_string(stats_.regenerations) + " regenerations");
     ++stats_.regenerations;
-    const int attempt = ++attempts_near_[key_of(c)];
-    const double radius = (1.0 + std::min(attempt, 4)) * fields_.size(lift(c));
+    // Attempts are counted by distance to earlier stalls (not by grid cell, which would make the
+    // result depend on the orientation of the input).
+    int attempt = 1;
+    for (const Vec2& q : stalls_) attempt += norm(q - c) < 4 * h(c);
+    stalls_.push_back(c);
+    const double radius = (1.0 + std::min(attempt, 4)) * h(c);
     std::vector<Quad> keep;
     for (const Quad& q : quads_) {
       bool near = false;
@@ -482,12 +514,6 @@ class QuadMesher {
     return any;
   }
 
-  /// Key of the size-cell around p, so that attempts are counted per area.
-  long long key_of(Vec2 p) const {
-    const double h = 4 * fields_.size(lift(p));
-    return (long long)(std::floor(p.x / h)) * 1000003LL + (long long)(std::floor(p.y / h));
-  }
-
   void rebuild_front() {
     auto loops = front2d::unmeshed_loops(nodes_, boundary_, quads_);
     front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
@@ -499,6 +525,7 @@ class QuadMesher {
 
   /// Report the state (on_failure) and throw.
   [[noreturn]] void fail(const std::string& message) {
+    if (leftover_ok_) throw Stuck{};
     if (opt_.on_failure) {
       Mesh partial;
       partial.kind = MeshKind::Planar;
@@ -521,9 +548,9 @@ class QuadMesher {
     throw MeshingError(message);
   }
 
-  void validate() const {
+  void validate() {
     const std::string problem = front_->validate();
-    if (!problem.empty()) throw MeshingError(domain_.source + ": front invalid: " + problem);
+    if (!problem.empty()) fail(domain_.source + ": front invalid: " + problem);
     // No two front segments cross (they may share end nodes).
     std::vector<Index> near;
     for (Index f = 0; f < front_->capacity(); ++f) {
@@ -534,7 +561,7 @@ class QuadMesher {
         if (g <= f || !(*front_)[g].alive) continue;
         const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
         if (geom::segments_conflict(a, b, c, d) && !(a == d && b == c))
-          throw MeshingError(domain_.source + ": front crosses itself near " + where(a) +
+          fail(domain_.source + ": front crosses itself near " + where(a) +
                              " after step " + std::to_string(stats_.steps));
       }
     }
@@ -555,7 +582,7 @@ class QuadMesher {
     }
     const double want = domain_area(domain_);
     if (std::fabs(area - want) > 1e-9 * std::fabs(want))
-      throw MeshingError(domain_.source + ": front and elements do not tile the domain (area " +
+      fail(domain_.source + ": front and elements do not tile the domain (area " +
                          std::to_string(area) + " != " + std::to_string(want) + ") after step " +
                          std::to_string(stats_.steps));
     if (quads_.empty()) return;
@@ -563,40 +590,36 @@ class QuadMesher {
     const std::array<Vec2, 4> p = {nodes_[std::size_t(q[0])], nodes_[std::size_t(q[1])],
                                    nodes_[std::size_t(q[2])], nodes_[std::size_t(q[3])]};
     if (fuzzy::quad_scaled_jacobian(p) <= 0)
-      throw MeshingError(domain_.source + ": inverted element made near " + where(p[0]));
+      fail(domain_.source + ": inverted element made near " + where(p[0]));
   }
 
-  QuadResult finish() {
-    QuadResult r;
-    Mesh& m = r.mesh;
-    m.kind = MeshKind::Planar;
-    std::vector<Index> map(nodes_.size(), kNone);
-    auto id = [&](Index n) {
-      if (map[std::size_t(n)] == kNone) map[std::size_t(n)] = m.add_node(lift(nodes_[std::size_t(n)]));
-      return map[std::size_t(n)];
-    };
-    for (const auto& b : boundary_)
-      for (Index n : b) id(n);
-    for (const Quad& q : quads_) {
-      m.quads.push_back({id(q[0]), id(q[1]), id(q[2]), id(q[3])});
-      m.quad_tags.push_back(1);
-    }
-    for (std::size_t l = 0; l < boundary_.size(); ++l) {
-      const auto& b = boundary_[l];
-      for (std::size_t i = 0; i < b.size(); ++i) {
-        m.segs.push_back({id(b[i]), id(b[(i + 1) % b.size()])});
-        m.seg_tags.push_back(domain_.loops[l].curve_tags[i]);
+  /// What the run made; with `leftover`, the front loops still open (node ids).
+  Outcome outcome(bool leftover) {
+    Outcome o;
+    o.nodes = nodes_;
+    o.quads = quads_;
+    o.boundary = boundary_;
+    o.stats = stats_;
+    if (leftover) {
+      std::vector<char> seen(std::size_t(front_->capacity()), 0);
+      for (Index f = 0; f < front_->capacity(); ++f) {
+        if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
+        std::vector<Index> loop;
+        for (Index g : loop_vertices(f)) {
+          seen[std::size_t(g)] = 1;
+          loop.push_back((*front_)[g].node);
+        }
+        o.leftover.push_back(std::move(loop));
       }
     }
-    for (const auto& [tag, nm] : domain_.curve_names) m.names[{1, tag}] = nm;
-    if (opt_.smooth_iterations > 0) stats_.smoothed_nodes = smooth_quads(m, opt_.smooth_iterations);
-    r.stats = stats_;
-    return r;
+    return o;
   }
 
   const Domain2D& domain_;             ///< the input
   const Fields& fields_;               ///< size, aspect, priority
   const QuadOptions& opt_;             ///< run parameters
+  double scale_ = 1;                   ///< size field multiplier
+  bool leftover_ok_ = false;           ///< return open loops instead of failing
   geom::Rect extent_;                  ///< bounding box of the domain
   double cell_;                        ///< bucket cell size (mean boundary segment)
   std::vector<Vec2> nodes_;            ///< every node made (boundary first)
@@ -608,12 +631,39 @@ class QuadMesher {
   front2d::PlanParams params_;         ///< pattern tunables
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  ///< places
   std::vector<std::uint32_t> version_; ///< per front vertex: latest heap entry
-  std::map<long long, int> attempts_near_;  ///< regeneration attempts per area
+  std::vector<Vec2> stalls_;           ///< where regenerations happened
   QuadStats stats_;                    ///< what was done
   std::size_t estimate_ = 0;           ///< expected element count
   std::size_t iterations_ = 0;         ///< heap pops (progress bound)
   Vec2 last_place_;                    ///< for messages
 };
+
+/// The Mesh of an outcome: used nodes only (boundary first), quads tagged 1, boundary segments
+/// tagged by curve, curve names as physical names.
+Mesh assemble(const Domain2D& d, const Outcome& o) {
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  std::vector<Index> map(o.nodes.size(), kNone);
+  auto id = [&](Index n) {
+    if (map[std::size_t(n)] == kNone) map[std::size_t(n)] = m.add_node(lift(o.nodes[std::size_t(n)]));
+    return map[std::size_t(n)];
+  };
+  for (const auto& b : o.boundary)
+    for (Index n : b) id(n);
+  for (const Quad& q : o.quads) {
+    m.quads.push_back({id(q[0]), id(q[1]), id(q[2]), id(q[3])});
+    m.quad_tags.push_back(1);
+  }
+  for (std::size_t l = 0; l < o.boundary.size(); ++l) {
+    const auto& b = o.boundary[l];
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      m.segs.push_back({id(b[i]), id(b[(i + 1) % b.size()])});
+      m.seg_tags.push_back(d.loops[l].curve_tags[i]);
+    }
+  }
+  for (const auto& [tag, nm] : d.curve_names) m.names[{1, tag}] = nm;
+  return m;
+}
 
 }  // namespace
 
@@ -623,8 +673,42 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     throw InputError(domain.source + ": odd number of boundary segments (" +
                      std::to_string(domain.segment_count()) + "); an all-quad mesh needs an even one");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  Outcome o;
+  arena.execute([&] {
+    // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
+    // its own pieces fail.
+    QuadOptions first = options;
+    first.on_failure = nullptr;
+    try {
+      o = QuadMesher(domain, fields, first).run();
+    } catch (const MeshingError& e) {
+      if (!options.fallback) throw;
+      // Last resort: ILA at twice the size on every other boundary vertex, leftovers
+      // triangulated, everything split (see subdivide_coarse).
+      const Domain2D coarse = front2d::coarsen(domain);
+      const Outcome c = QuadMesher(coarse, fields, first, 2.0, true).run();
+      try {
+        o = front2d::subdivide_coarse(domain, c);
+      } catch (const MeshingError& e2) {
+        if (options.on_failure) {
+          Outcome partial = c;
+          std::vector<std::vector<Vec2>> loops;
+          for (const auto& l : c.leftover) {
+            loops.emplace_back();
+            for (Index n : l) loops.back().push_back(c.nodes[std::size_t(n)]);
+          }
+          options.on_failure(assemble(coarse, partial), loops);
+        }
+        throw MeshingError(std::string(e.what()) + "; the subdivision closure failed too: " +
+                           e2.what());
+      }
+    }
+  });
   QuadResult r;
-  arena.execute([&] { r = QuadMesher(domain, fields, options).run(); });
+  r.mesh = assemble(domain, o);
+  r.stats = o.stats;
+  if (options.smooth_iterations > 0)
+    r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
   return r;
 }
 

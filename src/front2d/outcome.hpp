@@ -1,0 +1,31 @@
+// The raw result of one run of the 2-D mesher, before it becomes an ila::Mesh.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "ila/domain.hpp"
+#include "ila/quad.hpp"
+
+namespace ila::front2d {
+
+/// Nodes and quads as the mesher made them, plus what was left open.
+struct Outcome {
+  std::vector<Vec2> nodes;                   ///< every node made (some may be unused)
+  std::vector<Quad> quads;                   ///< quads (counter-clockwise)
+  std::vector<std::vector<Index>> boundary;  ///< the domain's loops as node ids
+  std::vector<std::vector<Index>> leftover;  ///< loops left open (leftover mode only)
+  QuadStats stats;                           ///< what was done
+};
+
+/// Every other vertex of each loop (0, 2, 4, ...): the boundary of the coarse pass.
+Domain2D coarsen(const Domain2D& domain);
+
+/// The last-resort closure (it always finishes on a valid domain): the coarse pass (ILA on
+/// coarsen(fine) at twice the size) left `coarse.leftover` open; those regions are triangulated,
+/// then every quad is split 1 -> 4 and every triangle 1 -> 3 through edge midpoints and centres.
+/// The midpoint of a coarse boundary segment is the skipped fine boundary vertex, so the fine
+/// boundary is kept exactly. Throws MeshingError when a leftover region cannot be triangulated
+/// or the split makes an inverted quad.
+Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse);
+
+}  // namespace ila::front2d

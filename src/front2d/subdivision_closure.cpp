@@ -1,0 +1,161 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "front2d/outcome.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "geometry/triangulate.hpp"
+#include "ila/error.hpp"
+
+namespace ila::front2d {
+
+Domain2D coarsen(const Domain2D& d) {
+  Domain2D c;
+  c.source = d.source;
+  c.curve_names = d.curve_names;
+  for (const auto& l : d.loops) {
+    BoundaryLoop b;
+    for (std::size_t i = 0; i < l.points.size(); i += 2) {
+      b.points.push_back(l.points[i]);
+      b.curve_tags.push_back(l.curve_tags[i]);
+    }
+    c.loops.push_back(std::move(b));
+  }
+  return c;
+}
+
+namespace {
+
+std::string at(Vec2 p) {
+  std::ostringstream s;
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+/// Triangles filling the leftover loops: positive loops are region boundaries, negative ones
+/// holes of the smallest positive loop around them.
+std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const std::string& src) {
+  auto pts_of = [&](const std::vector<Index>& loop) {
+    std::vector<Vec2> p;
+    for (Index n : loop) p.push_back(o.nodes[std::size_t(n)]);
+    return p;
+  };
+  std::vector<double> area;
+  for (const auto& l : o.leftover) area.push_back(signed_area(pts_of(l)));
+  auto inside = [&](const std::vector<Index>& loop, Vec2 q) {
+    const auto p = pts_of(loop);
+    bool in = false;
+    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+      if ((p[i].y > q.y) != (p[j].y > q.y) &&
+          q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+        in = !in;
+    return in;
+  };
+  std::vector<std::vector<std::size_t>> holes_of(o.leftover.size());
+  for (std::size_t h = 0; h < o.leftover.size(); ++h) {
+    if (area[h] >= 0) continue;
+    std::size_t best = o.leftover.size();
+    for (std::size_t r = 0; r < o.leftover.size(); ++r) {
+      if (area[r] <= 0) continue;
+      // a vertex of the hole that is not a vertex of the candidate region
+      for (Index n : o.leftover[h]) {
+        if (std::find(o.leftover[r].begin(), o.leftover[r].end(), n) != o.leftover[r].end())
+          continue;
+        if (inside(o.leftover[r], o.nodes[std::size_t(n)]) &&
+            (best == o.leftover.size() || area[r] < area[best]))
+          best = r;
+        break;
+      }
+    }
+    if (best == o.leftover.size())
+      throw MeshingError(src + ": an open hole loop near " + at(o.nodes[std::size_t(o.leftover[h][0])]) +
+                         " lies in no open region");
+    holes_of[best].push_back(h);
+  }
+  std::vector<std::array<Index, 3>> tris;
+  for (std::size_t r = 0; r < o.leftover.size(); ++r) {
+    if (area[r] <= 0) continue;
+    std::vector<Index> ids = o.leftover[r];
+    std::vector<std::vector<Vec2>> holes;
+    for (std::size_t h : holes_of[r]) {
+      holes.push_back(pts_of(o.leftover[h]));
+      ids.insert(ids.end(), o.leftover[h].begin(), o.leftover[h].end());
+    }
+    auto t = geom::triangulate(pts_of(o.leftover[r]), holes);
+    if (!t)
+      throw MeshingError(src + ": the open region near " +
+                         at(o.nodes[std::size_t(o.leftover[r][0])]) + " cannot be triangulated");
+    for (const auto& tri : *t)
+      tris.push_back({ids[std::size_t(tri[0])], ids[std::size_t(tri[1])], ids[std::size_t(tri[2])]});
+  }
+  return tris;
+}
+
+}  // namespace
+
+Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse) {
+  const auto tris = triangulate_leftover(coarse, fine.source);
+  Outcome out;
+  out.stats = coarse.stats;
+  out.nodes = coarse.nodes;
+  // Coarse boundary node of fine loop l vertex 2i is coarse.boundary[l][i]; the fine vertices
+  // at odd places become the midpoints of the coarse boundary segments.
+  std::map<std::pair<Index, Index>, Index> mid;
+  for (std::size_t l = 0; l < fine.loops.size(); ++l) {
+    const auto& fl = fine.loops[l].points;
+    const auto& cb = coarse.boundary[l];
+    std::vector<Index> fb;
+    for (std::size_t i = 0; i < fl.size(); ++i) {
+      if (i % 2 == 0) {
+        fb.push_back(cb[i / 2]);
+      } else {
+        out.nodes.push_back(fl[i]);
+        fb.push_back(Index(out.nodes.size() - 1));
+        const Index a = cb[i / 2], b = cb[(i / 2 + 1) % cb.size()];
+        mid[std::minmax(a, b)] = fb.back();
+      }
+    }
+    // An odd fine loop cannot be coarsened exactly (its last coarse segment spans one fine one).
+    if (fl.size() % 2) throw MeshingError(fine.source + ": odd boundary loop");
+    out.boundary.push_back(std::move(fb));
+  }
+  auto midpoint = [&](Index a, Index b) {
+    auto key = std::minmax(a, b);
+    auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    out.nodes.push_back(0.5 * (out.nodes[std::size_t(a)] + out.nodes[std::size_t(b)]));
+    const Index id = Index(out.nodes.size() - 1);
+    mid[key] = id;
+    return id;
+  };
+  auto centre = [&](std::initializer_list<Index> ids) {
+    Vec2 c{0, 0};
+    for (Index i : ids) c = c + (1.0 / double(ids.size())) * out.nodes[std::size_t(i)];
+    out.nodes.push_back(c);
+    return Index(out.nodes.size() - 1);
+  };
+  for (const Quad& q : coarse.quads) {
+    const Index m[4] = {midpoint(q[0], q[1]), midpoint(q[1], q[2]), midpoint(q[2], q[3]),
+                        midpoint(q[3], q[0])};
+    const Index c = centre({q[0], q[1], q[2], q[3]});
+    for (int i = 0; i < 4; ++i) out.quads.push_back({q[i], m[i], c, m[(i + 3) % 4]});
+  }
+  for (const auto& t : tris) {
+    const Index m[3] = {midpoint(t[0], t[1]), midpoint(t[1], t[2]), midpoint(t[2], t[0])};
+    const Index c = centre({t[0], t[1], t[2]});
+    for (int i = 0; i < 3; ++i) out.quads.push_back({t[i], m[i], c, m[(i + 2) % 3]});
+  }
+  for (const Quad& q : out.quads) {
+    const std::array<Vec2, 4> p = {out.nodes[std::size_t(q[0])], out.nodes[std::size_t(q[1])],
+                                   out.nodes[std::size_t(q[2])], out.nodes[std::size_t(q[3])]};
+    if (fuzzy::quad_scaled_jacobian(p) <= 0)
+      throw MeshingError(fine.source + ": the subdivision closure made an inverted quad near " +
+                         at(p[0]));
+  }
+  out.stats.subdivision_closure = true;
+  out.stats.closures += tris.size();
+  return out;
+}
+
+}  // namespace ila::front2d
