@@ -220,7 +220,7 @@ Plan plan_step(const Front& front, const LocalInfo& li, const PlanParams& params
     if (p.kind != PlanKind::None && p.score > best.score) best = p;
   };
   // Pattern 0 has the first priority (Table 2).
-  if (front[front[front[front[li.v].next].next].next].next == front[li.v].prev) {
+  if (front[front[front[li.v].next].next].next == front[li.v].prev) {  // a loop of 4
     Plan p = pattern0(c);
     if (p.kind != PlanKind::None) {
       p.category = cat;

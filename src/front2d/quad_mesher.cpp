@@ -5,6 +5,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -687,6 +689,14 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       // triangulated, everything split (see subdivide_coarse).
       const Domain2D coarse = front2d::coarsen(domain);
       const Outcome c = QuadMesher(coarse, fields, first, 2.0, true).run();
+      if (std::getenv("ILA_DEBUG")) {
+        double a = 0;
+        for (const Quad& q : c.quads)
+          a += 0.5 * cross(c.nodes[std::size_t(q[2])] - c.nodes[std::size_t(q[0])],
+                           c.nodes[std::size_t(q[3])] - c.nodes[std::size_t(q[1])]);
+        std::fprintf(stderr, "coarse: %zu quads area %g of %g, %zu leftover\n", c.quads.size(), a,
+                     domain_area(coarse), c.leftover.size());
+      }
       try {
         o = front2d::subdivide_coarse(domain, c);
       } catch (const MeshingError& e2) {

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -52,6 +54,9 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
         in = !in;
     return in;
   };
+  if (std::getenv("ILA_DEBUG"))
+    for (std::size_t i = 0; i < o.leftover.size(); ++i)
+      std::fprintf(stderr, "leftover %zu: %zu segs area %g\n", i, o.leftover[i].size(), area[i]);
   std::vector<std::vector<std::size_t>> holes_of(o.leftover.size());
   for (std::size_t h = 0; h < o.leftover.size(); ++h) {
     if (area[h] >= 0) continue;
