@@ -73,4 +73,9 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
 /// Returns the number of accepted moves.
 std::size_t smooth_quads(Mesh& mesh, int iterations);
 
+/// Untangle inverted (or nearly inverted) quads: each free node of such a quad goes to the point
+/// of a local grid (the fuzzy placement's grid search) that maximises the worst scaled Jacobian
+/// of the quads around it. Returns the number of accepted moves.
+std::size_t untangle_quads(Mesh& mesh, int passes);
+
 }  // namespace ila

@@ -17,6 +17,11 @@ struct Outcome {
   QuadStats stats;                           ///< what was done
 };
 
+/// The domain with each loop started at the vertex (0 or 1) that makes the skipped (odd) vertices
+/// the flattest: sharp corners then stay coarse vertices, so the split quads next to them keep
+/// their shape.
+Domain2D align_for_coarsening(const Domain2D& domain);
+
 /// Every other vertex of each loop (0, 2, 4, ...): the boundary of the coarse pass.
 Domain2D coarsen(const Domain2D& domain);
 
@@ -24,8 +29,8 @@ Domain2D coarsen(const Domain2D& domain);
 /// coarsen(fine) at twice the size) left `coarse.leftover` open; those regions are triangulated,
 /// then every quad is split 1 -> 4 and every triangle 1 -> 3 through edge midpoints and centres.
 /// The midpoint of a coarse boundary segment is the skipped fine boundary vertex, so the fine
-/// boundary is kept exactly. Throws MeshingError when a leftover region cannot be triangulated
-/// or the split makes an inverted quad.
+/// boundary is kept exactly (quads there may come out inverted where the boundary bends sharply;
+/// the caller untangles them). Throws MeshingError when a leftover region cannot be triangulated.
 Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse);
 
 }  // namespace ila::front2d

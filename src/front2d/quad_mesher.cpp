@@ -676,6 +676,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
                      std::to_string(domain.segment_count()) + "); an all-quad mesh needs an even one");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   Outcome o;
+  Domain2D aligned = domain;  // the domain as the outcome's boundary runs (rotated loops)
   arena.execute([&] {
     // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
     // its own pieces fail.
@@ -687,7 +688,8 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       if (!options.fallback) throw;
       // Last resort: ILA at twice the size on every other boundary vertex, leftovers
       // triangulated, everything split (see subdivide_coarse).
-      const Domain2D coarse = front2d::coarsen(domain);
+      aligned = front2d::align_for_coarsening(domain);
+      const Domain2D coarse = front2d::coarsen(aligned);
       const Outcome c = QuadMesher(coarse, fields, first, 2.0, true).run();
       if (std::getenv("ILA_DEBUG")) {
         double a = 0;
@@ -698,7 +700,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
                      domain_area(coarse), c.leftover.size());
       }
       try {
-        o = front2d::subdivide_coarse(domain, c);
+        o = front2d::subdivide_coarse(aligned, c);
       } catch (const MeshingError& e2) {
         if (options.on_failure) {
           Outcome partial = c;
@@ -715,8 +717,26 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     }
   });
   QuadResult r;
-  r.mesh = assemble(domain, o);
+  r.mesh = assemble(aligned, o);
   r.stats = o.stats;
+  if (o.stats.subdivision_closure) {
+    // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
+    // smoothing of the interior nodes (each accepted move raises the local minimum).
+    auto worst = [&] {
+      double w = 1;
+      for (const Quad& q : r.mesh.quads)
+        w = std::min(w, fuzzy::quad_scaled_jacobian(
+                            {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
+                             xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
+      return w;
+    };
+    untangle_quads(r.mesh, 20);
+    if (worst() <= 0 && options.on_failure) options.on_failure(r.mesh, {});
+    if (worst() <= 0)
+      throw MeshingError(domain.source +
+                         ": the subdivision closure left an inverted quad that smoothing cannot "
+                         "untangle (a boundary bend sharper than its segments can follow)");
+  }
   if (options.smooth_iterations > 0)
     r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
   return r;

@@ -52,3 +52,69 @@ std::size_t smooth_quads(Mesh& mesh, int iterations) {
 }
 
 }  // namespace ila
+
+#include "fuzzy/grid_search.hpp"
+
+namespace ila {
+
+std::size_t untangle_quads(Mesh& mesh, int passes) {
+  const std::size_t n = mesh.nodes.size();
+  std::vector<char> fixed(n, 0);
+  for (const Seg& s : mesh.segs) fixed[std::size_t(s[0])] = fixed[std::size_t(s[1])] = 1;
+  std::vector<std::vector<Index>> around(n);
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+    for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
+  auto sj = [&](Index q) {
+    const Quad& Q = mesh.quads[std::size_t(q)];
+    return fuzzy::quad_scaled_jacobian({xy(mesh.nodes[std::size_t(Q[0])]), xy(mesh.nodes[std::size_t(Q[1])]),
+                                        xy(mesh.nodes[std::size_t(Q[2])]), xy(mesh.nodes[std::size_t(Q[3])])});
+  };
+  std::size_t moves = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    // Free nodes of inverted quads, then (after the first passes) their neighbours too.
+    std::vector<char> want(n, 0);
+    bool any = false;
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+      if (sj(Index(q)) <= 0.05) {
+        any = true;
+        for (Index v : mesh.quads[q]) {
+          want[std::size_t(v)] = 1;
+          if (pass >= 2)
+            for (Index r : around[std::size_t(v)])
+              for (Index w : mesh.quads[std::size_t(r)]) want[std::size_t(w)] = 1;
+        }
+      }
+    if (!any) break;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!want[v] || fixed[v] || around[v].empty()) continue;
+      auto worst = [&] {
+        double w = 1;
+        for (Index q : around[v]) w = std::min(w, sj(q));
+        return w;
+      };
+      double ext = 0;
+      for (Index q : around[v])
+        for (Index w : mesh.quads[std::size_t(q)])
+          ext = std::max(ext, norm(mesh.nodes[std::size_t(w)] - mesh.nodes[v]));
+      const Vec3 old = mesh.nodes[v];
+      const double before = worst();
+      // The fuzzy grid search, with the worst scaled Jacobian around the node as the score.
+      fuzzy::LocalFrame frame{xy(old), {ext, 0}, {0, ext}};
+      fuzzy::GridOptions go;
+      go.grain = std::size_t(1) << 20;
+      auto best = fuzzy::grid_search(frame, go, [&](Vec2 p) {
+        mesh.nodes[v] = {p.x, p.y, old.z};
+        const double w = worst();
+        mesh.nodes[v] = old;
+        return 2.0 + w;  // > 0 everywhere: the argmax is the best worst
+      });
+      if (best && best->score - 2.0 > before) {
+        mesh.nodes[v] = {best->point.x, best->point.y, old.z};
+        ++moves;
+      }
+    }
+  }
+  return moves;
+}
+
+}  // namespace ila
