@@ -89,6 +89,8 @@ const char* kReadable = ".msh, .vtk, .vtu, .obj, .off";
 }  // namespace
 
 Mesh read_mesh(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
   std::string ext = extension(path);
   Format f = by_extension(ext);
   if (f == Format::Unknown)

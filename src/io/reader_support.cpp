@@ -23,14 +23,21 @@ bool is_space(char c) {
 }
 }  // namespace
 
+/// Messages are one printable line whatever bytes the file held.
+static std::string one_line(std::string s) {
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32) c = '?';
+  return s;
+}
+
 void Cursor::fail(const std::string& problem) const {
   std::size_t line = 1 + static_cast<std::size_t>(std::count(
                              text_.begin(), text_.begin() + static_cast<long>(pos_), '\n'));
-  throw InputError(fmt::format("{}: {} (line {})", path_, problem, line));
+  throw InputError(one_line(fmt::format("{}: {} (line {})", path_, problem, line)));
 }
 
 void Cursor::fail_file(const std::string& problem) const {
-  throw InputError(fmt::format("{}: {}", path_, problem));
+  throw InputError(one_line(fmt::format("{}: {}", path_, problem)));
 }
 
 void Cursor::truncated(const char* what) const {
@@ -116,8 +123,7 @@ std::size_t Cursor::count(const char* what, std::size_t min_bytes) {
 void Cursor::check_count(std::size_t n, std::size_t min_bytes, const char* what) const {
   if (min_bytes == 0) min_bytes = 1;
   if (n > left() / min_bytes)
-    fail(fmt::format("{} {} is more than the rest of the file can hold (truncated or corrupt)",
-                     what, n));
+    fail(fmt::format("truncated file: {} {} is more than the rest of the file can hold", what, n));
 }
 
 void Cursor::expect(std::string_view want) {

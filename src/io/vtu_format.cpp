@@ -149,14 +149,20 @@ struct ArrayReader {
     std::string type = tag.attrs.count("type") ? tag.attrs.at("type") : "";
     std::vector<double> v;
     if (format == "ascii") {
-      c.seek(tag.content);
+      // Numbers run up to the next tag: a cursor over the text that ends there.
+      std::size_t end = std::min(c.text().find('<', tag.content), c.text().size());
+      Cursor a(c.text().substr(0, end), c.path());
+      a.seek(tag.content);
       if (n == kAll) {
-        while (!c.at_end() && c.text()[c.pos()] != '<') v.push_back(c.real("array value"));
+        while (!a.at_end()) v.push_back(a.real("array value"));
         return v;
       }
-      c.check_count(n, 2, "number of array values");
-      v.reserve(n);
-      for (std::size_t i = 0; i < n; ++i) v.push_back(c.real("array value"));
+      v.reserve(std::min<std::size_t>(n, a.left() / 2 + 1));
+      for (std::size_t i = 0; i < n; ++i) {
+        if (a.at_end()) a.fail(fmt::format("DataArray holds {} values, {} expected", i, n));
+        v.push_back(a.real("array value"));
+      }
+      if (!a.at_end()) a.fail(fmt::format("DataArray holds more than {} values", n));
       return v;
     }
     if (format == "appended")

@@ -118,12 +118,19 @@ inline Mesh hex_pair() {
   return m;
 }
 
-/// Expect two meshes to be identical (kind, nodes, elements, tags; names when `names`).
-inline void expect_same(const Mesh& a, const Mesh& b, bool names = true, bool segs = true) {
+/// Expect two meshes to be identical (kind, nodes, elements, tags; names when `names`). Node
+/// coordinates must be equal, or within `tol` (Gmsh's ASCII output has 16 digits, not 17).
+inline void expect_same(const Mesh& a, const Mesh& b, bool names = true, bool segs = true,
+                        double tol = 0) {
   EXPECT_EQ(a.kind, b.kind);
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
-  for (std::size_t i = 0; i < a.nodes.size(); ++i)
-    EXPECT_EQ(a.nodes[i], b.nodes[i]) << "node " << i;
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+    if (tol == 0) {
+      EXPECT_EQ(a.nodes[i], b.nodes[i]) << "node " << i;
+    } else {
+      EXPECT_LE(norm(a.nodes[i] - b.nodes[i]), tol) << "node " << i;
+    }
+  }
   if (segs) {
     EXPECT_EQ(a.segs, b.segs);
     EXPECT_EQ(a.seg_tags, b.seg_tags);
