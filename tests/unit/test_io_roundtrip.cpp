@@ -111,6 +111,33 @@ TEST(IoOrientation, PlanarQuadsBecomeCounterClockwise) {
   }
 }
 
+TEST(IoOrientation, BoundarySegmentsGetTheDomainOnTheirLeft) {
+  ScratchDir dir;
+  Mesh m = planar_grid();
+  Mesh bad = m;
+  std::swap(bad.segs[0][0], bad.segs[0][1]);
+  std::swap(bad.segs[3][0], bad.segs[3][1]);
+  EXPECT_EQ(through(bad, dir, "s.msh").segs, m.segs);
+}
+
+TEST(IoOrientation, SurfaceGetsConsistentOutwardNormals) {
+  ScratchDir dir;
+  Mesh m = cube_surface();
+  Mesh inward = m;
+  for (Quad& q : inward.quads) std::swap(q[1], q[3]);
+  EXPECT_EQ(through(inward, dir, "in.obj").quads, m.quads);
+  Mesh mixed = m;
+  std::swap(mixed.quads[0][1], mixed.quads[0][3]);
+  std::swap(mixed.quads[3][1], mixed.quads[3][3]);
+  EXPECT_EQ(through(mixed, dir, "mixed.vtu").quads, m.quads);
+  Mesh open = m;  // an open surface is made consistent, with the first quad's orientation
+  open.quads.pop_back();
+  open.quad_tags.pop_back();
+  Mesh open_bad = open;
+  std::swap(open_bad.quads[2][1], open_bad.quads[2][3]);
+  EXPECT_EQ(through(open_bad, dir, "open.off").quads, open.quads);
+}
+
 TEST(IoOrientation, InvertedHexesAndInwardFacesAreFlipped) {
   ScratchDir dir;
   Mesh m = hex_pair();
