@@ -101,7 +101,8 @@ class MshReader {
   void header();
   void physical_names();
   void entities41();
-  void nodes22();
+  /// $Nodes of MSH 2 (or ASCII $ParametricNodes, whose lines end with the parametric data).
+  void nodes22(bool parametric);
   void nodes41();
   void elements22();
   void elements41();
@@ -238,7 +239,7 @@ void MshReader::entities41() {
     }
 }
 
-void MshReader::nodes22() {
+void MshReader::nodes22(bool parametric) {
   std::size_t n = c_.count("number of nodes", binary_ ? 28 : 8);
   if (binary_) c_.skip_newline();
   for (std::size_t i = 0; i < n; ++i) {
@@ -247,6 +248,7 @@ void MshReader::nodes22() {
     p.x = read_real("node coordinate");
     p.y = read_real("node coordinate");
     p.z = read_real("node coordinate");
+    if (parametric) c_.line();  // entity dimension, entity tag, parametric coordinates
     b_.add_node(tag, p);
   }
 }
@@ -368,9 +370,10 @@ Mesh MshReader::run() {
     } else if (name == "Entities" && version_ == 41) {
       if (binary_) c_.skip_newline();
       entities41();
-    } else if (name == "Nodes") {
+    } else if (name == "Nodes" || (name == "ParametricNodes" && version_ == 2)) {
       if (have_nodes) c_.fail("second $Nodes section");
-      version_ == 2 ? nodes22() : nodes41();
+      if (name == "ParametricNodes" && binary_) c_.fail("binary $ParametricNodes not supported");
+      version_ == 2 ? nodes22(name == "ParametricNodes") : nodes41();
       have_nodes = true;
     } else if (name == "Elements") {
       if (have_elements) c_.fail("second $Elements section");

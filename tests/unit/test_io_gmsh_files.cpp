@@ -132,6 +132,21 @@ TEST(IoGmshFiles, ExtrudedHexBoxInEveryVariantReadsTheSame) {
   }
 }
 
+TEST(IoGmshFiles, ParametricNodesAreRead) {
+  Mesh ref = read_mesh(fixture("square_41.msh"));
+  for (const char* f : {"square_41_param.msh", "square_22_param.msh"}) {
+    SCOPED_TRACE(f);
+    expect_same(ref, read_mesh(fixture(f)), true, true, 1e-15);
+  }
+}
+
+TEST(IoGmshFiles, SecondOrderMeshIsRejected) {
+  std::string msg = error_of([] { read_mesh(fixture("square_o2.msh")); });
+  EXPECT_NE(msg.find("contains 16 3-node lines and 16 8-node quadrangles; ilamesh needs all-quad"),
+            std::string::npos)
+      << msg;
+}
+
 TEST(IoGmshFiles, TriangleMeshIsRejectedWithACount) {
   std::string msg = error_of([] { read_mesh(fixture("tri_41.msh")); });
   EXPECT_NE(msg.find("tri_41.msh: contains "), std::string::npos) << msg;
