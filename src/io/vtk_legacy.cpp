@@ -1,8 +1,11 @@
-// VTK legacy (.vtk) ASCII: unstructured grids (classic and 5.1 OFFSETS/CONNECTIVITY cells) and
-// polydata; tags travel as the integer cell field "tag" (meshio's "gmsh:physical" is also read).
+// VTK legacy (.vtk): reads ASCII and BINARY (big-endian) unstructured grids (classic and 5.1
+// OFFSETS/CONNECTIVITY cells) and polydata; writes ASCII. Tags travel as the integer cell field
+// "tag" (meshio's "gmsh:physical" is also read).
 #include <fmt/format.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 
 #include "io/format_detail.hpp"
@@ -18,16 +21,77 @@ struct Cells {
   std::vector<long long> types;       ///< VTK cell types
 };
 
-/// Read "n size" then n cells "k i1 .. ik" (classic layout).
-void read_classic_cells(Cursor& c, Cells& cells, long long implicit_type) {
+/// Numbers of a VTK legacy file: ASCII tokens, or raw big-endian values after the header line.
+struct Values {
+  Cursor& c;                                               ///< the file
+  bool binary = false;                                     ///< BINARY file
+  bool swap = std::endian::native == std::endian::little;  ///< binary data is big-endian
+
+  /// Bytes per value of a VTK type name (0: unknown).
+  static std::size_t size_of(std::string_view t) {
+    if (t == "unsigned_char" || t == "char") return 1;
+    if (t == "unsigned_short" || t == "short") return 2;
+    if (t == "unsigned_int" || t == "int" || t == "float") return 4;
+    if (t == "unsigned_long" || t == "long" || t == "double" || t == "vtktypeint64" ||
+        t == "vtktypeuint64" || t == "vtkIdType")
+      return 8;
+    return 0;
+  }
+  /// Start a data block of n values of `type`: check it fits, and in binary files move past the
+  /// header line's newline (the data starts right after it).
+  void begin(std::size_t n, std::string_view type, const char* what) {
+    std::size_t size = size_of(type);
+    if (binary && size == 0)
+      c.fail(fmt::format("VTK data type '{}' not supported", std::string(type.substr(0, 20))));
+    if (binary) c.skip_newline();
+    c.check_count(n, binary ? size : 2, what);
+  }
+  /// One value as a double (finite).
+  double real(std::string_view type, const char* what) {
+    if (!binary) return c.real(what);
+    double v = 0;
+    if (type == "float")
+      v = c.binary<float>(swap, what);
+    else if (type == "double")
+      v = c.binary<double>(swap, what);
+    else
+      v = static_cast<double>(integer(type, what));
+    if (!std::isfinite(v)) c.fail(fmt::format("NaN or infinite {}", what));
+    return v;
+  }
+  /// One value as an integer.
+  long long integer(std::string_view type, const char* what) {
+    if (!binary) return c.integer(what);
+    if (type == "unsigned_char") return c.binary<std::uint8_t>(swap, what);
+    if (type == "char") return c.binary<std::int8_t>(swap, what);
+    if (type == "unsigned_short") return c.binary<std::uint16_t>(swap, what);
+    if (type == "short") return c.binary<std::int16_t>(swap, what);
+    if (type == "unsigned_int") return c.binary<std::uint32_t>(swap, what);
+    if (type == "int") return c.binary<std::int32_t>(swap, what);
+    if (type == "float" || type == "double") {
+      double v = real(type, what);
+      if (std::abs(v) > 9e18) c.fail(fmt::format("{} out of range", what));
+      return std::llround(v);
+    }
+    auto v = c.binary<std::int64_t>(swap, what);  // 8-byte integer types
+    return static_cast<long long>(v);
+  }
+};
+
+/// Read "n size" then n cells "k i1 .. ik" (classic layout; binary: 4-byte ints).
+void read_classic_cells(Values& d, Cells& cells, long long implicit_type) {
+  Cursor& c = d.c;
   std::size_t n = c.count("number of cells", 4);
   std::size_t size = c.count("cell list size", 2);
+  d.begin(size, "int", "cell list size");
+  if (n > size) c.fail("more cells than cell list entries");
   std::size_t used = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = c.count("cell size", 2);
-    used += k + 1;
-    if (used > size) c.fail("cell list longer than its declared size");
-    for (std::size_t j = 0; j < k; ++j) cells.conn.push_back(c.integer("cell point index"));
+    long long k = d.integer("int", "cell size");
+    if (k < 0 || static_cast<std::size_t>(k) >= size - used)
+      c.fail("cell list longer than its declared size");
+    used += static_cast<std::size_t>(k) + 1;
+    for (long long j = 0; j < k; ++j) cells.conn.push_back(d.integer("int", "cell point index"));
     cells.offsets.push_back(static_cast<long long>(cells.conn.size()));
     if (implicit_type >= 0) {
       long long t = implicit_type;
@@ -40,16 +104,19 @@ void read_classic_cells(Cursor& c, Cells& cells, long long implicit_type) {
 }
 
 /// Read VTK 5.1 cells: "CELLS nOffsets nConn" OFFSETS type ... CONNECTIVITY type ...
-void read_51_cells(Cursor& c, Cells& cells) {
+void read_51_cells(Values& d, Cells& cells) {
+  Cursor& c = d.c;
   std::size_t no = c.count("number of offsets", 2);
   std::size_t nc = c.count("connectivity size", 2);
   c.expect("OFFSETS");
-  c.token("offsets type");
+  std::string type(c.token("offsets type"));
+  d.begin(no, type, "number of offsets");
   cells.offsets.clear();
-  for (std::size_t i = 0; i < no; ++i) cells.offsets.push_back(c.integer("cell offset"));
+  for (std::size_t i = 0; i < no; ++i) cells.offsets.push_back(d.integer(type, "cell offset"));
   c.expect("CONNECTIVITY");
-  c.token("connectivity type");
-  for (std::size_t i = 0; i < nc; ++i) cells.conn.push_back(c.integer("cell point index"));
+  type = c.token("connectivity type");
+  d.begin(nc, type, "connectivity size");
+  for (std::size_t i = 0; i < nc; ++i) cells.conn.push_back(d.integer(type, "cell point index"));
   if (cells.offsets.empty() || cells.offsets.front() != 0 ||
       cells.offsets.back() != static_cast<long long>(nc))
     c.fail("cell offsets do not match the connectivity");
@@ -57,16 +124,22 @@ void read_51_cells(Cursor& c, Cells& cells) {
     if (cells.offsets[i] < cells.offsets[i - 1]) c.fail("cell offsets decrease");
 }
 
-/// Values of a data array (n * ncomp numbers); kept when `keep` (as integers).
-void read_values(Cursor& c, std::size_t n, std::vector<int>* keep) {
-  c.check_count(n, 2, "number of data values");
+/// Values of a data array (n numbers of `type`); kept when `keep` (as integers).
+void read_values(Values& d, std::size_t n, std::string_view type, std::vector<int>* keep) {
+  d.begin(n, type, "number of data values");
   for (std::size_t i = 0; i < n; ++i) {
-    double v = c.real("data value");
+    double v = d.real(type, "data value");
     if (keep) {
-      if (std::abs(v) > 2e9) c.fail("tag value out of range");
+      if (std::abs(v) > 2e9) d.c.fail("tag value out of range");
       keep->push_back(static_cast<int>(std::lround(v)));
     }
   }
+}
+
+/// Product of two counts, failing instead of overflowing.
+std::size_t times(Cursor& c, std::size_t a, std::size_t b) {
+  if (b != 0 && a > c.text().size() / b) c.fail("truncated file: data larger than the file");
+  return a * b;
 }
 
 }  // namespace
@@ -79,9 +152,9 @@ Mesh read_vtk(std::string_view text, const std::string& path) {
   bool v5 = first.size() > 23 && first[23] >= '5' && first[23] <= '9';
   c.line();  // title
   std::string_view fmt_tok = c.token("ASCII or BINARY");
-  if (fmt_tok == "BINARY") c.fail_file("binary VTK legacy files are not supported; save as ASCII");
-  if (fmt_tok != "ASCII")
-    c.fail(fmt::format("expected ASCII, found '{}'", std::string(fmt_tok.substr(0, 20))));
+  if (fmt_tok != "ASCII" && fmt_tok != "BINARY")
+    c.fail(fmt::format("expected ASCII or BINARY, found '{}'", std::string(fmt_tok.substr(0, 20))));
+  Values d{c, fmt_tok == "BINARY"};
   c.expect("DATASET");
   std::string dataset(c.token("dataset type"));
   if (dataset != "UNSTRUCTURED_GRID" && dataset != "POLYDATA")
@@ -96,30 +169,35 @@ Mesh read_vtk(std::string_view text, const std::string& path) {
   bool tags_are_tag = false;  // tags came from an array named "tag" (preferred)
   std::size_t section = 0;    // values per array in the current CELL_DATA / POINT_DATA
   bool in_cells = false;
+  auto wanted = [&](const std::string& name, std::size_t ncomp) {
+    return in_cells && ncomp == 1 && (name == "tag" || (name == "gmsh:physical" && !tags_are_tag));
+  };
   while (!c.at_end()) {
     std::string key(c.token("a keyword"));
     if (key == "POINTS") {
-      npoints = c.count("number of points", 6);
-      c.token("point type");
+      npoints = c.count("number of points", d.binary ? 12 : 6);
+      std::string type(c.token("point type"));
+      d.begin(times(c, npoints, 3), type, "number of points");
       for (std::size_t i = 0; i < npoints; ++i) {
         Vec3 p;
-        p.x = c.real("point coordinate");
-        p.y = c.real("point coordinate");
-        p.z = c.real("point coordinate");
+        p.x = d.real(type, "point coordinate");
+        p.y = d.real(type, "point coordinate");
+        p.z = d.real(type, "point coordinate");
         b.add_node(static_cast<long long>(i), p);
       }
       have_points = true;
     } else if (key == "CELLS" && !poly) {
-      v5 ? read_51_cells(c, cells) : read_classic_cells(c, cells, -1);
+      v5 ? read_51_cells(d, cells) : read_classic_cells(d, cells, -1);
     } else if (key == "CELL_TYPES") {
-      std::size_t n = c.count("number of cell types", 2);
-      for (std::size_t i = 0; i < n; ++i) cells.types.push_back(c.integer("cell type"));
+      std::size_t n = c.count("number of cell types", d.binary ? 4 : 2);
+      d.begin(n, "int", "number of cell types");
+      for (std::size_t i = 0; i < n; ++i) cells.types.push_back(d.integer("int", "cell type"));
     } else if (poly && (key == "POLYGONS" || key == "LINES" || key == "VERTICES" ||
                         key == "TRIANGLE_STRIPS")) {
       long long t = key == "POLYGONS" ? 7 : key == "LINES" ? 4 : key == "VERTICES" ? 2 : 6;
       if (v5) {
         Cells part;
-        read_51_cells(c, part);
+        read_51_cells(d, part);
         for (std::size_t i = 0; i + 1 < part.offsets.size(); ++i) {
           long long k = part.offsets[i + 1] - part.offsets[i];
           cells.types.push_back(t == 7 && k == 4 ? 9 : t == 4 && k == 2 ? 3 : t);
@@ -128,24 +206,23 @@ Mesh read_vtk(std::string_view text, const std::string& path) {
           cells.offsets.push_back(static_cast<long long>(cells.conn.size()));
         }
       } else {
-        read_classic_cells(c, cells, t);
+        read_classic_cells(d, cells, t);
       }
     } else if (key == "CELL_DATA" || key == "POINT_DATA") {
-      section = c.count("number of data values", 2);
+      section = c.count("number of data values", d.binary ? 1 : 2);
       in_cells = key == "CELL_DATA";
     } else if (key == "SCALARS") {
       std::string name(c.token("array name"));
-      c.token("array type");
+      std::string type(c.token("array type"));
       std::size_t ncomp = 1;
       if (!c.at_line_end()) ncomp = c.count("number of components", 1);
       if (c.peek() == "LOOKUP_TABLE") {
         c.token("LOOKUP_TABLE");
         c.token("lookup table name");
       }
-      bool take =
-          in_cells && ncomp == 1 && (name == "tag" || (name == "gmsh:physical" && !tags_are_tag));
+      bool take = wanted(name, ncomp);
       if (take) tags.clear();
-      read_values(c, section * ncomp, take ? &tags : nullptr);
+      read_values(d, times(c, section, ncomp), type, take ? &tags : nullptr);
       tags_are_tag = tags_are_tag || (take && name == "tag");
     } else if (key == "FIELD") {
       c.token("field name");
@@ -154,40 +231,46 @@ Mesh read_vtk(std::string_view text, const std::string& path) {
         std::string name(c.token("array name"));
         std::size_t ncomp = c.count("number of components", 1);
         std::size_t ntuples = c.count("number of tuples", 1);
-        c.token("array type");
-        bool take =
-            in_cells && ncomp == 1 && (name == "tag" || (name == "gmsh:physical" && !tags_are_tag));
+        std::string type(c.token("array type"));
+        bool take = wanted(name, ncomp);
         if (take) tags.clear();
-        c.check_count(ntuples, 2 * ncomp, "number of tuples");
-        read_values(c, ncomp * ntuples, take ? &tags : nullptr);
+        read_values(d, times(c, ncomp, ntuples), type, take ? &tags : nullptr);
         tags_are_tag = tags_are_tag || (take && name == "tag");
+        if (c.peek() == "METADATA") {
+          c.token("METADATA");
+          c.line();
+          while (c.left() > 0) {
+            std::string_view l = c.line();
+            if (l.find_first_not_of(" \t\r") == std::string_view::npos) break;
+          }
+        }
       }
-    } else if (key == "VECTORS" || key == "NORMALS") {
+    } else if (key == "VECTORS" || key == "NORMALS" || key == "TENSORS") {
       c.token("array name");
-      c.token("array type");
-      c.check_count(section, 6, "number of data values");
-      read_values(c, 3 * section, nullptr);
-    } else if (key == "TENSORS") {
-      c.token("array name");
-      c.token("array type");
-      c.check_count(section, 18, "number of data values");
-      read_values(c, 9 * section, nullptr);
-    } else if (key == "TEXTURE_COORDINATES" || key == "COLOR_SCALARS") {
+      std::string type(c.token("array type"));
+      read_values(d, times(c, section, key == "TENSORS" ? 9 : 3), type, nullptr);
+    } else if (key == "TEXTURE_COORDINATES") {
       c.token("array name");
       std::size_t dim = c.count("number of components", 1);
-      if (key == "TEXTURE_COORDINATES") c.token("array type");
-      c.check_count(section, 2 * dim, "number of data values");
-      read_values(c, dim * section, nullptr);
+      std::string type(c.token("array type"));
+      read_values(d, times(c, section, dim), type, nullptr);
+    } else if (key == "COLOR_SCALARS") {
+      c.token("array name");
+      std::size_t dim = c.count("number of components", 1);
+      if (d.binary)
+        read_values(d, times(c, section, dim), "unsigned_char", nullptr);
+      else
+        read_values(d, times(c, section, dim), "float", nullptr);
     } else if (key == "LOOKUP_TABLE") {
       c.token("lookup table name");
-      std::size_t n = c.count("lookup table size", 8);
-      read_values(c, 4 * n, nullptr);
+      std::size_t n = c.count("lookup table size", 4);
+      read_values(d, times(c, n, 4), d.binary ? "unsigned_char" : "float", nullptr);
     } else if (key == "METADATA") {
       // Skip until an empty line (VTK 5 metadata block).
       c.line();
       while (c.left() > 0) {
         std::string_view l = c.line();
-        if (l.find_first_not_of(" \t") == std::string_view::npos) break;
+        if (l.find_first_not_of(" \t\r") == std::string_view::npos) break;
       }
     } else {
       c.fail(fmt::format("unexpected VTK keyword '{}'", key.substr(0, 40)));

@@ -164,8 +164,9 @@ TEST(IoBadInput, UnsupportedVariants) {
              "MSH 4.0 is not supported");
   EXPECT_HAS(read_error(dir, "v2.msh", with(kMsh22, "2.2 0 8", "3.0 0 8")),
              "unsupported MSH version '3.0'");
-  EXPECT_HAS(read_error(dir, "v.vtk", with(kVtk, "ASCII", "BINARY")),
-             "binary VTK legacy files are not supported");
+  EXPECT_HAS(read_error(dir, "v.vtk", with(kVtk, "UNSTRUCTURED_GRID", "STRUCTURED_POINTS")),
+             "VTK dataset STRUCTURED_POINTS not supported");
+  EXPECT_HAS(read_error(dir, "v2.vtk", with(kVtk, "ASCII", "ASCI")), "expected ASCII or BINARY");
   EXPECT_HAS(
       read_error(dir, "v.vtu",
                  with(kVtu, "format=\"ascii\">0 0 0", "format=\"appended\" offset=\"0\">0 0 0")),
@@ -224,7 +225,10 @@ TEST(IoBadInput, RandomMutationsGiveMeshOrInputError) {
       {"m.vtk", get(out.file("ref.vtk"))},
       {"m.vtu", get(out.file("ref.vtu"))},
       {"m.obj", get(out.file("ref.obj"))},
-      {"m.off", kOff}};
+      {"m.off", kOff},
+      {"b.vtk", get(fixture("box_meshio_42_bin.vtk"))},
+      {"b2.vtk", get(fixture("square_meshio_51_bin.vtk"))},
+      {"b.vtu", get(fixture("box_meshio_raw_bin.vtu"))}};
   const char bytes[] = {'0', '9', '-', ' ', '\n', '$', '<', '>', '"', '\0', '\xff', 'e', '.'};
   int accepted = 0, rejected = 0;
   for (const auto& [name, text] : inputs) {

@@ -1,11 +1,12 @@
-// Readers on files made by Gmsh (committed fixtures from tests/data/io/*.geo) and on binary files
-// of both byte orders.
+// Readers on files made by Gmsh (committed fixtures from tests/data/io/*.geo), on binary files of
+// both byte orders, and on binary VTK / VTU files written by meshio from those fixtures.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstring>
 #include <set>
 
+#include "io/format_detail.hpp"
 #include "test_io_util.hpp"
 
 using namespace ila;
@@ -173,4 +174,25 @@ TEST(IoGmshFiles, BadByteOrderMarkerIsRejected) {
   put(dir.file("m.msh"), s);
   std::string msg = error_of([&] { read_mesh(dir.file("m.msh")); });
   EXPECT_NE(msg.find("bad byte-order marker"), std::string::npos) << msg;
+}
+
+TEST(IoMeshioFiles, BinaryVtkAndVtuFromMeshio) {
+  for (const char* f : {"box_meshio_42_bin.vtk", "box_meshio_raw_bin.vtu"}) {
+    SCOPED_TRACE(f);
+    Mesh m = read_mesh(fixture(f));
+    EXPECT_EQ(m.kind, MeshKind::Volume);
+    EXPECT_EQ(m.nodes.size(), 48u);
+    EXPECT_EQ(m.hexes.size(), 18u);
+    EXPECT_EQ(m.quads.size(), 42u);
+    EXPECT_EQ(std::count(m.quad_tags.begin(), m.quad_tags.end(), 3), 24);  // gmsh:physical
+    EXPECT_EQ(std::count(m.hex_tags.begin(), m.hex_tags.end(), 10), 18);
+    double volume = 0;
+    for (const Hex& h : m.hexes) volume += ila::io::hex_volume(m, h);
+    EXPECT_NEAR(volume, 0.5, 1e-12);
+  }
+  Mesh sq = read_mesh(fixture("square_meshio_51_bin.vtk"));
+  EXPECT_EQ(sq.kind, MeshKind::Planar);
+  EXPECT_EQ(sq.quads.size(), 16u);
+  EXPECT_EQ(sq.segs.size(), 16u);
+  EXPECT_EQ(std::set<int>(sq.seg_tags.begin(), sq.seg_tags.end()), (std::set<int>{11, 12, 13, 14}));
 }
