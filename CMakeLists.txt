@@ -51,6 +51,9 @@ target_include_directories(ila
 target_link_libraries(ila PRIVATE $<BUILD_INTERFACE:ila_flags> Eigen3::Eigen TBB::tbb muparser::muparser
                       nlohmann_json::nlohmann_json fmt::fmt ${GMSH_LIBRARY})
 target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
+# zlib: src/io reads zlib-compressed .vtu (meshio's and ParaView's default).
+find_package(ZLIB REQUIRED)
+target_link_libraries(ila PRIVATE ZLIB::ZLIB)
 
 # The command-line tool.
 file(GLOB ILA_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)

@@ -1,9 +1,12 @@
-// VTK XML unstructured grid (.vtu): inline ASCII arrays are read and written; inline base64
-// "binary" arrays without compression are read too. Appended and compressed data are rejected.
+// VTK XML unstructured grid (.vtu): written with inline ASCII arrays; read from ASCII, inline
+// base64 and appended (raw or base64) arrays, zlib-compressed or not (meshio's and ParaView's
+// defaults).
 #include <fmt/format.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iterator>
 
 #include "io/format_detail.hpp"
@@ -137,13 +140,110 @@ constexpr std::size_t kAll = static_cast<std::size_t>(-1);
 
 /// Reads the numbers of one DataArray element.
 struct ArrayReader {
-  Cursor& c;                ///< the file
-  const XmlTag& tag;        ///< the DataArray tag
-  std::string header_type;  ///< UInt32 or UInt64 (size prefix of binary blocks)
-  bool compressed = false;  ///< the file declares a compressor
+  Cursor& c;                           ///< the file
+  const XmlTag& tag;                   ///< the DataArray tag
+  std::string header_type = "UInt32";  ///< UInt32 or UInt64 (size prefix of binary blocks)
+  bool compressed = false;             ///< the file declares a compressor
+
+  std::string_view appended = {};  ///< raw bytes after the '_' of <AppendedData> (may be empty)
+  bool appended_base64 = false;    ///< <AppendedData encoding="base64">
+  std::uint64_t max_bytes =
+      UINT64_MAX;  ///< no array of the piece can need more (decompression cap)
+
+  /// An integer of the block header (UInt32 or UInt64, little-endian) at byte i of `h`.
+  std::uint64_t header_at(std::string_view h, std::size_t i) const {
+    std::size_t hs = header_type == "UInt64" ? 8 : 4;
+    if (h.size() < (i + 1) * hs) c.fail("binary DataArray header truncated");
+    std::uint64_t v = 0;
+    std::memcpy(&v, h.data() + i * hs, hs);
+    return v;
+  }
+  /// Decode exactly `bytes` bytes of base64 from the start of `src` (fails if too short).
+  std::string decode(std::string_view src, std::uint64_t bytes) const {
+    std::uint64_t chars = (bytes + 2) / 3 * 4;
+    if (chars > src.size()) c.fail("binary DataArray shorter than its declared size");
+    std::string out;
+    if (!base64(src.substr(0, static_cast<std::size_t>(chars)), out))
+      c.fail("bad base64 data in DataArray");
+    return out;
+  }
+  /// The array's raw bytes: inline base64 or appended (raw or base64), optionally zlib-compressed
+  /// in VTK's blocked layout (header: blocks, block size, last block size, compressed sizes).
+  std::string payload(bool in_appended) const {
+    std::size_t hs = header_type == "UInt64" ? 8 : 4;
+    std::string_view src;
+    bool encoded = true;
+    if (in_appended) {
+      if (appended.empty()) c.fail("appended DataArray without <AppendedData>");
+      auto it = tag.attrs.find("offset");
+      if (it == tag.attrs.end()) c.fail("appended DataArray without offset");
+      Cursor num(it->second, c.path());
+      long long off = num.integer("offset");
+      if (off < 0 || static_cast<std::size_t>(off) >= appended.size())
+        c.fail(fmt::format("appended DataArray offset {} outside the data", off));
+      src = appended.substr(static_cast<std::size_t>(off));
+      encoded = appended_base64;
+    } else {
+      std::size_t end = c.text().find('<', tag.content);
+      if (end == std::string_view::npos) c.fail("unterminated DataArray");
+      src = c.text().substr(tag.content, end - tag.content);
+      std::size_t b = 0;
+      while (b < src.size() && std::isspace(static_cast<unsigned char>(src[b]))) ++b;
+      src.remove_prefix(b);
+    }
+    // Raw (appended) data is read in place; base64 is decoded span by span.
+    auto take = [&](std::size_t from, std::uint64_t bytes) -> std::string {
+      if (!encoded) {
+        if (from > src.size() || bytes > src.size() - from)
+          c.fail("binary DataArray shorter than its declared size");
+        return std::string(src.substr(from, static_cast<std::size_t>(bytes)));
+      }
+      return decode(src, from + bytes).substr(from);
+    };
+    if (!compressed) {
+      std::uint64_t nbytes = header_at(take(0, hs), 0);
+      return take(hs, nbytes);
+    }
+    std::uint64_t blocks = header_at(take(0, hs), 0);
+    if (blocks > src.size()) c.fail("bad compressed DataArray header");
+    std::size_t head = static_cast<std::size_t>(3 + blocks) * hs;
+    std::string h = take(0, head);
+    std::uint64_t block_size = header_at(h, 1), last = header_at(h, 2), total = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      std::uint64_t csize = header_at(h, 3 + k);
+      if (csize > src.size() || total + csize > src.size())
+        c.fail("bad compressed DataArray header");
+      total += csize;
+    }
+    // Uncompressed size: full blocks plus the last (partial) one; capped, without overflow.
+    std::uint64_t tail = blocks == 0 ? 0 : last != 0 ? last : block_size;
+    if (tail > max_bytes || (blocks > 1 && block_size > (max_bytes - tail) / (blocks - 1)))
+      c.fail("compressed DataArray larger than its piece can need");
+    // Base64 header and blocks are encoded separately: the blocks start after the header's chars.
+    std::size_t data_from = encoded ? static_cast<std::size_t>((head + 2) / 3 * 4) : head;
+    std::string packed = encoded ? decode(src.substr(std::min(data_from, src.size())), total)
+                                 : take(data_from, total);
+    std::string out;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < blocks; ++k) {
+      std::uint64_t want = k + 1 == blocks && last != 0 ? last : block_size;
+      std::uint64_t csize = header_at(h, 3 + k);
+      if (want > 1032 * csize + 64) c.fail("bad compressed DataArray block size");
+      std::string block(static_cast<std::size_t>(want), '\0');
+      uLongf got = static_cast<uLongf>(want);
+      if (uncompress(reinterpret_cast<Bytef*>(block.data()), &got,
+                     reinterpret_cast<const Bytef*>(packed.data() + at),
+                     static_cast<uLong>(csize)) != Z_OK ||
+          got != want)
+        c.fail("corrupt compressed DataArray");
+      out += block;
+      at += static_cast<std::size_t>(csize);
+    }
+    return out;
+  }
 
   /// Exactly n values as doubles (finite); every value of the array when n is kAll.
-  std::vector<double> values(std::size_t n) {
+  std::vector<double> values(std::size_t n) const {
     auto it = tag.attrs.find("format");
     std::string format = it == tag.attrs.end() ? "ascii" : it->second;
     std::string type = tag.attrs.count("type") ? tag.attrs.at("type") : "";
@@ -165,27 +265,14 @@ struct ArrayReader {
       if (!a.at_end()) a.fail(fmt::format("DataArray holds more than {} values", n));
       return v;
     }
-    if (format == "appended")
-      c.fail(
-          "appended VTU data is not supported; save the .vtu with ASCII (or inline binary) data");
-    if (format != "binary")
+    if (format != "binary" && format != "appended")
       c.fail(fmt::format("unknown DataArray format '{}'", format.substr(0, 20)));
-    if (compressed) c.fail("compressed VTU data is not supported; save the .vtu with ASCII data");
-    std::size_t size = type_size(type), head = header_type == "UInt64" ? 8 : 4;
+    std::size_t size = type_size(type);
     if (size == 0) c.fail(fmt::format("unsupported DataArray type '{}'", type.substr(0, 20)));
-    std::size_t end = c.text().find('<', tag.content);
-    if (end == std::string_view::npos) c.fail("unterminated DataArray");
-    std::string bytes;
-    if (!base64(c.text().substr(tag.content, end - tag.content), bytes))
-      c.fail("bad base64 data in DataArray");
-    if (n == kAll) {
-      std::uint64_t bytes_declared = 0;
-      if (bytes.size() >= head) std::memcpy(&bytes_declared, bytes.data(), head);
-      n = static_cast<std::size_t>(bytes_declared / size);
-    }
-    if (n > bytes.size() / size || bytes.size() < head + n * size)
-      c.fail("binary DataArray shorter than its declared size");
-    const char* p = bytes.data() + head;
+    std::string bytes = payload(format == "appended");
+    if (n == kAll) n = bytes.size() / size;
+    if (n > bytes.size() / size) c.fail("binary DataArray shorter than its declared size");
+    const char* p = bytes.data();
     v.reserve(n);
     for (std::size_t i = 0; i < n; ++i, p += size) {
       double x = 0;
@@ -242,8 +329,23 @@ Mesh read_vtu(std::string_view text, const std::string& path) {
                             t.attrs["type"].substr(0, 30)));
   if (t.attrs.count("byte_order") && t.attrs["byte_order"] != "LittleEndian")
     c.fail_file("big-endian VTU data is not supported");
-  ArrayReader proto{c, t, t.attrs.count("header_type") ? t.attrs["header_type"] : "UInt32",
-                    t.attrs.count("compressor") > 0};
+  std::string compressor = t.attrs.count("compressor") ? t.attrs["compressor"] : "";
+  if (!compressor.empty() && compressor != "vtkZLibDataCompressor")
+    c.fail_file(
+        fmt::format("VTU compressor '{}' not supported (zlib only)", compressor.substr(0, 40)));
+  ArrayReader proto{c, t};
+  proto.header_type = t.attrs.count("header_type") ? t.attrs["header_type"] : "UInt32";
+  proto.compressed = !compressor.empty();
+  // Appended data: the bytes after the '_' that follows <AppendedData ...>.
+  if (std::size_t ap = text.find("<AppendedData"); ap != std::string_view::npos) {
+    std::size_t gt = text.find('>', ap),
+                us = text.find('_', gt == std::string_view::npos ? ap : gt);
+    if (gt == std::string_view::npos || us == std::string_view::npos)
+      c.fail_file("malformed <AppendedData>");
+    std::string_view head = text.substr(ap, gt - ap);
+    proto.appended_base64 = head.find("base64") != std::string_view::npos;
+    proto.appended = text.substr(us + 1);
+  }
   std::size_t npoints = 0, ncells = 0;
   bool piece = false;
   std::vector<double> points, conn, offsets, types, tags;
@@ -255,13 +357,12 @@ Mesh read_vtu(std::string_view text, const std::string& path) {
       if (t.name == "Piece") break;  // only the first piece is read
       continue;
     }
-    if (t.name == "AppendedData")
-      c.fail("appended VTU data is not supported; save the .vtu with ASCII data");
     if (t.name == "Piece") {
       if (piece) break;
       piece = true;
-      npoints = attr_count(c, t, "NumberOfPoints", 6);
-      ncells = attr_count(c, t, "NumberOfCells", 4);
+      // Compressed data can be far smaller than 6 bytes per point: then only 1 byte each.
+      npoints = attr_count(c, t, "NumberOfPoints", proto.compressed ? 1 : 6);
+      ncells = attr_count(c, t, "NumberOfCells", proto.compressed ? 1 : 4);
     }
     if (t.name != "DataArray") {
       if (!t.empty) stack.push_back(t.name);
@@ -270,7 +371,13 @@ Mesh read_vtu(std::string_view text, const std::string& path) {
     std::string parent = stack.empty() ? "" : stack.back();
     std::string name = t.attrs.count("Name") ? t.attrs["Name"] : "";
     const XmlTag here = t;
-    ArrayReader ar{c, here, proto.header_type, proto.compressed};
+    ArrayReader ar{c,
+                   here,
+                   proto.header_type,
+                   proto.compressed,
+                   proto.appended,
+                   proto.appended_base64,
+                   8 * (3 * static_cast<std::uint64_t>(npoints) + 8 * ncells) + 64};
     if (parent == "Points") {
       points = ar.values(3 * npoints);
     } else if (parent == "Cells" && name == "connectivity") {

@@ -170,11 +170,24 @@ TEST(IoBadInput, UnsupportedVariants) {
   EXPECT_HAS(
       read_error(dir, "v.vtu",
                  with(kVtu, "format=\"ascii\">0 0 0", "format=\"appended\" offset=\"0\">0 0 0")),
-      "appended VTU data is not supported");
+      "appended DataArray without <AppendedData>");
   EXPECT_HAS(read_error(dir, "v2.vtu", with(kVtu, "UnstructuredGrid\">", "PolyData\">")),
              "VTK XML type 'PolyData' not supported");
   EXPECT_HAS(read_error(dir, "v.off", with(kOff, "OFF", "COFF")),
              "OFF variant 'COFF' not supported");
+}
+
+TEST(IoBadInput, CorruptCompressedVtu) {
+  ScratchDir dir;
+  std::string z = get(fixture("box_appended_zlib.vtu"));
+  std::size_t data = z.find("encoding=\"raw\">\n_") + 200;  // inside the first zlib block
+  z[data] = static_cast<char>(z[data] ^ 0x5a);
+  std::string msg = read_error(dir, "z.vtu", z);
+  EXPECT_HAS(msg, "compressed DataArray");
+  EXPECT_HAS(read_error(dir, "c.vtu",
+                        with(kVtu, "UnstructuredGrid\">",
+                             "UnstructuredGrid\" compressor=\"vtkLZ4DataCompressor\">")),
+             "VTU compressor 'vtkLZ4DataCompressor' not supported (zlib only)");
 }
 
 TEST(IoBadInput, HugeCountsDoNotAllocate) {
@@ -228,7 +241,10 @@ TEST(IoBadInput, RandomMutationsGiveMeshOrInputError) {
       {"m.off", kOff},
       {"b.vtk", get(fixture("box_meshio_42_bin.vtk"))},
       {"b2.vtk", get(fixture("square_meshio_51_bin.vtk"))},
-      {"b.vtu", get(fixture("box_meshio_raw_bin.vtu"))}};
+      {"b.vtu", get(fixture("box_meshio_raw_bin.vtu"))},
+      {"z.vtu", get(fixture("box_meshio_zlib.vtu"))},
+      {"a.vtu", get(fixture("box_appended_raw.vtu"))},
+      {"az.vtu", get(fixture("box_appended_zlib.vtu"))}};
   const char bytes[] = {'0', '9', '-', ' ', '\n', '$', '<', '>', '"', '\0', '\xff', 'e', '.'};
   int accepted = 0, rejected = 0;
   for (const auto& [name, text] : inputs) {

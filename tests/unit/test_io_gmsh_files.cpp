@@ -177,7 +177,8 @@ TEST(IoGmshFiles, BadByteOrderMarkerIsRejected) {
 }
 
 TEST(IoMeshioFiles, BinaryVtkAndVtuFromMeshio) {
-  for (const char* f : {"box_meshio_42_bin.vtk", "box_meshio_raw_bin.vtu"}) {
+  for (const char* f : {"box_meshio_42_bin.vtk", "box_meshio_raw_bin.vtu", "box_meshio_zlib.vtu",
+                        "box_appended_raw.vtu", "box_appended_zlib.vtu"}) {
     SCOPED_TRACE(f);
     Mesh m = read_mesh(fixture(f));
     EXPECT_EQ(m.kind, MeshKind::Volume);
