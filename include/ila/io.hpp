@@ -9,8 +9,10 @@
 
 namespace ila {
 
-/// Read a mesh by extension: .msh (2.2 / 4.1, ASCII or binary), .vtu, .vtk, .obj, .off.
-/// Planar quad meshes, quad surfaces and hex meshes are told apart by their elements and z.
+/// Read a mesh by extension: .msh (2.2 / 4.1, ASCII or binary), .vtu (ASCII, base64, appended,
+/// zlib), .vtk (ASCII or binary), .obj, .off. Planar quad meshes, quad surfaces and hex meshes are
+/// told apart by their elements and z. Tags are physical groups (MSH), the cell field "tag"
+/// (VTK/VTU; meshio's "gmsh:physical" too) or OBJ groups "g tag_N"; names come from MSH only.
 Mesh read_mesh(const std::string& path);
 /// Write a mesh by extension: .msh (4.1; "name.msh22" or option below for 2.2), .vtu, .vtk,
 /// .obj, .off (quad surfaces and planar meshes), .inp (Abaqus). Orientation is made consistent.

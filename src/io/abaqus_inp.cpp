@@ -84,6 +84,7 @@ void boundary_sets(const Mesh& m, const Domain& dom, const Boundary& bnd,
     id_lines(out, ids);
     if (by_side.empty()) continue;
     for (auto& [s, elems] : by_side) {
+      std::sort(elems.begin(), elems.end());
       fmt::format_to(o, "*ELSET, ELSET=E_{}_S{}\n", name, s);
       id_lines(out, elems);
     }

@@ -100,6 +100,7 @@ Mesh read_mesh(const std::string& path) {
     throw InputError(
         fmt::format("{}: Abaqus .inp is written, not read (readable: {})", path, kReadable));
   std::string text = read_all(path);
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(path + ": empty file");
   Format content = by_content(text);

@@ -95,16 +95,23 @@ GmshType gmsh_type(long long type) {
 class MshReader {
  public:
   MshReader(std::string_view text, const std::string& path) : c_(text, path), b_(path) {}
+  /// Parse the whole file and build the mesh.
   Mesh run();
 
  private:
+  /// $MeshFormat: version, ASCII/binary, byte order.
   void header();
+  /// $PhysicalNames into names_.
   void physical_names();
+  /// MSH 4.1 $Entities: the first physical tag of every entity.
   void entities41();
   /// $Nodes of MSH 2 (or ASCII $ParametricNodes, whose lines end with the parametric data).
   void nodes22(bool parametric);
+  /// MSH 4.1 $Nodes (entity blocks, optional parametric coordinates).
   void nodes41();
+  /// MSH 2 $Elements (binary: blocks of one type).
   void elements22();
+  /// MSH 4.1 $Elements (entity blocks; tags from the entities' physical groups).
   void elements41();
   /// An integer (ASCII) or a 4-byte int (binary).
   long long read_int(const char* what) {

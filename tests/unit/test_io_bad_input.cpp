@@ -69,6 +69,18 @@ TEST(IoBadInput, TheSmallValidFilesAreAccepted) {
   }
 }
 
+TEST(IoBadInput, ByteOrderMarkAndCrLfAreAccepted) {
+  ScratchDir dir;
+  std::string obj = "\xEF\xBB\xBFv 0 0 0\r\nv 1 0 0\r\nv 1 1 0\r\nv 0 1 0\r\nf 1 2 3 4\r\n";
+  put(dir.file("bom.obj"), obj);
+  EXPECT_EQ(read_mesh(dir.file("bom.obj")).quads.size(), 1u);
+  std::string msh(kMsh22);
+  std::string crlf;
+  for (char ch : msh) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  put(dir.file("crlf.msh"), crlf);
+  EXPECT_EQ(read_mesh(dir.file("crlf.msh")).quads.size(), 1u);
+}
+
 TEST(IoBadInput, MissingEmptyAndUnknown) {
   ScratchDir dir;
   std::string msg = error_of([&] { read_mesh(dir.file("nope.msh")); });
