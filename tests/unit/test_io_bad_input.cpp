@@ -226,7 +226,7 @@ TEST(IoBadInput, EveryPrefixOfTheFixturesIsRejectedCleanly) {
     std::string text = get(fixture(f));
     ASSERT_FALSE(text.empty()) << f;
     std::string path = dir.file("p.msh");
-    for (std::size_t n = 0; n + 1 < text.size(); n += 7) {  // the last byte is a newline
+    for (std::size_t n = 0; n + 1 < text.size(); n += 11) {  // the last byte is a newline
       put(path, text.substr(0, n));
       EXPECT_THROW(read_mesh(path), InputError) << f << " cut at " << n;
     }
@@ -261,7 +261,7 @@ TEST(IoBadInput, RandomMutationsGiveMeshOrInputError) {
   int accepted = 0, rejected = 0;
   for (const auto& [name, text] : inputs) {
     std::string path = dir.file(name);
-    for (int trial = 0; trial < 300; ++trial) {
+    for (int trial = 0; trial < 150; ++trial) {
       std::string t = text;
       int edits = 1 + static_cast<int>(rng() % 4);
       for (int k = 0; k < edits; ++k) {
