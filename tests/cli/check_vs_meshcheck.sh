@@ -10,8 +10,8 @@ data=$src/tests/data/quality
 mkdir -p "$ILA_TMP"
 fail=0
 
-for f in "$data"/*.msh; do
-  name=$(basename "$f" .msh)
+compare() {  # compare FILE NAME: ila check and meshcheck agree on FILE
+  local f=$1 name=$2 a b rc_a rc_b
   a=$ILA_TMP/$name.ila.json
   b=$ILA_TMP/$name.ref.json
   rm -f "$a" "$b"
@@ -56,6 +56,30 @@ sys.exit(1 if errs else 0)
 PYEOF
     fail=1
   fi
+}
+
+for f in "$data"/*.msh; do
+  compare "$f" "$(basename "$f" .msh)"
+done
+
+# The same valid meshes through the other formats (written by `ila convert`, read by both).
+conv=$ILA_TMP/converted
+mkdir -p "$conv"
+for spec in quad2d:vtu quad2d:vtk quad2d:obj quad2d:msh22 hex3d:vtu hex3d:vtk hex3d:msh22 \
+            surf3d:vtu surf3d:vtk surf3d:obj surf3d:msh22; do
+  name=${spec%%:*} ext=${spec##*:}
+  out=$conv/$name.$ext
+  extra=()
+  if [ "$ext" = msh22 ]; then  # meshio knows only the .msh extension
+    out=$conv/${name}_22.msh
+    extra=(--msh-version 22)
+  fi
+  if ! "$ILA" -q convert "$data/$name.msh" -o "$out" "${extra[@]}"; then
+    echo "FAIL ila convert $name.msh -> $out"
+    fail=1
+    continue
+  fi
+  compare "$out" "$(basename "$out")"
 done
 
 expect_rc() {  # expect_rc WANT DESCRIPTION CMD...
