@@ -81,7 +81,7 @@ struct ElementQuality {
   std::vector<double> measure;          ///< signed area (quads) or volume (hexes)
   std::vector<double> size;             ///< sqrt(|area|) or cbrt(|volume|)
 };
-/// Measure every domain element of mesh.
+/// Measure every domain element of mesh (node indices must be valid: check_mesh tests them).
 ElementQuality measure_elements(const Mesh& mesh);
 
 /// Summary statistics of a sample; non-finite values are dropped first (as meshcheck does).

@@ -26,7 +26,9 @@ constexpr double kLegendWidth = 170;
 
 /// One RGB colour.
 struct Rgb {
-  double r, g, b;  ///< channels in [0, 255]
+  double r;  ///< red in [0, 255]
+  double g;  ///< green in [0, 255]
+  double b;  ///< blue in [0, 255]
 };
 constexpr Rgb kRed{215, 38, 38};      ///< SJ 0
 constexpr Rgb kYellow{245, 215, 50};  ///< SJ 0.5
@@ -91,7 +93,6 @@ std::string mesh_to_svg(const Mesh& mesh, const SvgOptions& opt) {
   const double s = extent > 0 ? opt.size / extent : 1.0;
   const double draw_w = (xmax - xmin) * s, draw_h = (ymax - ymin) * s;
   const double width = draw_w + 2 * kMargin + (opt.legend ? kLegendWidth : 0);
-  const double height = std::max(draw_h + 2 * kMargin, opt.legend ? 280.0 : 0.0);
   // Node positions in tenths of a px, y up.
   std::vector<std::int64_t> px(mesh.nodes.size()), py(mesh.nodes.size());
   for (const Quad& q : mesh.quads)
@@ -103,13 +104,6 @@ std::string mesh_to_svg(const Mesh& mesh, const SvgOptions& opt) {
   const double edge_w = std::clamp(0.06 * mean_edge_px, 0.05, 1.0);
   const double boundary_w = std::max(std::clamp(0.2 * mean_edge_px, 0.8, 3.0), 2 * edge_w);
 
-  std::string out;
-  out.reserve(mesh.quads.size() * 32 + 4096);
-  out += fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
-      "viewBox=\"0 0 {0} {1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n",
-      tenths(width), tenths(height));
-
   // Quads grouped by colour step: level -1 holds the inverted ones.
   const int levels = std::max(opt.colour_levels, 2);
   std::vector<std::vector<std::size_t>> by_level(static_cast<std::size_t>(levels) + 1);
@@ -118,6 +112,20 @@ std::string mesh_to_svg(const Mesh& mesh, const SvgOptions& opt) {
     const int level = !(sj > 0) ? -1 : std::min(levels - 1, static_cast<int>(sj * levels));
     by_level[static_cast<std::size_t>(level + 1)].push_back(i);
   }
+  std::vector<Index> irregular;
+  if (opt.mark_irregular) irregular = irregular_vertices(mesh);
+  const std::size_t inverted = by_level[0].size();
+  // The legend: title, bar (40..200), then 3 to 5 lines of 16 px.
+  const double legend_h = 232 + 16.0 * (2 + (inverted > 0) + !irregular.empty());
+  const double height = std::max(draw_h + 2 * kMargin, opt.legend ? legend_h : 0.0);
+
+  std::string out;
+  out.reserve(mesh.quads.size() * 32 + 4096);
+  out += fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+      "viewBox=\"0 0 {0} {1}\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n",
+      tenths(width), tenths(height));
+
   out += fmt::format(
       "<g transform=\"scale(.1)\" stroke=\"#222\" stroke-width=\"{}\" stroke-linejoin=\"round\">\n",
       tenths(edge_w * 10));
@@ -172,8 +180,6 @@ std::string mesh_to_svg(const Mesh& mesh, const SvgOptions& opt) {
     i = j;
   }
   out += "\"/>\n";
-  std::vector<Index> irregular;
-  if (opt.mark_irregular) irregular = irregular_vertices(mesh);
   if (!irregular.empty()) {
     const auto r = std::llround(std::clamp(0.25 * mean_edge_px, 1.0, 4.0) * 10);
     out += fmt::format("<path fill=\"none\" stroke=\"#1040ff\" stroke-width=\"{}\" d=\"",
@@ -212,7 +218,6 @@ std::string mesh_to_svg(const Mesh& mesh, const SvgOptions& opt) {
     }
     double ty = bar_top + bar_h + 22;
     const Stats st = statistics(eq.scaled_jacobian);
-    const auto inverted = by_level[0].size();
     auto line = [&](const std::string& text) {
       out += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", tenths(lx), tenths(ty), text);
       ty += 16;

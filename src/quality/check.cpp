@@ -207,11 +207,18 @@ QualityReport check_mesh(const Mesh& mesh, const QualityOptions& opt) {
     r.problems.push_back("no quad/hex elements");
     return finish();
   }
-  const auto used = quality_detail::used_nodes(mesh, r.kind);
-  if (used.front() < 0 || static_cast<std::size_t>(used.back()) >= mesh.nodes.size()) {
+  const auto n_nodes = static_cast<Index>(mesh.nodes.size());
+  auto bad_index = [n_nodes](const auto& elements) {
+    for (const auto& e : elements)
+      for (Index v : e)
+        if (v < 0 || v >= n_nodes) return true;
+    return false;
+  };
+  if (r.kind == MeshKind::Volume ? bad_index(mesh.hexes) : bad_index(mesh.quads)) {
     r.problems.push_back("element refers to a node that does not exist");
     return finish();
   }
+  const auto used = quality_detail::used_nodes(mesh, r.kind);
   r.nodes = used.size();
   for (Index i : used) {
     const Vec3 p = mesh.nodes[i];

@@ -178,6 +178,10 @@ std::vector<Index> used_nodes(const Mesh& mesh, MeshKind kind) {
     used.reserve(mesh.quads.size() * 4);
     for (const Quad& q : mesh.quads) used.insert(used.end(), q.begin(), q.end());
   }
+  // Indices outside the node array are left out here; check_mesh reports them.
+  const auto n = static_cast<Index>(mesh.nodes.size());
+  used.erase(std::remove_if(used.begin(), used.end(), [n](Index i) { return i < 0 || i >= n; }),
+             used.end());
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
   return used;

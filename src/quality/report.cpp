@@ -222,7 +222,7 @@ std::string to_text(const QualityReport& r) {
                      : r.kind == MeshKind::Volume ? "hex mesh"
                                                   : "quad surface";
   const char* elem = r.kind == MeshKind::Volume ? "hexes" : "quads";
-  out += fmt::format("{}{}: {}, {} {}, {} nodes\n", r.file.empty() ? "mesh" : r.file, "", what,
+  out += fmt::format("{}: {}, {} {}, {} nodes\n", r.file.empty() ? "mesh" : r.file, what,
                      r.elements, elem, r.nodes);
   if (r.valid) {
     out += "verdict: VALID\n";
