@@ -2,6 +2,7 @@
 // lines, quads and hexes; kind from the elements and z, as read_mesh documents it.
 #pragma once
 #include <fstream>
+#include <ios>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -72,6 +73,37 @@ inline Mesh read_msh41(const std::string& path) {
     m.kind = flat ? MeshKind::Planar : MeshKind::Surface;
   }
   return m;
+}
+
+}  // namespace ila::test
+
+namespace ila::test {
+
+/// Write the domain elements of mesh (quads, or hexes for volumes) as ASCII msh 4.1, one entity,
+/// keeping the element orientation exactly as given (write_mesh would make it consistent).
+inline void write_msh41(const Mesh& m, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  const bool vol = m.kind == MeshKind::Volume;
+  const int dim = vol ? 3 : 2;
+  const std::size_t n = m.nodes.size(), e = vol ? m.hexes.size() : m.quads.size();
+  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 " << (vol ? "0 1" : "1 0")
+      << "\n1 0 0 0 1 1 1 0 0\n$EndEntities\n";
+  out << "$Nodes\n1 " << n << " 1 " << n << "\n" << dim << " 1 0 " << n << "\n";
+  for (std::size_t i = 0; i < n; ++i) out << i + 1 << "\n";
+  for (const Vec3& p : m.nodes) out << p.x << " " << p.y << " " << p.z << "\n";
+  out << "$EndNodes\n$Elements\n1 " << e << " 1 " << e << "\n"
+      << dim << " 1 " << (vol ? 5 : 3) << " " << e << "\n";
+  for (std::size_t k = 0; k < e; ++k) {
+    out << k + 1;
+    if (vol) {
+      for (Index v : m.hexes[k]) out << " " << v + 1;
+    } else {
+      for (Index v : m.quads[k]) out << " " << v + 1;
+    }
+    out << "\n";
+  }
+  out << "$EndElements\n";
 }
 
 }  // namespace ila::test

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -56,19 +57,17 @@ void expect_stats_near(const nlohmann::json& a, const nlohmann::json& b, const s
   }
 }
 
-}  // namespace
-
-TEST_P(QualityFixture, AgreesWithMeshcheck) {
-  if (!fs::exists(kPython) || !fs::exists(kMeshcheck)) GTEST_SKIP() << "meshcheck not available";
-  const std::string path = std::string(ILA_TEST_DATA) + "/quality/" + GetParam().name;
+/// Check `mesh` (read from `path`) with check_mesh and meshcheck; expect the same verdict, every
+/// meshcheck problem, and the same figures. Returns the report.
+QualityReport expect_agreement(const std::string& path, const Mesh& mesh) {
   const nlohmann::json ref = meshcheck(path);
-  ASSERT_FALSE(ref.is_null()) << "meshcheck failed on " << path;
+  EXPECT_FALSE(ref.is_null()) << "meshcheck failed on " << path;
   QualityOptions opt;
   opt.file = path;
-  const QualityReport r = check_mesh(test::read_msh41(path), opt);
+  const QualityReport r = check_mesh(mesh, opt);
+  if (ref.is_null()) return r;
   const nlohmann::json j = to_json(r);
   EXPECT_EQ(j["valid"], ref["valid"]) << to_text(r) << ref.dump(1);
-  EXPECT_EQ(r.valid, GetParam().valid);
   EXPECT_EQ(j["dim"], ref["dim"]);
   // Every problem meshcheck reports is reported with the same words.
   for (const auto& p : ref["problems"]) {
@@ -96,6 +95,107 @@ TEST_P(QualityFixture, AgreesWithMeshcheck) {
       EXPECT_NEAR(j["sj_below"].at(t).get<double>(), f.get<double>(), 1e-12) << t;
     }
   }
+  return r;
+}
+
+/// A deterministic pseudo-random number in [-1, 1) (xorshift, same on every platform).
+struct Jitter {
+  std::uint64_t state;  ///< generator state (non-zero)
+  /// The next number.
+  double operator()() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<double>(state >> 11) / 4503599627370496.0 - 1.0;  // 2^52
+  }
+};
+
+/// An nx x ny grid with interior nodes moved by up to `amount` (in cell units) at random.
+Mesh jittered_grid(int nx, int ny, double amount, std::uint64_t seed) {
+  Jitter rnd{seed};
+  Mesh m;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const bool inner = i > 0 && j > 0 && i < nx && j < ny;
+      const double dx = inner ? amount * rnd() : 0, dy = inner ? amount * rnd() : 0;
+      m.add_node({i + dx, 0.7 * (j + dy), 0});
+    }
+  auto id = [nx](int i, int j) { return static_cast<Index>(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      m.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  m.normalise_tags();
+  return m;
+}
+
+/// An n^3 hex grid with every node moved by up to `amount` at random.
+Mesh jittered_hexes(int n, double amount, std::uint64_t seed) {
+  Jitter rnd{seed};
+  Mesh m;
+  m.kind = MeshKind::Volume;
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        m.add_node({i + amount * rnd(), j + amount * rnd(), 1.3 * k + amount * rnd()});
+  auto id = [n](int i, int j, int k) {
+    return static_cast<Index>((k * (n + 1) + j) * (n + 1) + i);
+  };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        m.hexes.push_back({id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+                           id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
+                           id(i, j + 1, k + 1)});
+  m.normalise_tags();
+  return m;
+}
+
+/// A temporary file path for this process.
+std::string temp_mesh(const std::string& name) {
+  return (fs::temp_directory_path() / ("ila_quality_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+}  // namespace
+
+TEST_P(QualityFixture, AgreesWithMeshcheck) {
+  if (!fs::exists(kPython) || !fs::exists(kMeshcheck)) GTEST_SKIP() << "meshcheck not available";
+  const std::string path = std::string(ILA_TEST_DATA) + "/quality/" + GetParam().name;
+  const QualityReport r = expect_agreement(path, test::read_msh41(path));
+  EXPECT_EQ(r.valid, GetParam().valid);
+}
+
+TEST(QualityRandom, JitteredMeshesAgreeWithMeshcheck) {
+  if (!fs::exists(kPython) || !fs::exists(kMeshcheck)) GTEST_SKIP() << "meshcheck not available";
+  int invalid = 0;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    // Strong jitter: non-convex and inverted quads appear, reflex angles included.
+    for (double amount : {0.2, 0.6}) {
+      const Mesh q = jittered_grid(14, 9, amount, seed * 7919);
+      const std::string qp = temp_mesh("quads.msh");
+      test::write_msh41(q, qp);
+      invalid += !expect_agreement(qp, q).valid;
+      fs::remove(qp);
+    }
+    const Mesh h = jittered_hexes(4, 0.3, seed * 104729);
+    const std::string hp = temp_mesh("hexes.msh");
+    test::write_msh41(h, hp);
+    invalid += !expect_agreement(hp, h).valid;
+    fs::remove(hp);
+    // The boundary of the jittered hexes as a closed quad surface.
+    Mesh s;
+    s.kind = MeshKind::Surface;
+    s.nodes = h.nodes;
+    s.quads = boundary_faces(h.hexes);
+    s.normalise_tags();
+    const std::string sp = temp_mesh("surface.msh");
+    test::write_msh41(s, sp);
+    const QualityReport rs = expect_agreement(sp, s);
+    EXPECT_TRUE(rs.valid) << to_text(rs);
+    EXPECT_NEAR(rs.surface->enclosed_volume, check_mesh(h).measure, 1e-9);
+    fs::remove(sp);
+  }
+  EXPECT_GT(invalid, 0);  // the strong jitter does produce invalid meshes to agree on
 }
 
 INSTANTIATE_TEST_SUITE_P(
