@@ -33,11 +33,16 @@ Command add_check(CLI::App& root, const Common& common) {
   Command c;
   c.sub = root.add_subcommand("check", "Check validity and quality of a quad or hex mesh");
   c.sub->add_option("MESH", args->mesh, "Mesh file (.msh, .vtu, .vtk, .obj, .off)")->required();
-  c.sub->add_option("--json", args->json, "Write the full report as JSON to FILE");
-  c.sub->add_option("--svg", args->svg, "Draw a planar mesh coloured by scaled Jacobian to FILE");
-  c.sub->add_option("--min-sj", args->min_sj, "Smallest accepted scaled Jacobian (default 0)");
-  c.sub->add_option("--expect-area", args->expect_area, "Planar mesh must cover this area");
-  c.sub->add_option("--expect-volume", args->expect_volume, "Hex mesh must fill this volume");
+  c.sub->add_option("--json", args->json, "Write the full report as JSON to FILE")
+      ->type_name("FILE");
+  c.sub->add_option("--svg", args->svg, "Draw a planar mesh coloured by scaled Jacobian to FILE")
+      ->type_name("FILE");
+  c.sub->add_option("--min-sj", args->min_sj, "Smallest accepted scaled Jacobian (default 0)")
+      ->type_name("X");
+  c.sub->add_option("--expect-area", args->expect_area, "Planar mesh must cover this area")
+      ->type_name("A");
+  c.sub->add_option("--expect-volume", args->expect_volume, "Hex mesh must fill this volume")
+      ->type_name("V");
   c.run = [args, &common]() -> int {
     const Mesh mesh = read_mesh(args->mesh);
     QualityOptions opt;

@@ -112,7 +112,8 @@ def main():
     t, a, b, c, d = blk[0]
     pa, pc = m.coords(a), m.coords(c)
     pb, pd = m.coords(b), m.coords(d)
-    # the new vertex sits between the diagonal midpoint and b, so both halves stay non-degenerate
+    # the new vertex sits between the diagonal midpoint and b: one half is a dart (a reflex
+    # corner), which meshcheck does not judge on surfaces; the problem to find is the odd count
     p = [0.75 * (x + z) / 2 + 0.25 * y for x, y, z in zip(pa, pb, pc)]
     n = m.add_node(p)
     blk[0] = [t, a, b, c, n]
