@@ -61,6 +61,9 @@ std::vector<std::uint64_t> quad_edge_uses(const std::vector<Quad>& quads) {
 void check_planar(const Mesh& mesh, const ElementQuality& eq, const QualityOptions& opt,
                   QualityReport& r) {
   r.clockwise = eq.clockwise;
+  if (r.clockwise)
+    r.warnings.push_back(
+        "quads are clockwise (ilamesh writes counter-clockwise): measured with -z");
   const auto uses = quad_edge_uses(mesh.quads);
   std::size_t bad = 0;
   std::vector<Index> bnodes;  // endpoints of boundary edges, one entry per boundary edge end

@@ -44,6 +44,7 @@ struct Fixture {
   bool valid;        ///< expected verdict
 };
 
+/// The agreement test, run once per fixture.
 class QualityFixture : public testing::TestWithParam<Fixture> {};
 
 /// Expect stats objects to agree to 1e-6 (relative for large values).
@@ -201,6 +202,7 @@ TEST(QualityRandom, JitteredMeshesAgreeWithMeshcheck) {
 INSTANTIATE_TEST_SUITE_P(
     Gmsh, QualityFixture,
     testing::Values(Fixture{"quad2d.msh", true}, Fixture{"quad2d_flipped.msh", false},
+                    Fixture{"quad2d_clockwise.msh", true},
                     Fixture{"quad2d_duplicate_node.msh", false},
                     Fixture{"quad2d_shared_edge.msh", false}, Fixture{"hex3d.msh", true},
                     Fixture{"hex3d_flipped.msh", false}, Fixture{"surf3d.msh", true},

@@ -82,6 +82,11 @@ def main():
     q[1:] = q[1:][::-1]
     m.write("quad2d_flipped.msh")
 
+    m = Msh("quad2d.msh")  # every quad clockwise: valid, measured with -z (meshcheck's rule)
+    for e in m.block(2, 3)[1]:
+        e[1:] = e[1:][::-1]
+    m.write("quad2d_clockwise.msh")
+
     m = Msh("quad2d.msh")  # a crack: one quad uses a copy of an interior node
     es = m.block(2, 3)[1]
     uses = {}
