@@ -23,14 +23,21 @@ bool is_space(char c) {
 }
 }  // namespace
 
+/// Messages are one printable line whatever bytes the file held.
+static std::string one_line(std::string s) {
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32) c = '?';
+  return s;
+}
+
 void Cursor::fail(const std::string& problem) const {
   std::size_t line = 1 + static_cast<std::size_t>(std::count(
                              text_.begin(), text_.begin() + static_cast<long>(pos_), '\n'));
-  throw InputError(fmt::format("{}: {} (line {})", path_, problem, line));
+  throw InputError(one_line(fmt::format("{}: {} (line {})", path_, problem, line)));
 }
 
 void Cursor::fail_file(const std::string& problem) const {
-  throw InputError(fmt::format("{}: {}", path_, problem));
+  throw InputError(one_line(fmt::format("{}: {}", path_, problem)));
 }
 
 void Cursor::truncated(const char* what) const {
@@ -116,8 +123,7 @@ std::size_t Cursor::count(const char* what, std::size_t min_bytes) {
 void Cursor::check_count(std::size_t n, std::size_t min_bytes, const char* what) const {
   if (min_bytes == 0) min_bytes = 1;
   if (n > left() / min_bytes)
-    fail(fmt::format("{} {} is more than the rest of the file can hold (truncated or corrupt)",
-                     what, n));
+    fail(fmt::format("truncated file: {} {} is more than the rest of the file can hold", what, n));
 }
 
 void Cursor::expect(std::string_view want) {
@@ -253,70 +259,6 @@ void check_for_write(const Mesh& m, const std::string& path) {
   check(m.segs, m.seg_tags, "segment");
   check(m.quads, m.quad_tags, "quad");
   check(m.hexes, m.hex_tags, "hex");
-}
-
-double hex_volume(const Mesh& m, const Hex& h) {
-  static constexpr int kRef[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                     {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  const double g[2] = {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
-  double vol = 0;
-  for (double u : g)
-    for (double v : g)
-      for (double w : g) {
-        const double p[3] = {u, v, w};
-        Vec3 d[3];
-        for (int axis = 0; axis < 3; ++axis)
-          for (int a = 0; a < 8; ++a) {
-            double s = 1;
-            for (int k = 0; k < 3; ++k) {
-              double t = kRef[a][k];
-              s *= k == axis ? 2 * t - 1 : t * p[k] + (1 - t) * (1 - p[k]);
-            }
-            d[axis] = d[axis] + s * m.nodes[h[a]];
-          }
-        vol += dot(d[0], cross(d[1], d[2])) / 8.0;
-      }
-  return vol;
-}
-
-Mesh oriented(const Mesh& in) {
-  Mesh m = in;
-  m.normalise_tags();
-  auto flip = [](Quad& q) { std::swap(q[1], q[3]); };
-  if (m.kind == MeshKind::Planar) {
-    for (Quad& q : m.quads) {
-      double a = 0;
-      for (int i = 0; i < 4; ++i) a += cross(xy(m.nodes[q[i]]), xy(m.nodes[q[(i + 1) % 4]]));
-      if (a < 0) flip(q);
-    }
-  }
-  if (m.kind != MeshKind::Volume) return m;
-  for (Hex& h : m.hexes)
-    if (hex_volume(m, h) < 0) h = {h[4], h[5], h[6], h[7], h[0], h[1], h[2], h[3]};
-  // Boundary quads face away from the hex they bound: node -> hexes adjacency, then one test each.
-  std::vector<Index> start(m.nodes.size() + 1, 0), list;
-  for (const Hex& h : m.hexes)
-    for (Index v : h) ++start[v + 1];
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) start[i + 1] += start[i];
-  list.resize(static_cast<std::size_t>(start.back()));
-  std::vector<Index> fill(start.begin(), start.end() - 1);
-  for (std::size_t e = 0; e < m.hexes.size(); ++e)
-    for (Index v : m.hexes[e]) list[fill[v]++] = static_cast<Index>(e);
-  for (Quad& q : m.quads) {
-    for (Index k = start[q[0]]; k < start[q[0] + 1]; ++k) {
-      const Hex& h = m.hexes[list[k]];
-      if (!std::all_of(q.begin(), q.end(),
-                       [&](Index v) { return std::find(h.begin(), h.end(), v) != h.end(); }))
-        continue;
-      Vec3 hc, qc;
-      for (Index v : h) hc = hc + 0.125 * m.nodes[v];
-      for (Index v : q) qc = qc + 0.25 * m.nodes[v];
-      Vec3 n = cross(m.nodes[q[2]] - m.nodes[q[0]], m.nodes[q[3]] - m.nodes[q[1]]);
-      if (dot(n, qc - hc) < 0) flip(q);
-      break;
-    }
-  }
-  return m;
 }
 
 std::string format_real(double v) {
