@@ -61,6 +61,9 @@ std::vector<std::uint64_t> quad_edge_uses(const std::vector<Quad>& quads) {
 void check_planar(const Mesh& mesh, const ElementQuality& eq, const QualityOptions& opt,
                   QualityReport& r) {
   r.clockwise = eq.clockwise;
+  if (r.clockwise)
+    r.warnings.push_back(
+        "quads are clockwise (ilamesh writes counter-clockwise): measured with -z");
   const auto uses = quad_edge_uses(mesh.quads);
   std::size_t bad = 0;
   std::vector<Index> bnodes;  // endpoints of boundary edges, one entry per boundary edge end
@@ -207,11 +210,18 @@ QualityReport check_mesh(const Mesh& mesh, const QualityOptions& opt) {
     r.problems.push_back("no quad/hex elements");
     return finish();
   }
-  const auto used = quality_detail::used_nodes(mesh, r.kind);
-  if (used.front() < 0 || static_cast<std::size_t>(used.back()) >= mesh.nodes.size()) {
+  const auto n_nodes = static_cast<Index>(mesh.nodes.size());
+  auto bad_index = [n_nodes](const auto& elements) {
+    for (const auto& e : elements)
+      for (Index v : e)
+        if (v < 0 || v >= n_nodes) return true;
+    return false;
+  };
+  if (r.kind == MeshKind::Volume ? bad_index(mesh.hexes) : bad_index(mesh.quads)) {
     r.problems.push_back("element refers to a node that does not exist");
     return finish();
   }
+  const auto used = quality_detail::used_nodes(mesh, r.kind);
   r.nodes = used.size();
   for (Index i : used) {
     const Vec3 p = mesh.nodes[i];
