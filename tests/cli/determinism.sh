@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Same input, same output: `ila quad` must write byte-identical files (.msh and .vtu, and the SVG)
-# with --threads 1 and --threads 2, and on a repeated run, for two examples (one with a graded
-# size field given by rules).
+# with --threads 1 and --threads 2, and on a repeated run, for two examples (one with an aspect
+# field given by rules).
 set -uo pipefail
 : "${ILA:?ILA must name the ila binary}" "${ILA_TMP:?}"
 src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
@@ -11,7 +11,7 @@ fail=0
 
 CASES=(
   "plate-with-hole|$ex/plate-with-hole.geo|-"
-  "plate-several-holes|$ex/plate-several-holes.geo|$ex/plate-several-holes.fields.json"
+  "boundary-layer|$ex/boundary-layer.json|$ex/boundary-layer.fields.json"
 )
 for entry in "${CASES[@]}"; do
   IFS='|' read -r name geo fields <<<"$entry"

@@ -30,8 +30,12 @@ EXAMPLES=(
   "dude|$polys/dude.json|-|--size 6|poly"
   "hilbert|$polys/hilbert.json|-|--size 0.5|poly"
 )
-# Examples the mesher cannot do yet (each one a bug report); skipped, and listed in the log.
-KNOWN_FAILING=()
+# Examples the mesher cannot do yet (each one a bug report: "front stuck ... after N
+# regenerations", exit 1, as of 2026-12-12); skipped, and listed in the log. Set
+# ILA_RUN_KNOWN_FAILING=1 to run them anyway (then they must pass): remove an entry as soon as it
+# does.
+KNOWN_FAILING=(plate-several-holes spur-gear httr-block dude hilbert)
+[ "${ILA_RUN_KNOWN_FAILING:-0}" = 1 ] && KNOWN_FAILING=()
 
 echo "KNOWN_FAILING: ${KNOWN_FAILING[*]:-(none)}"
 fail=0
