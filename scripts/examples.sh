@@ -62,7 +62,7 @@ if kb > 1536:
 PYEOF
   else
     rc=$?
-    msg=$(tr '\n' ' ' <"$out/$name.err" | sed 's/|/\\|/g' | cut -c1-160)
+    msg=$(grep -v 'state written' "$out/$name.err" | tr '\n' ' ' | sed 's/|/\\|/g' | cut -c1-200)
     # The state at the failure (quads made so far) as a picture, when it was written.
     pic=$name
     [ -f "$out/$name.dump/partial.vtu" ] &&
