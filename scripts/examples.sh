@@ -28,6 +28,7 @@ EXAMPLES=(
   "httr-block|examples/httr-block.geo|-|"
   "dude|$polys/dude.json|-|--size 6"
   "hilbert|$polys/hilbert.json|-|--size 0.5"
+  "hilbert-0.25|$polys/hilbert.json|-|--size 0.25"
 )
 
 rows=$out/table.md

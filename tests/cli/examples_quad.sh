@@ -29,6 +29,7 @@ EXAMPLES=(
   "httr-block|$ex/httr-block.geo|-||sqrt(3)/2*36**2-pi*(2.3**2+33*2.05**2+3*0.75**2)"
   "dude|$polys/dude.json|-|--size 6|poly"
   "hilbert|$polys/hilbert.json|-|--size 0.5|poly"
+  "hilbert-0.25|$polys/hilbert.json|-|--size 0.25|poly"
 )
 # Examples the mesher cannot do yet (each one a bug report: "front stuck ... after N
 # regenerations", exit 1, as of 2026-12-12); skipped, and listed in the log. Set
