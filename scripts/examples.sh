@@ -8,7 +8,7 @@
 #
 # A failing example is reported in the table (and the exit status is 1); the others still run.
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/.." || exit 2
 ILA=${ILA:-./build/ila}
 PY=${PYTHON:-/usr/bin/python3}
 update_docs=0
