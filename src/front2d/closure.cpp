@@ -65,6 +65,27 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
         if (w2 >= w || w < 0) w = w2;
         else f.new_points[k] = old;
       }
+  // Where averaging is not enough (darts, sharp corners), each new node goes to the point of a
+  // local grid search that maximises the fill's worst quad (the fuzzy placement machinery with
+  // the scaled Jacobian as the membership).
+  for (int it = 0; it < 6 && w < 0.5; ++it)
+    for (std::size_t k = 0; k < f.new_points.size(); ++k) {
+      double ext = 0;
+      for (int j : nb[k]) ext = std::max(ext, norm(corner(loop, f, j) - f.new_points[k]));
+      const Vec2 old = f.new_points[k];
+      fuzzy::GridOptions go;
+      go.grain = std::size_t(1) << 20;
+      auto best = fuzzy::grid_search(fuzzy::LocalFrame{old, {ext, 0}, {0, ext}}, go, [&](Vec2 p) {
+        f.new_points[k] = p;
+        const double v = worst(loop, f);
+        f.new_points[k] = old;
+        return 2.0 + v;
+      });
+      if (best && best->score - 2.0 > w) {
+        f.new_points[k] = best->point;
+        w = best->score - 2.0;
+      }
+    }
   f.min_sj = w;
 }
 
