@@ -181,6 +181,7 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"collapses", st.collapses},
           {"closures", st.closures},
           {"regenerations", st.regenerations},
+          {"subdivision_closure", st.subdivision_closure},
           {"removed_by_regeneration", st.removed},
           {"quality", quality_json(raw)}};
       if (smoothed) {
@@ -195,9 +196,10 @@ Command add_quad(CLI::App& root, const Common& common) {
                   result.mesh.nodes.size(), result.mesh.quads.size(), domain.segment_count(),
                   secs);
       std::printf("  patterns 0/1/2/3: %zu/%zu/%zu/%zu, seams %zu, collapses %zu, closures %zu, "
-                  "regenerations %zu\n",
+                  "regenerations %zu%s\n",
                   st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams,
-                  st.collapses, st.closures, st.regenerations);
+                  st.collapses, st.closures, st.regenerations,
+                  st.subdivision_closure ? ", finished by the subdivision closure" : "");
       auto line = [](const char* what, const QualityReport& r) {
         std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",
                     what, r.scaled_jacobian.min, r.scaled_jacobian.mean,
