@@ -7,9 +7,7 @@ scripts/setup-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 mkdir -p out
-if [ -f examples/plate-with-hole.geo ] && ./build/ila quad --help >/dev/null 2>&1; then
-  ./build/ila quad examples/plate-with-hole.geo -o out/plate-with-hole.msh --svg out/plate-with-hole.svg
-  ./build/ila check out/plate-with-hole.msh
-else
-  ./build/ila check tests/data/gmsh-quad.msh
-fi
+# The main job: mesh the bundled plate with a hole, then check it.
+./build/ila quad examples/plate-with-hole.geo -o out/plate-with-hole.msh --svg out/plate-with-hole.svg \
+  --report out/plate-with-hole.json
+./build/ila check out/plate-with-hole.msh
