@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "fuzzy/grid_search.hpp"
@@ -16,8 +18,10 @@ Vec2 corner(const std::vector<Vec2>& loop, const Fill& f, int k) {
   return k < n ? loop[std::size_t(k)] : f.new_points[std::size_t(k - n)];
 }
 
-/// Worst scaled Jacobian of a fill; -1 when a quad is not strictly convex or the quads do not
-/// tile the loop (their areas must add up to the loop's: catches overlaps and missed parts).
+/// Worst scaled Jacobian of a fill, signed and continuous (<= 0 when a quad is not strictly
+/// convex, so that optimisers can climb out of tangles); -2 when the quads do not tile the loop
+/// (their signed areas must add up to the loop's: a topological check that catches pinched
+/// loops and missed parts, whatever the geometry).
 double worst(const std::vector<Vec2>& loop, const Fill& f) {
   double w = 1, area = 0, loop_area = 0;
   for (std::size_t i = 0; i < loop.size(); ++i) loop_area += cross(loop[i], loop[(i + 1) % loop.size()]);
@@ -25,12 +29,13 @@ double worst(const std::vector<Vec2>& loop, const Fill& f) {
   for (const auto& q : f.quads) {
     const std::array<Vec2, 4> p = {corner(loop, f, q[0]), corner(loop, f, q[1]),
                                    corner(loop, f, q[2]), corner(loop, f, q[3])};
+    double sj = fuzzy::quad_scaled_jacobian(p);
     for (int i = 0; i < 4; ++i)
-      if (geom::orient2d(p[i], p[(i + 1) % 4], p[(i + 2) % 4]) <= 0) return -1;
-    w = std::min(w, fuzzy::quad_scaled_jacobian(p));
+      if (geom::orient2d(p[i], p[(i + 1) % 4], p[(i + 2) % 4]) <= 0) sj = std::min(sj, 0.0);
+    w = std::min(w, sj);
     area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
   }
-  if (std::fabs(area - loop_area) > 1e-9 * std::fabs(loop_area)) return -1;
+  if (std::fabs(area - loop_area) > 1e-9 * std::fabs(loop_area)) return -2;
   return w;
 }
 
@@ -66,26 +71,45 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
         else f.new_points[k] = old;
       }
   // Where averaging is not enough (darts, sharp corners), each new node goes to the point of a
-  // local grid search that maximises the fill's worst quad (the fuzzy placement machinery with
-  // the scaled Jacobian as the membership).
-  for (int it = 0; it < 6 && w < 0.5; ++it)
+  // local grid search (the fuzzy placement machinery) maximising the sum of the clipped scaled
+  // Jacobians of its quads: unlike the worst alone, the sum also rewards fixing one of several
+  // bad quads, so coordinate-wise moves can climb out of a tangle.
+  std::vector<std::vector<std::size_t>> qa(f.new_points.size());
+  for (std::size_t q = 0; q < f.quads.size(); ++q)
+    for (int i = 0; i < 4; ++i)
+      if (f.quads[q][i] >= n) qa[std::size_t(f.quads[q][i] - n)].push_back(q);
+  auto quad_sj = [&](std::size_t q) {
+    const auto& Q = f.quads[q];
+    const std::array<Vec2, 4> p = {corner(loop, f, Q[0]), corner(loop, f, Q[1]),
+                                   corner(loop, f, Q[2]), corner(loop, f, Q[3])};
+    double sj = fuzzy::quad_scaled_jacobian(p);
+    for (int i = 0; i < 4; ++i)
+      if (geom::orient2d(p[i], p[(i + 1) % 4], p[(i + 2) % 4]) <= 0) sj = std::min(sj, 0.0);
+    return sj;
+  };
+  auto local = [&](std::size_t k) {
+    double sum = 0;
+    for (std::size_t q : qa[k]) sum += std::min(quad_sj(q), 0.5);
+    return sum;
+  };
+  for (int it = 0; it < 8 && w < 0.5; ++it) {
     for (std::size_t k = 0; k < f.new_points.size(); ++k) {
       double ext = 0;
       for (int j : nb[k]) ext = std::max(ext, norm(corner(loop, f, j) - f.new_points[k]));
       const Vec2 old = f.new_points[k];
+      const double before = local(k);
       fuzzy::GridOptions go;
       go.grain = std::size_t(1) << 20;
       auto best = fuzzy::grid_search(fuzzy::LocalFrame{old, {ext, 0}, {0, ext}}, go, [&](Vec2 p) {
         f.new_points[k] = p;
-        const double v = worst(loop, f);
+        const double v = local(k);
         f.new_points[k] = old;
-        return 2.0 + v;
+        return 10.0 + v;  // > 0 everywhere
       });
-      if (best && best->score - 2.0 > w) {
-        f.new_points[k] = best->point;
-        w = best->score - 2.0;
-      }
+      if (best && best->score - 10.0 > before + 1e-12) f.new_points[k] = best->point;
     }
+    w = worst(loop, f);
+  }
   f.min_sj = w;
 }
 
@@ -156,8 +180,14 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Vec
       const int a = idx[(i + m - 1) % m], b = idx[i], c = idx[(i + 1) % m];
       if (geom::orient2d(pts[a], pts[b], pts[c]) <= 0) continue;
       bool empty = true;
-      for (const Vec2& q : all) {
+      const std::size_t na = all.size();
+      for (std::size_t k = 0; k < na; ++k) {
+        const Vec2 q = all[k];
         if (q == pts[a] || q == pts[b] || q == pts[c]) continue;
+        // The loop vertices that are the midpoints of the ear's own two sides lie on them.
+        // (Only for sides that are still original: a diagonal has no such vertex.)
+        if (k == (std::size_t(a) + 1) % na && std::size_t(b) == (std::size_t(a) + 2) % na) continue;
+        if (k == (std::size_t(b) + 1) % na && std::size_t(c) == (std::size_t(b) + 2) % na) continue;
         if (geom::orient2d(pts[a], pts[b], q) >= 0 && geom::orient2d(pts[b], pts[c], q) >= 0 &&
             geom::orient2d(pts[c], pts[a], q) >= 0) {
           empty = false;
@@ -196,6 +226,7 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
     for (const Vec2& p : loop) c = c + 0.25 * p;
     for (const Vec2& p : loop) g.new_points.push_back(0.5 * (p + c));
     for (int i = 0; i < 4; ++i) g.quads.push_back({i, (i + 1) % 4, 4 + (i + 1) % 4, 4 + i});
+    g.quads.push_back({4, 5, 6, 7});  // the inner quad
     smooth_fill(loop, g);
     if (g.min_sj > 0 && (!best || g.min_sj > best->min_sj)) best.emplace(std::move(g));
     return best;

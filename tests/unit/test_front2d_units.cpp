@@ -1,0 +1,239 @@
+// Unit tests of the 2-D mesher's modules: categories, exact predicates, bucket grid, fuzzy grid
+// search, each pattern on a tiny front where it must apply, closure templates, the subdivision
+// closure and refinement.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+
+#include "domains.hpp"
+#include "front2d/categories.hpp"
+#include "front2d/closure.hpp"
+#include "front2d/front.hpp"
+#include "front2d/local_info.hpp"
+#include "front2d/outcome.hpp"
+#include "front2d/patterns.hpp"
+#include "fuzzy/grid_search.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "geometry/bucket_grid.hpp"
+#include "geometry/predicates.hpp"
+#include "ila/fields.hpp"
+#include "ila/refine.hpp"
+
+using namespace ila;
+
+TEST(Categories, Table1Bands) {
+  EXPECT_EQ(categorise(30), Category::Sharp);
+  EXPECT_EQ(categorise(45), Category::C1);
+  EXPECT_EQ(categorise(105), Category::C1);
+  EXPECT_EQ(categorise(106), Category::C12);
+  EXPECT_EQ(categorise(155), Category::C12);
+  EXPECT_EQ(categorise(180), Category::C2);
+  EXPECT_EQ(categorise(250), Category::C3);
+  EXPECT_EQ(categorise(330), Category::C4);
+  EXPECT_EQ(divisions(Category::C3), 3);
+}
+
+TEST(Predicates, Orient2dIsExactNearCollinear) {
+  // Points on the line y = x, perturbed by single ulps: the filter cannot decide, the exact
+  // fallback must give the true sign.
+  const Vec2 a{12, 12}, b{24, 24};
+  const double e = std::ldexp(1.0, -52);
+  EXPECT_EQ(geom::orient2d(a, b, {0.5, 0.5}), 0);
+  EXPECT_EQ(geom::orient2d(a, b, {0.5, 0.5 + e}), 1);
+  EXPECT_EQ(geom::orient2d(a, b, {0.5 + e, 0.5}), -1);
+  EXPECT_TRUE(geom::segments_intersect({0, 0}, {2, 2}, {0, 2}, {2, 0}));
+  EXPECT_FALSE(geom::segments_conflict({0, 0}, {1, 0}, {1, 0}, {1, 1}));  // shared end only
+  EXPECT_TRUE(geom::segments_conflict({0, 0}, {2, 0}, {1, 0}, {3, 0}));   // collinear overlap
+}
+
+TEST(BucketGrid, InsertQueryRemove) {
+  geom::BucketGrid g({{0, 0}, {10, 10}}, 1.0);
+  g.insert(3, geom::Rect::of({1, 1}, {2, 2}));
+  g.insert(7, geom::Rect::of({8, 8}, {9, 9}));
+  std::vector<std::int32_t> out;
+  g.query({{0, 0}, {3, 3}}, out);
+  EXPECT_EQ(out, std::vector<std::int32_t>{3});
+  g.remove(3);
+  g.query({{0, 0}, {3, 3}}, out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(g.contains(7));
+}
+
+TEST(GridSearch, FindsTheMaximumAndIgnoresThreadCount) {
+  auto score = [](Vec2 p) { return std::exp(-((p.x - 0.3) * (p.x - 0.3) + (p.y + 0.2) * (p.y + 0.2))); };
+  fuzzy::LocalFrame f{{0, 0}, {1, 0}, {0, 1}};
+  fuzzy::GridOptions go;
+  go.grain = 8;
+  std::optional<fuzzy::Placement> one, two;
+  tbb::task_arena(1).execute([&] { one = fuzzy::grid_search(f, go, score); });
+  tbb::task_arena(2).execute([&] { two = fuzzy::grid_search(f, go, score); });
+  ASSERT_TRUE(one && two);
+  EXPECT_NEAR(one->point.x, 0.3, 0.02);
+  EXPECT_NEAR(one->point.y, -0.2, 0.02);
+  EXPECT_EQ(one->point, two->point);
+  // Infeasible points count as zero: the best feasible point is taken instead.
+  auto feasible = [](Vec2 p) { return p.x < 0; };
+  auto b = fuzzy::grid_search(f, go, score, feasible);
+  ASSERT_TRUE(b);
+  EXPECT_LT(b->point.x, 0);
+}
+
+TEST(QuadShape, RectangleOfTargetSizeScoresOne) {
+  const std::array<Vec2, 4> sq = {{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+  EXPECT_NEAR(fuzzy::quad_membership(sq, {1.0, 1.0, true}), 1.0, 1e-12);
+  const std::array<Vec2, 4> thin = {{{0, 0}, {1, 0}, {1, 0.2}, {0, 0.2}}};
+  // Aspect 0.2 makes the thin rectangle the ideal one.
+  EXPECT_GT(fuzzy::quad_membership(thin, {1.0, 0.2, true}),
+            fuzzy::quad_membership(sq, {1.0, 0.2, true}));
+  const std::array<Vec2, 4> bow = {{{0, 0}, {1, 1}, {1, 0}, {0, 1}}};
+  EXPECT_EQ(fuzzy::quad_membership(bow, {1.0, 1.0, true}), 0.0);
+}
+
+namespace {
+
+/// A front over one loop of unit-spaced points and the plan made at loop vertex `at`.
+struct TinyFront {
+  std::vector<Vec2> nodes;
+  std::unique_ptr<front2d::Front> front;
+  explicit TinyFront(const std::vector<std::vector<Vec2>>& loops) {
+    for (const auto& l : loops) nodes.insert(nodes.end(), l.begin(), l.end());
+    front = std::make_unique<front2d::Front>(nodes, geom::Rect{{-20, -20}, {20, 20}}, 1.0);
+    Index first = 0;
+    for (const auto& l : loops) {
+      std::vector<Index> ids;
+      for (std::size_t i = 0; i < l.size(); ++i) ids.push_back(first + Index(i));
+      front->add_loop(ids, 0);
+      first += Index(l.size());
+    }
+  }
+  front2d::Plan plan(Index at, double h = 1.0) const {
+    const Fields f = Fields::constant(h, {{-20, -20, 0}, {20, 20, 0}}, 2);
+    const auto li = front2d::collect_local_info(*front, f, at, 3, 2.5);
+    return front2d::plan_step(*front, li, {});
+  }
+};
+
+std::vector<Vec2> ring(const std::vector<Vec2>& corners) {
+  return shapes::polygon_loop(corners, 1.0, 1).points;
+}
+
+}  // namespace
+
+TEST(Patterns, Pattern0ClosesALoopOfFour) {
+  TinyFront t({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}});
+  EXPECT_EQ(t.plan(0).kind, front2d::PlanKind::P0);
+}
+
+TEST(Patterns, Pattern1ClosesTwoC1Angles) {
+  // A 3 x 1 strip: at (0,0) the previous corner (0,1) is also C1, so quad (1,1)(0,1)(0,0)(1,0).
+  TinyFront t({ring({{0, 0}, {3, 0}, {3, 1}, {0, 1}})});
+  const auto p = t.plan(0);
+  EXPECT_EQ(p.kind, front2d::PlanKind::P1Prev);
+  EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p.quad), 1.0, 1e-12);
+}
+
+TEST(Patterns, Pattern2PlacesOneNodeOppositeACorner) {
+  TinyFront t({ring({{0, 0}, {6, 0}, {6, 6}, {0, 6}})});
+  const auto p = t.plan(0);
+  ASSERT_EQ(p.kind, front2d::PlanKind::P2);
+  EXPECT_NEAR(p.x.x, 1.0, 0.05);
+  EXPECT_NEAR(p.x.y, 1.0, 0.05);
+}
+
+TEST(Patterns, Pattern2JoinsAnotherLoopAtTheIdealNode) {
+  // Outer 3 x 3 square, hole [1,2]^2: at (0,0) the ideal node is the hole's corner (1,1).
+  std::vector<Vec2> hole = {{1, 1}, {1, 2}, {2, 2}, {2, 1}};
+  TinyFront t({ring({{0, 0}, {3, 0}, {3, 3}, {0, 3}}), hole});
+  const auto p = t.plan(0);
+  EXPECT_EQ(p.kind, front2d::PlanKind::P2Seam);
+  EXPECT_EQ(p.quad[3], (Vec2{1, 1}));
+}
+
+TEST(Patterns, Pattern3DividesAFlatAngle) {
+  // A regular 16-gon: every angle is 157.5 deg (C2), so the angle at the place is divided.
+  std::vector<Vec2> poly;
+  for (int i = 0; i < 16; ++i)
+    poly.push_back({3 * std::cos(2 * M_PI * i / 16), 3 * std::sin(2 * M_PI * i / 16)});
+  TinyFront t({poly});
+  const auto p = t.plan(0, 1.2);
+  EXPECT_TRUE(p.kind == front2d::PlanKind::P3Next || p.kind == front2d::PlanKind::P3Prev);
+  EXPECT_GT(fuzzy::quad_scaled_jacobian(p.quad), 0.5);
+}
+
+TEST(Closure, HexagonTemplate) {
+  std::vector<Vec2> hex;
+  for (int i = 0; i < 6; ++i) hex.push_back({std::cos(M_PI * i / 3), std::sin(M_PI * i / 3)});
+  const auto f = front2d::close_hexagon(hex);
+  ASSERT_TRUE(f);
+  EXPECT_GT(f->min_sj, 0.5);
+}
+
+TEST(Closure, EvenLoopFillTilesAnLShape) {
+  const auto loop = ring({{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}});
+  const auto f = front2d::fill_even_loop(loop);
+  ASSERT_TRUE(f);
+  EXPECT_GT(f->min_sj, 0.0);
+}
+
+TEST(Closure, WindowFrameFillsADart) {
+  // A 4-loop with a reflex corner: no single quad, but the window frame works.
+  const std::vector<Vec2> dart = {{0, 0}, {2, 1}, {4, 0}, {2, 3}};
+  const auto f = front2d::fill_even_loop(dart);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->quads.size(), 5u);
+  EXPECT_GT(f->min_sj, 0.0);
+}
+
+TEST(SubdivisionClosure, KeepsTheBoundaryAndTilesTheDomain) {
+  // The coarse pass made nothing: the whole coarse loop is left over, triangulated and split.
+  const Domain2D d = shapes::plate_with_hole(6, 1.2, 0.5);
+  const Domain2D c = front2d::coarsen(d);
+  front2d::Outcome o;
+  for (const auto& l : c.loops) {
+    std::vector<Index> ids;
+    for (const Vec2& p : l.points) {
+      o.nodes.push_back(p);
+      ids.push_back(Index(o.nodes.size() - 1));
+    }
+    o.boundary.push_back(ids);
+    o.leftover.push_back(ids);
+  }
+  const auto out = front2d::subdivide_coarse(d, o);
+  double area = 0;
+  for (const Quad& q : out.quads) {
+    const std::array<Vec2, 4> p = {out.nodes[std::size_t(q[0])], out.nodes[std::size_t(q[1])],
+                                   out.nodes[std::size_t(q[2])], out.nodes[std::size_t(q[3])]};
+    area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
+  }
+  EXPECT_NEAR(area, domain_area(d), 1e-9 * domain_area(d));
+  ASSERT_EQ(out.boundary.size(), d.loops.size());
+  for (std::size_t l = 0; l < d.loops.size(); ++l)
+    for (std::size_t i = 0; i < d.loops[l].points.size(); ++i)
+      EXPECT_EQ(out.nodes[std::size_t(out.boundary[l][i])], d.loops[l].points[i]);
+}
+
+TEST(Refine, QuadsIntoFourHexesIntoEight) {
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  for (Vec3 p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{2, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 1, 0},
+                 Vec3{2, 1, 0}})
+    m.add_node(p);
+  m.quads = {{0, 1, 4, 3}, {1, 2, 5, 4}};
+  m.segs = {{0, 1}};
+  m.seg_tags = {7};
+  const Mesh r = refine(m);
+  EXPECT_EQ(r.quads.size(), 8u);
+  EXPECT_EQ(r.nodes.size(), 15u);  // shared edge midpoint made once
+  EXPECT_EQ(r.segs.size(), 2u);
+  EXPECT_EQ(r.seg_tags, (std::vector<int>{7, 7}));
+  Mesh h;
+  h.kind = MeshKind::Volume;
+  for (Vec3 p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1},
+                 Vec3{1, 0, 1}, Vec3{1, 1, 1}, Vec3{0, 1, 1}})
+    h.add_node(p);
+  h.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}};
+  const Mesh rh = refine(h);
+  EXPECT_EQ(rh.hexes.size(), 8u);
+  EXPECT_EQ(rh.nodes.size(), 27u);
+}
