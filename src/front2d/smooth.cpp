@@ -87,28 +87,29 @@ std::size_t untangle_quads(Mesh& mesh, int passes) {
     if (!any) break;
     for (std::size_t v = 0; v < n; ++v) {
       if (!want[v] || fixed[v] || around[v].empty()) continue;
-      auto worst = [&] {
-        double w = 1;
-        for (Index q : around[v]) w = std::min(w, sj(q));
-        return w;
+      // Sum of the clipped scaled Jacobians around the node: rewards fixing any of several bad
+      // quads, so node-by-node moves climb out of tangles (the worst alone is flat there).
+      auto local = [&] {
+        double sum = 0;
+        for (Index q : around[v]) sum += std::min(sj(q), 0.5);
+        return sum;
       };
       double ext = 0;
       for (Index q : around[v])
         for (Index w : mesh.quads[std::size_t(q)])
           ext = std::max(ext, norm(mesh.nodes[std::size_t(w)] - mesh.nodes[v]));
       const Vec3 old = mesh.nodes[v];
-      const double before = worst();
-      // The fuzzy grid search, with the worst scaled Jacobian around the node as the score.
+      const double before = local();
       fuzzy::LocalFrame frame{xy(old), {ext, 0}, {0, ext}};
       fuzzy::GridOptions go;
       go.grain = std::size_t(1) << 20;
       auto best = fuzzy::grid_search(frame, go, [&](Vec2 p) {
         mesh.nodes[v] = {p.x, p.y, old.z};
-        const double w = worst();
+        const double w = local();
         mesh.nodes[v] = old;
-        return 2.0 + w;  // > 0 everywhere: the argmax is the best worst
+        return 100.0 + w;  // > 0 everywhere: the argmax is the best sum
       });
-      if (best && best->score - 2.0 > before) {
+      if (best && best->score - 100.0 > before + 1e-12) {
         mesh.nodes[v] = {best->point.x, best->point.y, old.z};
         ++moves;
       }
