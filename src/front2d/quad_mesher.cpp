@@ -372,6 +372,25 @@ class QuadMesher {
     return signed_area(pts);
   }
 
+  /// Every loop of the front, as front vertex lists (each loop once, in order of its lowest id).
+  std::vector<std::vector<Index>> front_loops() const {
+    std::vector<std::vector<Index>> loops;
+    std::vector<char> seen(std::size_t(front_->capacity()), 0);
+    for (Index f = 0; f < front_->capacity(); ++f) {
+      if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
+      loops.push_back(loop_vertices(f));
+      for (Index g : loops.back()) seen[std::size_t(g)] = 1;
+    }
+    return loops;
+  }
+
+  /// Positions of the front vertices fv.
+  std::vector<Vec2> positions(const std::vector<Index>& fv) const {
+    std::vector<Vec2> pts;
+    for (Index g : fv) pts.push_back(front_->pos(g));
+    return pts;
+  }
+
   /// Nodes of the loop through f, in order.
   std::vector<Index> loop_vertices(Index f) const {
     std::vector<Index> v{f};
@@ -499,15 +518,9 @@ class QuadMesher {
   /// quad beats `min_sj`; true when any loop was closed.
   bool fill_loops(double min_sj) {
     bool any = false;
-    std::vector<char> seen(std::size_t(front_->capacity()), 0);
-    for (Index g = 0; g < front_->capacity(); ++g) {
-      if (!(*front_)[g].alive || seen[std::size_t(g)]) continue;
-      const auto fv = loop_vertices(g);
-      for (Index h : fv) seen[std::size_t(h)] = 1;
+    for (const auto& fv : front_loops()) {
       if (fv.size() > 256 || !loop_is_empty(fv)) continue;
-      std::vector<Vec2> pts;
-      for (Index h : fv) pts.push_back(front_->pos(h));
-      auto fill = front2d::fill_even_loop(pts);
+      auto fill = front2d::fill_even_loop(positions(fv));
       if (!fill || fill->min_sj <= min_sj) continue;
       apply_fill(fv, *fill, "closure-fill");
       any = true;
@@ -535,16 +548,7 @@ class QuadMesher {
       partial.quads = quads_;
       partial.normalise_tags();
       std::vector<std::vector<Vec2>> loops;
-      std::vector<char> seen(std::size_t(front_->capacity()), 0);
-      for (Index f = 0; f < front_->capacity(); ++f) {
-        if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
-        std::vector<Vec2> loop;
-        for (Index g : loop_vertices(f)) {
-          seen[std::size_t(g)] = 1;
-          loop.push_back(front_->pos(g));
-        }
-        loops.push_back(std::move(loop));
-      }
+      for (const auto& fv : front_loops()) loops.push_back(positions(fv));
       opt_.on_failure(partial, loops);
     }
     throw MeshingError(message);
@@ -572,16 +576,7 @@ class QuadMesher {
     for (const Quad& q : quads_)
       area += 0.5 * cross(nodes_[std::size_t(q[2])] - nodes_[std::size_t(q[0])],
                           nodes_[std::size_t(q[3])] - nodes_[std::size_t(q[1])]);
-    std::vector<char> seen(std::size_t(front_->capacity()), 0);
-    for (Index f = 0; f < front_->capacity(); ++f) {
-      if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
-      std::vector<Vec2> pts;
-      for (Index g : loop_vertices(f)) {
-        seen[std::size_t(g)] = 1;
-        pts.push_back(front_->pos(g));
-      }
-      area += signed_area(pts);
-    }
+    for (const auto& fv : front_loops()) area += signed_area(positions(fv));
     const double want = domain_area(domain_);
     if (std::fabs(area - want) > 1e-9 * std::fabs(want))
       fail(domain_.source + ": front and elements do not tile the domain (area " +
@@ -603,14 +598,9 @@ class QuadMesher {
     o.boundary = boundary_;
     o.stats = stats_;
     if (leftover) {
-      std::vector<char> seen(std::size_t(front_->capacity()), 0);
-      for (Index f = 0; f < front_->capacity(); ++f) {
-        if (!(*front_)[f].alive || seen[std::size_t(f)]) continue;
+      for (const auto& fv : front_loops()) {
         std::vector<Index> loop;
-        for (Index g : loop_vertices(f)) {
-          seen[std::size_t(g)] = 1;
-          loop.push_back((*front_)[g].node);
-        }
+        for (Index g : fv) loop.push_back((*front_)[g].node);
         o.leftover.push_back(std::move(loop));
       }
     }
