@@ -1,4 +1,7 @@
 // ila quad GEOMETRY -o OUT: all-quad meshing of a planar domain with 2-D ILA.
+#include <fmt/format.h>
+
+#include <cmath>
 #include <cstdio>
 #include <chrono>
 #include <fstream>
@@ -47,13 +50,54 @@ FieldsConfig fields_config(const QuadArgs& a) {
   if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
   if (a.size) {
     if (!(*a.size > 0) || !std::isfinite(*a.size))
-      throw InputError("--size: must be a positive number, got " + std::to_string(*a.size));
+      throw InputError(fmt::format("--size: must be a finite number > 0, got {:g}", *a.size));
     cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
   } else if (!a.size_expr.empty()) {
     validate_expression(a.size_expr, "--size-expr");
     cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
   }
   return cfg;
+}
+
+/// Fields::from_boundary with its messages naming where the bad field came from: the
+/// --size-expr flag, the --fields file, or the geometry.
+Fields build_fields(const Domain2D& domain, const FieldsConfig& cfg, const QuadArgs& a) {
+  try {
+    return Fields::from_boundary(domain, cfg);
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    std::string from = a.geometry;
+    if (!a.size_expr.empty() && msg.rfind("size", 0) == 0)
+      from = "--size-expr \"" + a.size_expr + "\"";
+    else if (!a.fields.empty())
+      from = a.fields;
+    if (msg.rfind(from + ": ", 0) == 0 || msg.rfind(a.geometry + ": ", 0) == 0) throw;
+    throw InputError(from + ": " + msg);
+  }
+}
+
+/// Refuse a run whose element count, estimated like the mesher does (domain area times the
+/// mean of 1/h^2 over a 32x32 lattice on the bounding box), exceeds --max-elements. Done on
+/// the boundary as written in the file, before the boundary is split with a tiny size.
+void check_element_budget(const Domain2D& probe, const Fields& fields, const QuadArgs& a) {
+  const Box box = bounding_box(probe);
+  const int n = 32;
+  double inv = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec3 p{box.lo.x + (i + 0.5) * (box.hi.x - box.lo.x) / n,
+                   box.lo.y + (j + 0.5) * (box.hi.y - box.lo.y) / n, 0};
+      const double h = fields.size(p) * std::sqrt(std::max(1e-6, fields.aspect(p)));
+      inv += 1.0 / (h * h);
+    }
+  const double estimate = std::fabs(domain_area(probe)) * inv / (n * n);
+  if (!(estimate <= static_cast<double>(a.max_elements)))
+    throw InputError(fmt::format("{}: {} elements would be made (limit {}); use a "
+                                 "larger size or raise --max-elements",
+                                 a.geometry,
+                                 std::isfinite(estimate) ? fmt::format("about {:.3g}", estimate)
+                                                         : std::string("more than 1e+308"),
+                                 a.max_elements));
 }
 
 nlohmann::json quality_json(const QualityReport& r) {
@@ -110,16 +154,14 @@ Command add_quad(CLI::App& root, const Common& common) {
     // expressions directly; rules need the curves, so the boundary is read once to build them).
     SizeFunction boundary_size;
     std::optional<Fields> pre;
-    if (cfg.size.kind == FieldSpec::Kind::Rules) {
-      pre = Fields::from_boundary(read_geometry_2d(a->geometry, {}), cfg);
-      boundary_size = [&pre](Vec2 p) { return pre->size(lift(p)); };
-    } else if (cfg.size.kind != FieldSpec::Kind::Unset) {
-      Domain2D probe = read_geometry_2d(a->geometry, {});
-      pre = Fields::from_boundary(probe, cfg);
+    if (cfg.size.kind != FieldSpec::Kind::Unset) {
+      const Domain2D probe = read_geometry_2d(a->geometry, {});
+      pre = build_fields(probe, cfg, *a);
+      check_element_budget(probe, *pre, *a);
       boundary_size = [&pre](Vec2 p) { return pre->size(lift(p)); };
     }
     const Domain2D domain = read_geometry_2d(a->geometry, boundary_size);
-    const Fields fields = Fields::from_boundary(domain, cfg);
+    const Fields fields = build_fields(domain, cfg, *a);
     QuadOptions opt;
     opt.threads = common.threads;
     opt.validate = a->validate;

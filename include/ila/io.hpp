@@ -33,4 +33,9 @@ Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size);
 /// Write `text` to `path` atomically (temporary file in the same folder, then rename).
 void write_file_atomic(const std::string& path, const std::string& text);
 
+/// Remove the temporary files of write_file_atomic calls still in progress. Async-signal-safe
+/// (only unlink() on names kept in static buffers): for SIGINT / SIGTERM handlers, which then
+/// _exit() so that no partial or temporary file is left behind.
+void remove_temporary_files() noexcept;
+
 }  // namespace ila

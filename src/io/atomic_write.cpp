@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -28,7 +29,53 @@ mode_t process_umask() {
 [[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
   throw InputError(path + ": cannot write: " + what + std::strerror(err));
 }
+
+/// Temporary files in flight, for remove_temporary_files() in a signal handler: fixed static
+/// slots (no allocation), each a path buffer and a lock-free state.
+constexpr int kSlots = 16;
+constexpr std::size_t kPathMax = 4096;
+enum SlotState : int { kFree = 0, kClaimed = 1, kActive = 2 };
+struct Slot {
+  std::atomic<int> state{kFree};  ///< kActive: `path` names a file that may exist
+  char path[kPathMax] = {};       ///< NUL-terminated temporary file name
+};
+Slot g_slots[kSlots];
+static_assert(std::atomic<int>::is_always_lock_free, "signal handlers need lock-free atomics");
+
+/// A registered temporary file: mkstemp runs on the slot's own buffer, so a signal arriving at
+/// any point sees either no file or the file's exact name. Unregisters on destruction.
+class TempName {
+ public:
+  explicit TempName(const std::string& tmpl) : own_(tmpl) {
+    if (tmpl.size() >= kPathMax) return;  // too long to register: still written, not tracked
+    for (Slot& s : g_slots) {
+      int expected = kFree;
+      if (s.state.compare_exchange_strong(expected, kClaimed)) {
+        std::memcpy(s.path, tmpl.c_str(), tmpl.size() + 1);
+        s.state.store(kActive);
+        slot_ = &s;
+        return;
+      }
+    }
+  }
+  ~TempName() {
+    if (slot_) slot_->state.store(kFree);
+  }
+  TempName(const TempName&) = delete;
+  TempName& operator=(const TempName&) = delete;
+  /// The buffer mkstemp fills in (the slot's, or a private one when untracked).
+  char* data() { return slot_ ? slot_->path : own_.data(); }
+
+ private:
+  Slot* slot_ = nullptr;  ///< the slot holding the name, or none
+  std::string own_;       ///< the name when no slot was free (mkstemp template)
+};
 }  // namespace
+
+void remove_temporary_files() noexcept {
+  for (Slot& s : g_slots)
+    if (s.state.load() == kActive) ::unlink(s.path);
+}
 
 void write_file_atomic(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
@@ -39,9 +86,11 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   // Built by appending: GCC 12 warns (-Wrestrict, falsely) on "." + std::string.
   std::string base(1, '.');
   base.append(target.filename().string()).append(".tmp.XXXXXX");
-  std::string tmpl = (dir / base).string();
-  int fd = mkstemp(tmpl.data());
+  const std::string pattern = (dir / base).string();
+  TempName name(pattern);
+  int fd = mkstemp(name.data());
   if (fd < 0) fail(path, "", errno);
+  const std::string tmpl = name.data();
   auto abandon = [&](const char* what) {
     int err = errno;
     ::close(fd);
