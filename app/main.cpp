@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "commands.hpp"
@@ -33,6 +34,14 @@ extern "C" void on_signal(int sig) {
   }
   [[maybe_unused]] ssize_t w = ::write(STDERR_FILENO, msg, n);
   ::_exit(128 + sig);
+}
+
+/// An error message as one line: control bytes (newlines from a file's own text) become '?'.
+std::string one_line(const char* what) {
+  std::string s(what);
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+  return s;
 }
 
 void install_signal_handlers() {
@@ -79,16 +88,16 @@ int main(int argc, char** argv) {
     try {
       return c.run();
     } catch (const ila::InputError& e) {
-      std::fprintf(stderr, "ila: error: %s\n", e.what());
+      std::fprintf(stderr, "ila: error: %s\n", one_line(e.what()).c_str());
       return 2;
     } catch (const ila::MeshingError& e) {
-      std::fprintf(stderr, "ila: meshing failed: %s\n", e.what());
+      std::fprintf(stderr, "ila: meshing failed: %s\n", one_line(e.what()).c_str());
       return 1;
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "ila: out of memory\n");
       return 1;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "ila: internal error: %s\n", e.what());
+      std::fprintf(stderr, "ila: internal error: %s\n", one_line(e.what()).c_str());
       return 1;
     }
   }

@@ -17,7 +17,9 @@ using nlohmann::json;
 /// Throws InputError("SOURCE: message") for one document.
 struct Reporter {
   const std::string& source;  ///< file name for messages
-  [[noreturn]] void fail(const std::string& message) const {
+  [[noreturn]] void fail(std::string message) const {
+    for (char& c : message)  // one line, no control bytes (keys and strings come from the file)
+      if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
     throw InputError(source + ": " + message);
   }
 };

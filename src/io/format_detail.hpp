@@ -156,6 +156,9 @@ std::string write_off(const Mesh& mesh, const std::string& path);
 /// Abaqus input deck (nodes, elements, element and node sets per tag).
 std::string write_inp(const Mesh& mesh);
 
+/// A file token for messages: at most 40 characters, bytes outside printable ASCII as '?'.
+std::string shown(std::string_view token);
+
 /// Shortest text that reads back as the same double.
 std::string format_real(double v);
 

@@ -19,7 +19,9 @@ using nlohmann::json;
 /// Throws InputError("PATH: message").
 struct Reporter {
   const std::string& path;  ///< file name for messages
-  [[noreturn]] void fail(const std::string& message) const {
+  [[noreturn]] void fail(std::string message) const {
+    for (char& c : message)  // one line, no control bytes (keys and strings come from the file)
+      if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
     throw InputError(path + ": " + message);
   }
 };

@@ -18,7 +18,7 @@ long long vertex_ref(Cursor& c, std::string_view tok, long long defined) {
   long long i = 0;
   auto [p, ec] = std::from_chars(head.data(), head.data() + head.size(), i);
   if (ec != std::errc() || p != head.data() + head.size() || i == 0)
-    c.fail(fmt::format("bad vertex reference '{}'", std::string(tok.substr(0, 30))));
+    c.fail(fmt::format("bad vertex reference '{}'", shown(tok)));
   long long idx = i > 0 ? i - 1 : defined + i;
   if (idx < 0 || idx >= defined)
     c.fail(
@@ -90,7 +90,7 @@ Mesh read_obj(std::string_view text, const std::string& path) {
                key == "usemtl" || key == "mtllib" || key == "p" || key == "mg" || key[0] == '#') {
       // Not mesh data.
     } else {
-      c.fail(fmt::format("unsupported OBJ statement '{}'", std::string(key.substr(0, 30))));
+      c.fail(fmt::format("unsupported OBJ statement '{}'", shown(key)));
     }
     c.line();
   }

@@ -9,13 +9,19 @@
 
 namespace ila::io {
 
-namespace {
-/// A token shortened for messages.
 std::string shown(std::string_view t) {
   std::string s(t.substr(0, 40));
   if (t.size() > 40) s += "...";
   for (char& c : s)
     if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return s;
+}
+
+namespace {
+/// A message on one line with no terminal control bytes (file bytes may end up in it).
+std::string printable(std::string s) {
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
   return s;
 }
 bool is_space(char c) {
@@ -26,11 +32,11 @@ bool is_space(char c) {
 void Cursor::fail(const std::string& problem) const {
   std::size_t line = 1 + static_cast<std::size_t>(std::count(
                              text_.begin(), text_.begin() + static_cast<long>(pos_), '\n'));
-  throw InputError(fmt::format("{}: {} (line {})", path_, problem, line));
+  throw InputError(fmt::format("{}: {} (line {})", path_, printable(problem), line));
 }
 
 void Cursor::fail_file(const std::string& problem) const {
-  throw InputError(fmt::format("{}: {}", path_, problem));
+  throw InputError(fmt::format("{}: {}", path_, printable(problem)));
 }
 
 void Cursor::truncated(const char* what) const {
