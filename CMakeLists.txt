@@ -39,6 +39,13 @@ if(ILA_SANITIZE)
                          -fno-sanitize-recover=undefined)
   target_link_options(ila_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(ILA_FUZZ)
+  # Everything is instrumented for coverage and checked by ASan + UBSan; only the fuzz/
+  # executables link libFuzzer's main (-fsanitize=fuzzer, in fuzz/CMakeLists.txt).
+  target_compile_options(ila_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(ila_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 # The library: one folder per responsibility under src/ (see README "Architecture").
 file(GLOB_RECURSE ILA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -77,4 +84,7 @@ if(ILA_BUILD_TESTS)
 endif()
 if(ILA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(ILA_FUZZ)
+  add_subdirectory(fuzz)
 endif()
