@@ -72,7 +72,9 @@ TEST(AtomicWrite, SignalDuringWriteLeavesNoFile) {
     } else {
       // The write finished first: the target must then be whole, and no temporary file left.
       for (const auto& n : listing(dir)) EXPECT_EQ(n, "big.txt");
-      if (fs::exists(target)) EXPECT_EQ(fs::file_size(target), bytes);
+      if (fs::exists(target)) {
+        EXPECT_EQ(fs::file_size(target), bytes);
+      }
       fs::remove(target);
     }
   }
