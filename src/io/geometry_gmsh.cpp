@@ -353,7 +353,15 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
 
 }  // namespace ila::geometry
 
+// GCC says __SANITIZE_ADDRESS__; clang (the fuzz build) says __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
+#define ILA_ASAN_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ILA_ASAN_BUILD 1
+#endif
+#endif
+#if defined(ILA_ASAN_BUILD)
 // Gmsh and OpenCASCADE keep a few one-time tables alive past finalize (STEP reader drivers,
 // Malloc'd option tables). They are not ours and not per call: tell LeakSanitizer, so that
 // sanitizer runs of everything reading CAD stay meaningful.

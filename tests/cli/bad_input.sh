@@ -7,6 +7,9 @@ set -euo pipefail
 src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
 bad=$src/tests/bad
 mkdir -p "$ILA_TMP"
+# Sanitizer builds: leaks still fail a case, but LeakSanitizer's list of the (Gmsh) suppressions
+# used must not count as extra stderr lines.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-print_suppressions=0}
 out=$ILA_TMP/out
 fail=0
 n=0
