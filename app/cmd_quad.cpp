@@ -1,8 +1,11 @@
 // ila quad GEOMETRY -o OUT: all-quad meshing of a planar domain with 2-D ILA.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -37,11 +40,31 @@ struct QuadArgs {
 };
 
 std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// Refuse an output that write_mesh would refuse after the whole run: an unknown extension or
+/// a folder that does not exist (same messages as the writers).
+void check_output(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::string ext = fs::path(out).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  static const char* const kWritable[] = {".msh", ".msh22", ".msh41", ".vtk",
+                                          ".vtu", ".obj",   ".off",   ".inp"};
+  if (std::find(std::begin(kWritable), std::end(kWritable), ext) == std::end(kWritable))
+    throw InputError(fmt::format("{}: unknown mesh extension '{}' (writable: .msh, .msh22, .vtk, "
+                                 ".vtu, .obj, .off, .inp)",
+                                 out, ext));
+  const fs::path dir = fs::path(out).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw InputError(out + ": cannot write: No such file or directory");
 }
 
 /// Fields config from --fields, then --size / --size-expr on top (the flags override the file).
@@ -149,6 +172,7 @@ Command add_quad(CLI::App& root, const Common& common) {
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
   c.run = [a, &common]() -> int {
     const auto t0 = std::chrono::steady_clock::now();
+    check_output(a->out);
     const FieldsConfig cfg = fields_config(*a);
     // Boundary discretisation follows the size field when one is given (constants and
     // expressions directly; rules need the curves, so the boundary is read once to build them).
