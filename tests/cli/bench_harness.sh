@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The Gmsh comparison harness (scripts/compare_gmsh.py) runs end to end on a tiny case (--quick,
+# a few hundred quads): every tool's command line works, each run is timed and checked, the tables,
+# the JSON and the PNG are written. Timings and quality are NOT asserted (other tests judge the
+# mesher); this only guards the harness itself.
+set -euo pipefail
+: "${ILA:?ILA must name the ila binary}" "${ILA_TMP:?}"
+PY=${PYTHON:-/usr/bin/python3}  # Debian's python has numpy, meshio and matplotlib
+src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
+MESHCHECK=${MESHCHECK:-$src/../shared/tools/meshcheck}
+if ! command -v gmsh >/dev/null 2>&1; then
+  echo "SKIP: no gmsh on PATH"
+  exit 0
+fi
+rm -rf "$ILA_TMP"
+mkdir -p "$ILA_TMP"
+set +e
+"$PY" "$src/scripts/compare_gmsh.py" --quick --ila "$ILA" --meshcheck "$MESHCHECK" \
+  --python "$PY" --work "$ILA_TMP/work" --json "$ILA_TMP/runs.json" --png "$ILA_TMP/plot.png" \
+  >"$ILA_TMP/out.txt" 2>&1
+rc=$?
+set -e
+cat "$ILA_TMP/out.txt"
+# 0: every mesh valid, 1: a mesh invalid (the mesher's business, reported above); else a crash.
+if [ "$rc" -gt 1 ]; then
+  echo "FAIL harness exited with $rc"
+  exit 1
+fi
+"$PY" - "$ILA_TMP/runs.json" "$ILA_TMP/plot.png" <<'PYEOF'
+import json, os, sys
+runs = json.load(open(sys.argv[1]))["runs"]
+errs = []
+tools = {r["tool"] for r in runs}
+if tools != {"ila", "blossom", "pack"}:
+    errs.append(f"tools run: {sorted(tools)}")
+for r in runs:
+    if r["rc"] != 0:
+        errs.append(f"{r['tool']} exited {r['rc']}: {r.get('error')}")
+    if not (r["wall_s"] > 0 and r["peak_mb"] > 0):
+        errs.append(f"{r['tool']}: no time / memory measured")
+    if r["rc"] == 0 and not r["quality"].get("quads"):
+        errs.append(f"{r['tool']}: meshcheck gave no element count")
+    elif r["rc"] == 0 and not 50 <= r["quality"]["quads"] <= 3000:
+        errs.append(f"{r['tool']}: {r['quality']['quads']} quads is not a tiny case")
+if not (os.path.exists(sys.argv[2]) and os.path.getsize(sys.argv[2]) > 0):
+    errs.append("no PNG written")
+for e in errs:
+    print("FAIL", e)
+print("ok   harness ran: " + ", ".join(f"{r['tool']} {r['quality'].get('quads')} quads" for r in runs))
+sys.exit(1 if errs else 0)
+PYEOF
+grep -q "Ratios ila / gmsh" "$ILA_TMP/out.txt" || { echo "FAIL no ratio table"; exit 1; }
