@@ -161,7 +161,7 @@ def fmt(v, spec: str, dash: str = "-") -> str:
 
 def print_runs(rows: list[dict]) -> None:
     head = (f"{'target':>8} {'h':>9} {'tool':<8} {'quads':>8} {'other':>5} {'wall s':>8} "
-            f"{'inner s':>8} {'peak MB':>8} {'us/quad':>8} {'SJ min':>7} {'SJ mean':>7} {'irreg%':>6} "
+            f"{'cpu s':>8} {'inner s':>8} {'peak MB':>8} {'us/quad':>8} {'SJ min':>7} {'SJ mean':>7} {'irreg%':>6} "
             f"{'size%':>6} {'ok':>3}")
     print(head)
     print("-" * len(head))
@@ -171,7 +171,8 @@ def print_runs(rows: list[dict]) -> None:
         usq = 1e6 * r["wall_s"] / n if n else None
         ok = "yes" if q.get("valid") and r["rc"] == 0 else ("T/O" if r["timed_out"] else "NO")
         print(f"{r['target']:>8} {r['h']:>9.5f} {r['tool']:<8} {fmt(n, 'd'):>8} "
-              f"{fmt(q.get('other'), 'd'):>5} {r['wall_s']:>8.3f} {fmt(r.get('inner_s'), '8.3f'):>8} "
+              f"{fmt(q.get('other'), 'd'):>5} {r['wall_s']:>8.3f} {r['user_s'] + r['sys_s']:>8.3f} "
+              f"{fmt(r.get('inner_s'), '8.3f'):>8} "
               f"{r['peak_mb']:>8.1f} "
               f"{fmt(usq, '.2f'):>8} {fmt(q.get('sj_min'), '.3f'):>7} "
               f"{fmt(q.get('sj_mean'), '.3f'):>7} "
@@ -197,7 +198,8 @@ def print_ratios(rows: list[dict], targets: list[int], tools: list[str]) -> None
     if "ila" not in tools or not gm:
         return
     print("\nRatios ila / gmsh (best run of each; < 1 means ila is faster / smaller / lower)")
-    head = f"{'target':>8} {'vs':<8} {'time':>7} {'us/quad':>8} {'peak MB':>8} {'quads':>7} {'SJ mean':>8}"
+    head = (f"{'target':>8} {'vs':<8} {'time':>7} {'cpu':>7} {'us/quad':>8} {'peak MB':>8} "
+            f"{'quads':>7} {'SJ mean':>8}")
     print(head)
     print("-" * len(head))
     for n in targets:
@@ -211,7 +213,8 @@ def print_ratios(rows: list[dict], targets: list[int], tools: list[str]) -> None
             na, nb = qa.get("quads"), qb.get("quads")
             per = (a["wall_s"] / na) / (b["wall_s"] / nb) if na and nb else None
             sjr = qa["sj_mean"] / qb["sj_mean"] if qa.get("sj_mean") and qb.get("sj_mean") else None
-            print(f"{n:>8} {g:<8} {a['wall_s'] / b['wall_s']:>7.2f} {fmt(per, '.2f'):>8} "
+            cpu = (a["user_s"] + a["sys_s"]) / max(1e-9, b["user_s"] + b["sys_s"])
+            print(f"{n:>8} {g:<8} {a['wall_s'] / b['wall_s']:>7.2f} {cpu:>7.2f} {fmt(per, '.2f'):>8} "
                   f"{a['peak_mb'] / b['peak_mb']:>8.2f} {fmt(na / nb if na and nb else None, '.2f'):>7} "
                   f"{fmt(sjr, '.3f'):>8}")
 
