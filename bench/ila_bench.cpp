@@ -11,6 +11,7 @@
 #include <tbb/task_arena.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -247,15 +248,16 @@ void BM_MeshSquare(benchmark::State& state) {
   QuadOptions opt;
   opt.threads = int(state.range(1));
   std::size_t quads = 0;
+  double seconds = 0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     QuadResult r = mesh_quad(d, f, opt);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     quads = r.mesh.quads.size();
     benchmark::DoNotOptimize(r);
   }
   state.counters["quads"] = double(quads);
-  state.counters["us/quad"] = benchmark::Counter(
-      double(quads) * double(state.iterations()) * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_quad"] = 1e6 * seconds / (double(quads) * double(state.iterations()));
 }
 BENCHMARK(BM_MeshSquare)
     ->ArgNames({"quads", "threads"})
