@@ -207,7 +207,8 @@ def print_ratios(rows: list[dict], targets: list[int], tools: list[str]) -> None
         for g in gm:
             b = best.get((n, g))
             if not a or not b:
-                print(f"{n:>8} {g:<8} {'(missing run)':>7}")
+                who = " and ".join(t for t, x in (("ila", a), (g, b)) if not x)
+                print(f"{n:>8} {g:<8} ({who} failed: no ratio)")
                 continue
             qa, qb = a.get("quality", {}), b.get("quality", {})
             na, nb = qa.get("quads"), qb.get("quads")
@@ -271,7 +272,19 @@ def main() -> int:
     ap.add_argument("--png", type=Path, help="log-log plot of time vs elements "
                     "(default WORK/time_vs_quads.png)")
     ap.add_argument("--no-quality", action="store_true", help="skip meshcheck")
+    ap.add_argument("--from-json", type=Path, nargs="+", metavar="JSON",
+                    help="run nothing: print the tables and plot the runs saved by --json")
     args = ap.parse_args()
+    if args.from_json:
+        rows = [r for f in args.from_json for r in json.loads(f.read_text())["runs"]]
+        targets = sorted({r["target"] for r in rows})
+        tools = [t for t in TOOLS if any(r["tool"] == t for r in rows)]
+        print_runs(sorted(rows, key=lambda r: (r["target"], TOOLS.index(r["tool"]))))
+        print_ratios(rows, targets, tools)
+        if args.png:
+            plot(rows, tools, args.png)
+            print(f"\nplot: {args.png}")
+        return 0
 
     tools = [t.strip() for t in args.tools.split(",") if t.strip()]
     for t in tools:
@@ -319,7 +332,9 @@ def main() -> int:
                     r["quality"] = {}
                     if r["rc"] != 0:
                         tail = log.read_text(errors="replace").strip().splitlines()[-3:]
-                        r["error"] = " | ".join(tail)
+                        why = ("timed out after %g s" % args.timeout if r["timed_out"] else
+                               "killed by signal %d" % -r["rc"] if r["rc"] < 0 else "")
+                        r["error"] = " | ".join([w for w in [why] if w] + tail)
                 if not args.keep:
                     out.unlink(missing_ok=True)
                 rows.append(r)
