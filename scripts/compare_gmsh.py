@@ -235,6 +235,14 @@ def plot(rows: list[dict], tools: list[str], png: Path) -> None:
         if pts:
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], marks.get(t, "x-"),
                       label=labels.get(t, t))
+    # Runs that did not finish (killed, timed out): their time is a lower bound, at the target.
+    for t in tools:
+        cut = [(r["target"], r["wall_s"]) for r in rows
+               if r["tool"] == t and (r["rc"] < 0 or r["timed_out"])]
+        if cut:
+            ax.loglog([c[0] for c in cut], [c[1] for c in cut], "^", mfc="none", ms=10,
+                      color="C%d" % tools.index(t) if t in tools else None,
+                      label=f"{labels.get(t, t)}: stopped unfinished (time >)")
     ax.set_xlabel("quads")
     ax.set_ylabel("wall time (s)")
     ax.grid(True, which="both", alpha=0.3)
