@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <chrono>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -25,18 +25,18 @@ namespace {
 
 /// Options of `ila quad`.
 struct QuadArgs {
-  std::string geometry;          ///< input geometry (.geo, .step, .brep, .iges, .json)
-  std::string out;               ///< output mesh
-  std::optional<double> size;    ///< --size H
-  std::string size_expr;         ///< --size-expr EXPR
-  std::string fields;            ///< --fields FILE
-  int smooth = 0;                ///< --smooth N
-  std::string svg;               ///< --svg FILE
-  std::string report;            ///< --report FILE (JSON)
-  std::string trace;             ///< --trace FILE (JSON lines)
-  std::string dump;              ///< --dump-on-failure DIR
+  std::string geometry;                   ///< input geometry (.geo, .step, .brep, .iges, .json)
+  std::string out;                        ///< output mesh
+  std::optional<double> size;             ///< --size H
+  std::string size_expr;                  ///< --size-expr EXPR
+  std::string fields;                     ///< --fields FILE
+  int smooth = 0;                         ///< --smooth N
+  std::string svg;                        ///< --svg FILE
+  std::string report;                     ///< --report FILE (JSON)
+  std::string trace;                      ///< --trace FILE (JSON lines)
+  std::string dump;                       ///< --dump-on-failure DIR
   std::size_t max_elements = 20'000'000;  ///< --max-elements N
-  bool validate = false;         ///< --validate: run validators between steps
+  bool validate = false;                  ///< --validate: run validators between steps
 };
 
 std::string read_text(const std::string& path) {
@@ -58,9 +58,10 @@ void check_output(const std::string& out) {
   static const char* const kWritable[] = {".msh", ".msh22", ".msh41", ".vtk",
                                           ".vtu", ".obj",   ".off",   ".inp"};
   if (std::find(std::begin(kWritable), std::end(kWritable), ext) == std::end(kWritable))
-    throw InputError(fmt::format("{}: unknown mesh extension '{}' (writable: .msh, .msh22, .vtk, "
-                                 ".vtu, .obj, .off, .inp)",
-                                 out, ext));
+    throw InputError(
+        fmt::format("{}: unknown mesh extension '{}' (writable: .msh, .msh22, .vtk, "
+                    ".vtu, .obj, .off, .inp)",
+                    out, ext));
   const fs::path dir = fs::path(out).parent_path();
   std::error_code ec;
   if (!dir.empty() && !fs::is_directory(dir, ec))
@@ -115,12 +116,13 @@ void check_element_budget(const Domain2D& probe, const Fields& fields, const Qua
     }
   const double estimate = std::fabs(domain_area(probe)) * inv / (n * n);
   if (!(estimate <= static_cast<double>(a.max_elements)))
-    throw InputError(fmt::format("{}: {} elements would be made (limit {}); use a "
-                                 "larger size or raise --max-elements",
-                                 a.geometry,
-                                 std::isfinite(estimate) ? fmt::format("about {:.3g}", estimate)
-                                                         : std::string("more than 1e+308"),
-                                 a.max_elements));
+    throw InputError(
+        fmt::format("{}: {} elements would be made (limit {}); use a "
+                    "larger size or raise --max-elements",
+                    a.geometry,
+                    std::isfinite(estimate) ? fmt::format("about {:.3g}", estimate)
+                                            : std::string("more than 1e+308"),
+                    a.max_elements));
 }
 
 nlohmann::json quality_json(const QualityReport& r) {
@@ -193,10 +195,14 @@ Command add_quad(CLI::App& root, const Common& common) {
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const TraceStep& s) {
-        nlohmann::json j = {{"step", s.step},          {"action", s.action},
-                            {"category", s.category},  {"angle", s.angle_deg},
-                            {"place", {s.place.x, s.place.y}}, {"new_nodes", s.new_nodes},
-                            {"score", s.score},        {"quad", s.quad},
+        nlohmann::json j = {{"step", s.step},
+                            {"action", s.action},
+                            {"category", s.category},
+                            {"angle", s.angle_deg},
+                            {"place", {s.place.x, s.place.y}},
+                            {"new_nodes", s.new_nodes},
+                            {"score", s.score},
+                            {"quad", s.quad},
                             {"front", s.front_size}};
         if (s.new_nodes) j["node"] = {s.node.x, s.node.y};
         trace_text += j.dump() + "\n";
@@ -206,8 +212,8 @@ Command add_quad(CLI::App& root, const Common& common) {
     if (!a->dump.empty())
       opt.on_failure = [dir = a->dump](const Mesh& m, const std::vector<std::vector<Vec2>>& f) {
         write_state(dir, m, f);
-        std::fprintf(stderr, "ila: state written to %s/partial.vtu and %s/front.vtk\n",
-                     dir.c_str(), dir.c_str());
+        std::fprintf(stderr, "ila: state written to %s/partial.vtu and %s/front.vtk\n", dir.c_str(),
+                     dir.c_str());
       };
     QuadResult result = mesh_quad(domain, fields, opt);
     if (opt.progress) std::fprintf(stderr, "\r               \r");
@@ -259,17 +265,17 @@ Command add_quad(CLI::App& root, const Common& common) {
     if (!common.quiet) {
       std::printf("ila quad %s -> %s\n", a->geometry.c_str(), a->out.c_str());
       std::printf("  nodes %zu, quads %zu, boundary segments %zu, %.3f s\n",
-                  result.mesh.nodes.size(), result.mesh.quads.size(), domain.segment_count(),
-                  secs);
-      std::printf("  patterns 0/1/2/3: %zu/%zu/%zu/%zu, seams %zu, collapses %zu, closures %zu, "
-                  "regenerations %zu%s\n",
-                  st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams,
-                  st.collapses, st.closures, st.regenerations,
-                  st.subdivision_closure ? ", finished by the subdivision closure" : "");
+                  result.mesh.nodes.size(), result.mesh.quads.size(), domain.segment_count(), secs);
+      std::printf(
+          "  patterns 0/1/2/3: %zu/%zu/%zu/%zu, seams %zu, collapses %zu, closures %zu, "
+          "regenerations %zu%s\n",
+          st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams, st.collapses,
+          st.closures, st.regenerations,
+          st.subdivision_closure ? ", finished by the subdivision closure" : "");
       auto line = [](const char* what, const QualityReport& r) {
         std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",
-                    what, r.scaled_jacobian.min, r.scaled_jacobian.mean,
-                    100 * r.irregular_fraction, r.size ? 100 * r.size->within : 0.0);
+                    what, r.scaled_jacobian.min, r.scaled_jacobian.mean, 100 * r.irregular_fraction,
+                    r.size ? 100 * r.size->within : 0.0);
       };
       line("quality", raw);
       if (smoothed) line("smoothed", *smoothed);

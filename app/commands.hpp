@@ -14,8 +14,8 @@ struct Common {
 
 /// A subcommand and what it does; run() returns the process exit code.
 struct Command {
-  CLI::App* sub = nullptr;     ///< the parsed subcommand
-  std::function<int()> run;    ///< executes it (may throw InputError / MeshingError)
+  CLI::App* sub = nullptr;   ///< the parsed subcommand
+  std::function<int()> run;  ///< executes it (may throw InputError / MeshingError)
 };
 
 Command add_check(CLI::App& root, const Common& common);

@@ -1,4 +1,5 @@
-// ila: the command-line front of ilamesh. Maps errors to exit codes: 2 bad input, 1 meshing failure.
+// ila: the command-line front of ilamesh. Maps errors to exit codes: 2 bad input, 1 meshing
+// failure.
 #include <signal.h>
 #include <unistd.h>
 
@@ -13,7 +14,9 @@
 #include "ila/io.hpp"
 
 namespace ila::app {
-bool progress_wanted(const Common& common) { return !common.quiet && isatty(fileno(stderr)); }
+bool progress_wanted(const Common& common) {
+  return !common.quiet && isatty(fileno(stderr));
+}
 
 namespace {
 /// stderr is a terminal (progress lines may be pending there): read once, before any signal.

@@ -139,8 +139,10 @@ void BM_BucketQuery(benchmark::State& state) {
   const double r = n / (2 * M_PI);
   geom::BucketGrid grid({{-1.1 * r, -1.1 * r}, {1.1 * r, 1.1 * r}}, 1.0);
   std::vector<Vec2> p(std::size_t(n) + 1);
-  for (int i = 0; i <= n; ++i) p[std::size_t(i)] = {r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n)};
-  for (int i = 0; i < n; ++i) grid.insert(i, geom::Rect::of(p[std::size_t(i)], p[std::size_t(i) + 1]));
+  for (int i = 0; i <= n; ++i)
+    p[std::size_t(i)] = {r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n)};
+  for (int i = 0; i < n; ++i)
+    grid.insert(i, geom::Rect::of(p[std::size_t(i)], p[std::size_t(i) + 1]));
   std::mt19937 rng(42);
   std::uniform_int_distribution<int> pick(0, n - 1);
   std::vector<geom::Rect> boxes(4096);
@@ -166,8 +168,10 @@ void BM_BucketInsertRemove(benchmark::State& state) {
   const double r = n / (2 * M_PI);
   geom::BucketGrid grid({{-1.1 * r, -1.1 * r}, {1.1 * r, 1.1 * r}}, 1.0);
   std::vector<Vec2> p(std::size_t(n) + 1);
-  for (int i = 0; i <= n; ++i) p[std::size_t(i)] = {r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n)};
-  for (int i = 0; i < n; ++i) grid.insert(i, geom::Rect::of(p[std::size_t(i)], p[std::size_t(i) + 1]));
+  for (int i = 0; i <= n; ++i)
+    p[std::size_t(i)] = {r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n)};
+  for (int i = 0; i < n; ++i)
+    grid.insert(i, geom::Rect::of(p[std::size_t(i)], p[std::size_t(i) + 1]));
   std::int64_t k = 0;
   for (auto _ : state) {
     const int i = int(k % n);

@@ -60,9 +60,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace ila;
   Bytes b{data, size};
   const unsigned mode = b.next();
-  const int n = 3 + static_cast<int>(b.next() % 10);       // 3..12 outer vertices
-  const double h = 1.2 + 4.0 * (b.next() / 255.0);         // size 1.2 .. 5.2 (domain ~16 wide)
-  const int hole_n = 3 + static_cast<int>(b.next() % 6);   // 3..8 hole vertices
+  const int n = 3 + static_cast<int>(b.next() % 10);      // 3..12 outer vertices
+  const double h = 1.2 + 4.0 * (b.next() / 255.0);        // size 1.2 .. 5.2 (domain ~16 wide)
+  const int hole_n = 3 + static_cast<int>(b.next() % 6);  // 3..8 hole vertices
   std::vector<Vec2> outer;
   if (mode & 1) {
     outer = star(b, n, 8, 8, 3, 8);

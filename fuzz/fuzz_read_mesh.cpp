@@ -15,24 +15,44 @@ using namespace ila;
 
 #if ILA_FUZZ_FORMAT == 1
 constexpr const char* kPath = "fuzz.msh";
-Mesh read(std::string_view t) { return io::read_msh(t, kPath); }
-std::string write(const Mesh& m) { return io::write_msh(m, 41); }
+Mesh read(std::string_view t) {
+  return io::read_msh(t, kPath);
+}
+std::string write(const Mesh& m) {
+  return io::write_msh(m, 41);
+}
 #elif ILA_FUZZ_FORMAT == 2
 constexpr const char* kPath = "fuzz.vtk";
-Mesh read(std::string_view t) { return io::read_vtk(t, kPath); }
-std::string write(const Mesh& m) { return io::write_vtk(m); }
+Mesh read(std::string_view t) {
+  return io::read_vtk(t, kPath);
+}
+std::string write(const Mesh& m) {
+  return io::write_vtk(m);
+}
 #elif ILA_FUZZ_FORMAT == 3
 constexpr const char* kPath = "fuzz.vtu";
-Mesh read(std::string_view t) { return io::read_vtu(t, kPath); }
-std::string write(const Mesh& m) { return io::write_vtu(m); }
+Mesh read(std::string_view t) {
+  return io::read_vtu(t, kPath);
+}
+std::string write(const Mesh& m) {
+  return io::write_vtu(m);
+}
 #elif ILA_FUZZ_FORMAT == 4
 constexpr const char* kPath = "fuzz.obj";
-Mesh read(std::string_view t) { return io::read_obj(t, kPath); }
-std::string write(const Mesh& m) { return io::write_obj(m, kPath); }
+Mesh read(std::string_view t) {
+  return io::read_obj(t, kPath);
+}
+std::string write(const Mesh& m) {
+  return io::write_obj(m, kPath);
+}
 #elif ILA_FUZZ_FORMAT == 5
 constexpr const char* kPath = "fuzz.off";
-Mesh read(std::string_view t) { return io::read_off(t, kPath); }
-std::string write(const Mesh& m) { return io::write_off(m, kPath); }
+Mesh read(std::string_view t) {
+  return io::read_off(t, kPath);
+}
+std::string write(const Mesh& m) {
+  return io::write_off(m, kPath);
+}
 #else
 #error "ILA_FUZZ_FORMAT must be 1 (msh) .. 5 (off)"
 #endif

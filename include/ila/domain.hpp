@@ -11,8 +11,8 @@ namespace ila {
 /// One closed boundary loop, already split into segments.
 /// Segment i runs from points[i] to points[(i + 1) % n] and lies on input curve curve_tags[i].
 struct BoundaryLoop {
-  std::vector<Vec2> points;    ///< loop vertices, not repeated at the end
-  std::vector<int> curve_tags; ///< curve tag of each segment (same size as points)
+  std::vector<Vec2> points;     ///< loop vertices, not repeated at the end
+  std::vector<int> curve_tags;  ///< curve tag of each segment (same size as points)
 };
 
 /// A planar domain: loops[0] is the outer boundary (counter-clockwise), the rest are holes
@@ -20,9 +20,9 @@ struct BoundaryLoop {
 /// Invariant after read_geometry_2d: every loop has an even number of segments (an all-quad mesh
 /// needs it), loops are simple and disjoint.
 struct Domain2D {
-  std::vector<BoundaryLoop> loops;          ///< outer loop first, then holes
-  std::map<int, std::string> curve_names;   ///< curve tag -> physical name (may be empty)
-  std::string source;                       ///< where it came from, for messages
+  std::vector<BoundaryLoop> loops;         ///< outer loop first, then holes
+  std::map<int, std::string> curve_names;  ///< curve tag -> physical name (may be empty)
+  std::string source;                      ///< where it came from, for messages
   /// Total number of boundary segments over all loops.
   std::size_t segment_count() const {
     std::size_t n = 0;

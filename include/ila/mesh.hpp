@@ -34,18 +34,20 @@ enum class MeshKind {
 /// surface or volume it lies on). Tags become physical groups in written files so that a solver
 /// can apply boundary conditions; tag 0 means "untagged".
 struct Mesh {
-  MeshKind kind = MeshKind::Planar;        ///< which block is the domain
-  std::vector<Vec3> nodes;                 ///< node coordinates (z = 0 for planar meshes)
-  std::vector<Seg> segs;                   ///< boundary edges (planar meshes)
-  std::vector<int> seg_tags;               ///< one tag per segment (same size as segs)
-  std::vector<Quad> quads;                 ///< domain quads (planar/surface) or boundary faces
-  std::vector<int> quad_tags;              ///< one tag per quad (same size as quads)
-  std::vector<Hex> hexes;                  ///< domain hexes (volume meshes)
-  std::vector<int> hex_tags;               ///< one tag per hex (same size as hexes)
+  MeshKind kind = MeshKind::Planar;  ///< which block is the domain
+  std::vector<Vec3> nodes;           ///< node coordinates (z = 0 for planar meshes)
+  std::vector<Seg> segs;             ///< boundary edges (planar meshes)
+  std::vector<int> seg_tags;         ///< one tag per segment (same size as segs)
+  std::vector<Quad> quads;           ///< domain quads (planar/surface) or boundary faces
+  std::vector<int> quad_tags;        ///< one tag per quad (same size as quads)
+  std::vector<Hex> hexes;            ///< domain hexes (volume meshes)
+  std::vector<int> hex_tags;         ///< one tag per hex (same size as hexes)
   std::map<std::pair<int, int>, std::string> names;  ///< (dimension, tag) -> physical name
 
   /// Number of domain elements (quads for planar and surface meshes, hexes for volumes).
-  std::size_t element_count() const { return kind == MeshKind::Volume ? hexes.size() : quads.size(); }
+  std::size_t element_count() const {
+    return kind == MeshKind::Volume ? hexes.size() : quads.size();
+  }
   /// Add a node and return its index.
   Index add_node(Vec3 p) {
     nodes.push_back(p);

@@ -14,31 +14,31 @@ namespace ila {
 
 /// One generation step, as reported to a trace callback (`--trace`).
 struct TraceStep {
-  std::size_t step = 0;        ///< running step number
-  std::string action;          ///< "pattern0".."pattern3", "closure4", "closure6", "regenerate", ...
-  std::string category;        ///< angle division category at the chosen place (C1, C12, ...)
-  double angle_deg = 0;        ///< interior angle at the chosen place
-  Vec2 place;                  ///< position of the chosen front vertex
-  int new_nodes = 0;           ///< nodes created by the step
-  Vec2 node;                   ///< position of the (first) new node, if any
-  double score = 0;            ///< superposed membership of the placed node / chosen element
+  std::size_t step = 0;  ///< running step number
+  std::string action;    ///< "pattern0".."pattern3", "closure4", "closure6", "regenerate", ...
+  std::string category;  ///< angle division category at the chosen place (C1, C12, ...)
+  double angle_deg = 0;  ///< interior angle at the chosen place
+  Vec2 place;            ///< position of the chosen front vertex
+  int new_nodes = 0;     ///< nodes created by the step
+  Vec2 node;             ///< position of the (first) new node, if any
+  double score = 0;      ///< superposed membership of the placed node / chosen element
   std::array<Index, 4> quad{kNone, kNone, kNone, kNone};  ///< the quad made (node ids)
-  std::size_t front_size = 0;  ///< front segments after the step
+  std::size_t front_size = 0;                             ///< front segments after the step
 };
 
 /// Parameters of a 2-D run (no global state: everything the mesher reads is here).
 struct QuadOptions {
-  int neighbourhood = 3;        ///< front vertices collected on each side (section 3.2)
-  int grid_points = 11;         ///< xi-eta grid points per axis (section 3.5 (3a))
-  int grid_refinements = 2;     ///< zoom-ins of the grid around the best point
-  int threads = 0;              ///< TBB threads for placement (0 = all); output does not depend on it
-  int smooth_iterations = 0;    ///< quality-guarded smoothing passes after meshing (0 = off)
-  int max_regenerations = -1;   ///< regeneration events allowed (-1 = automatic, by size)
-  bool fallback = true;         ///< finish stuck runs with the subdivision closure (last resort)
-  bool validate = false;        ///< run front/mesh validators between steps (debug)
-  std::size_t max_elements = 20'000'000;  ///< refuse beyond this estimated element count
-  std::function<void(const TraceStep&)> trace;      ///< called after every step when set
-  std::function<void(double fraction)> progress;     ///< called now and then with area done
+  int neighbourhood = 3;      ///< front vertices collected on each side (section 3.2)
+  int grid_points = 11;       ///< xi-eta grid points per axis (section 3.5 (3a))
+  int grid_refinements = 2;   ///< zoom-ins of the grid around the best point
+  int threads = 0;            ///< TBB threads for placement (0 = all); output does not depend on it
+  int smooth_iterations = 0;  ///< quality-guarded smoothing passes after meshing (0 = off)
+  int max_regenerations = -1;  ///< regeneration events allowed (-1 = automatic, by size)
+  bool fallback = true;        ///< finish stuck runs with the subdivision closure (last resort)
+  bool validate = false;       ///< run front/mesh validators between steps (debug)
+  std::size_t max_elements = 20'000'000;          ///< refuse beyond this estimated element count
+  std::function<void(const TraceStep&)> trace;    ///< called after every step when set
+  std::function<void(double fraction)> progress;  ///< called now and then with area done
   /// Called before a MeshingError is thrown, with the quads made so far (planar mesh) and the
   /// remaining front loops, so that the state can be dumped for inspection (--dump-on-failure).
   std::function<void(const Mesh& partial, const std::vector<std::vector<Vec2>>& front)> on_failure;
@@ -46,14 +46,14 @@ struct QuadOptions {
 
 /// What happened during a run.
 struct QuadStats {
-  std::size_t steps = 0;           ///< generation steps
+  std::size_t steps = 0;                  ///< generation steps
   std::size_t pattern[4] = {0, 0, 0, 0};  ///< quads made by patterns 0..3
-  std::size_t collapses = 0;       ///< sharp front notches sewn shut (our rule below 45 deg)
-  std::size_t seams = 0;           ///< steps that joined the front to a non-adjacent front node
-  std::size_t closures = 0;        ///< loops closed by templates (4, 6 segments, fallback)
-  std::size_t regenerations = 0;   ///< regeneration events (hypothesis 5)
-  std::size_t removed = 0;         ///< quads removed by regeneration
-  std::size_t smoothed_nodes = 0;  ///< node moves accepted by smoothing
+  std::size_t collapses = 0;              ///< sharp front notches sewn shut (our rule below 45 deg)
+  std::size_t seams = 0;             ///< steps that joined the front to a non-adjacent front node
+  std::size_t closures = 0;          ///< loops closed by templates (4, 6 segments, fallback)
+  std::size_t regenerations = 0;     ///< regeneration events (hypothesis 5)
+  std::size_t removed = 0;           ///< quads removed by regeneration
+  std::size_t smoothed_nodes = 0;    ///< node moves accepted by smoothing
   bool subdivision_closure = false;  ///< the run finished by the last resort (coarse ILA + split)
 };
 

@@ -27,7 +27,7 @@ class Centres {
   }
 
  private:
-  Mesh& m_;                                                   ///< mesh receiving the nodes
+  Mesh& m_;                                                            ///< mesh receiving the nodes
   std::map<std::size_t, std::map<std::vector<Index>, Index>> tables_;  ///< per set size
 };
 
@@ -73,12 +73,15 @@ Mesh refine(const Mesh& in) {
           ids.push_back(H[std::size_t(v)]);
       }
       switch (ids.size()) {
-        case 1: return ids[0];
-        case 2: return c.at(std::array<Index, 2>{ids[0], ids[1]});
-        case 4: return c.at(std::array<Index, 4>{ids[0], ids[1], ids[2], ids[3]});
+        case 1:
+          return ids[0];
+        case 2:
+          return c.at(std::array<Index, 2>{ids[0], ids[1]});
+        case 4:
+          return c.at(std::array<Index, 4>{ids[0], ids[1], ids[2], ids[3]});
         default:
-          return c.at(std::array<Index, 8>{ids[0], ids[1], ids[2], ids[3], ids[4], ids[5],
-                                           ids[6], ids[7]});
+          return c.at(
+              std::array<Index, 8>{ids[0], ids[1], ids[2], ids[3], ids[4], ids[5], ids[6], ids[7]});
       }
     };
     for (int a = 0; a < 2; ++a)

@@ -30,10 +30,14 @@ inline int divisions(Category c) {
   switch (c) {
     case Category::Sharp:
     case Category::C1:
-    case Category::C12: return 1;
-    case Category::C2: return 2;
-    case Category::C3: return 3;
-    case Category::C4: return 4;
+    case Category::C12:
+      return 1;
+    case Category::C2:
+      return 2;
+    case Category::C3:
+      return 3;
+    case Category::C4:
+      return 4;
   }
   return 1;
 }
@@ -41,12 +45,18 @@ inline int divisions(Category c) {
 /// Short name for reports and traces.
 inline const char* name(Category c) {
   switch (c) {
-    case Category::Sharp: return "C1<45";
-    case Category::C1: return "C1";
-    case Category::C12: return "C12";
-    case Category::C2: return "C2";
-    case Category::C3: return "C3";
-    case Category::C4: return "C4";
+    case Category::Sharp:
+      return "C1<45";
+    case Category::C1:
+      return "C1";
+    case Category::C12:
+      return "C12";
+    case Category::C2:
+      return "C2";
+    case Category::C3:
+      return "C3";
+    case Category::C4:
+      return "C4";
   }
   return "?";
 }

@@ -24,7 +24,8 @@ Vec2 corner(const std::vector<Vec2>& loop, const Fill& f, int k) {
 /// loops and missed parts, whatever the geometry).
 double worst(const std::vector<Vec2>& loop, const Fill& f) {
   double w = 1, area = 0, loop_area = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i) loop_area += cross(loop[i], loop[(i + 1) % loop.size()]);
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    loop_area += cross(loop[i], loop[(i + 1) % loop.size()]);
   loop_area *= 0.5;
   for (const auto& q : f.quads) {
     const std::array<Vec2, 4> p = {corner(loop, f, q[0]), corner(loop, f, q[1]),
@@ -50,26 +51,28 @@ bool simple_vertices(const std::vector<Vec2>& loop) {
 /// kept only when the fill's worst quad does not get worse; sets min_sj.
 void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
   const int n = int(loop.size());
-    // Laplacian smoothing of the new nodes (each to the mean of its quad neighbours), a move kept
-    // only when the fill's worst quad does not get worse.
-    std::vector<std::vector<int>> nb(f.new_points.size());
-    for (const auto& q : f.quads)
-      for (int i = 0; i < 4; ++i)
-        if (q[i] >= n) {
-          nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
-          nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
-        }
-    double w = worst(loop, f);
-    for (int it = 0; it < 20; ++it)
-      for (std::size_t k = 0; k < f.new_points.size(); ++k) {
-        Vec2 s{0, 0};
-        for (int j : nb[k]) s = s + corner(loop, f, j);
-        const Vec2 old = f.new_points[k];
-        f.new_points[k] = (1.0 / double(nb[k].size())) * s;
-        const double w2 = worst(loop, f);
-        if (w2 >= w || w < 0) w = w2;
-        else f.new_points[k] = old;
+  // Laplacian smoothing of the new nodes (each to the mean of its quad neighbours), a move kept
+  // only when the fill's worst quad does not get worse.
+  std::vector<std::vector<int>> nb(f.new_points.size());
+  for (const auto& q : f.quads)
+    for (int i = 0; i < 4; ++i)
+      if (q[i] >= n) {
+        nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
+        nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
       }
+  double w = worst(loop, f);
+  for (int it = 0; it < 20; ++it)
+    for (std::size_t k = 0; k < f.new_points.size(); ++k) {
+      Vec2 s{0, 0};
+      for (int j : nb[k]) s = s + corner(loop, f, j);
+      const Vec2 old = f.new_points[k];
+      f.new_points[k] = (1.0 / double(nb[k].size())) * s;
+      const double w2 = worst(loop, f);
+      if (w2 >= w || w < 0)
+        w = w2;
+      else
+        f.new_points[k] = old;
+    }
   // Where averaging is not enough (darts, sharp corners), each new node goes to the point of a
   // local grid search (the fuzzy placement machinery) maximising the sum of the clipped scaled
   // Jacobians of its quads: unlike the worst alone, the sum also rewards fixing one of several
@@ -160,8 +163,8 @@ namespace {
 /// valid when no vertex of `all` lies in or on its triangle. Ears with the largest minimum angle
 /// go first. Empty when the polygon is not simple.
 std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Vec2>& pts,
-                                                          std::vector<int> idx,
-                                                          const std::vector<Vec2>& all) {
+                                                           std::vector<int> idx,
+                                                           const std::vector<Vec2>& all) {
   std::vector<std::array<int, 3>> tris;
   auto min_angle = [&](int a, int b, int c) {
     double m = M_PI;
@@ -257,8 +260,8 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
     for (const auto& t : *tris) {
       const int a = t[0], b = t[1], c = t[2];
       const int mab = midpoint(a, b), mbc = midpoint(b, c), mca = midpoint(c, a);
-      f.new_points.push_back((1.0 / 3) * (loop[std::size_t(a)] + loop[std::size_t(b)] +
-                                          loop[std::size_t(c)]));
+      f.new_points.push_back((1.0 / 3) *
+                             (loop[std::size_t(a)] + loop[std::size_t(b)] + loop[std::size_t(c)]));
       const int g = n + int(f.new_points.size()) - 1;
       f.quads.push_back({a, mab, g, mca});
       f.quads.push_back({b, mbc, g, mab});

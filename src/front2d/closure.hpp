@@ -11,9 +11,9 @@ namespace ila::front2d {
 
 /// A fill of a loop: quads whose corner k < n is loop vertex k and k >= n is new_points[k - n].
 struct Fill {
-  std::vector<Vec2> new_points;          ///< interior nodes created
-  std::vector<std::array<int, 4>> quads; ///< counter-clockwise quads
-  double min_sj = 0;                     ///< worst scaled Jacobian of the fill
+  std::vector<Vec2> new_points;           ///< interior nodes created
+  std::vector<std::array<int, 4>> quads;  ///< counter-clockwise quads
+  double min_sj = 0;                      ///< worst scaled Jacobian of the fill
 };
 
 /// Best template fill of a 6-segment loop (counter-clockwise): one diagonal into two quads, or one

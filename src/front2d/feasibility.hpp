@@ -9,8 +9,8 @@ namespace ila::front2d {
 
 /// A would-be quad and which of its edges are new.
 struct ElementCheck {
-  std::array<Vec2, 4> q;          ///< corners, counter-clockwise
-  unsigned new_edges = 0;         ///< bit i: edge q[i] -> q[i+1] is not on the front yet
+  std::array<Vec2, 4> q;   ///< corners, counter-clockwise
+  unsigned new_edges = 0;  ///< bit i: edge q[i] -> q[i+1] is not on the front yet
   std::array<Index, 4> consumed{kNone, kNone, kNone, kNone};  ///< front segments it removes
 };
 

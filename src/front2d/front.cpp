@@ -29,8 +29,7 @@ Index Front::add_loop(const std::vector<Index>& loop_nodes, int layer) {
 
 void Front::index_segment(Index f) {
   grid_.remove(f);
-  if (v_[f].alive && v_[f].next != kNone)
-    grid_.insert(f, geom::Rect::of(pos(f), pos(v_[f].next)));
+  if (v_[f].alive && v_[f].next != kNone) grid_.insert(f, geom::Rect::of(pos(f), pos(v_[f].next)));
 }
 
 void Front::link(Index a, Index b) {
@@ -97,7 +96,8 @@ std::string Front::validate() const {
       if (grid_.contains(f)) return "dead front vertex " + std::to_string(f) + " still indexed";
       continue;
     }
-    if (x.next == kNone || x.prev == kNone) return "front vertex " + std::to_string(f) + " unlinked";
+    if (x.next == kNone || x.prev == kNone)
+      return "front vertex " + std::to_string(f) + " unlinked";
     if (!v_[x.next].alive || v_[x.next].prev != f)
       return "front link " + std::to_string(f) + " -> next is not mutual";
     if (!grid_.contains(f)) return "front segment " + std::to_string(f) + " not in bucket grid";

@@ -76,7 +76,8 @@ Quad apply_plan(Front& front, const LocalInfo& li, const Plan& plan, NewNodes nn
       touched = {p2, p1, fy, fx, v, n1};
       return q;
     }
-    case PlanKind::None: break;
+    case PlanKind::None:
+      break;
   }
   return {kNone, kNone, kNone, kNone};
 }

@@ -5,8 +5,8 @@
 
 namespace ila::front2d {
 
-LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, int k,
-                             double reach, double size_scale) {
+LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, int k, double reach,
+                             double size_scale) {
   LocalInfo li;
   li.v = v;
   k = std::max(k, 2);  // patterns look at least two vertices each way
@@ -31,8 +31,9 @@ LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, 
     r.lo = {std::min(r.lo.x, q.x), std::min(r.lo.y, q.y)};
     r.hi = {std::max(r.hi.x, q.x), std::max(r.hi.y, q.y)};
   }
-  const double h = std::max(li.size * std::max(li.aspect, 1.0), *std::max_element(
-                                li.length.begin() + k - 2, li.length.begin() + k + 2));
+  const double h =
+      std::max(li.size * std::max(li.aspect, 1.0),
+               *std::max_element(li.length.begin() + k - 2, li.length.begin() + k + 2));
   front.query(r.grown(reach * h), li.nearby);
   return li;
 }

@@ -11,14 +11,14 @@ namespace ila::front2d {
 
 /// What a step knows about its neighbourhood.
 struct LocalInfo {
-  Index v = kNone;               ///< the chosen front vertex
-  std::vector<Index> chain;      ///< front vertices v-k .. v .. v+k (k = neighbourhood)
-  std::vector<double> angle_deg; ///< interior angle at each chain vertex (degrees)
-  std::vector<double> length;    ///< length of the segment starting at each chain vertex
-  int centre = 0;                ///< index of v in chain
-  double size = 1;               ///< target size l0 at v
-  double aspect = 1;             ///< target height/width at v
-  std::vector<Index> nearby;     ///< front segments (start vertex ids) within reach of the step
+  Index v = kNone;                ///< the chosen front vertex
+  std::vector<Index> chain;       ///< front vertices v-k .. v .. v+k (k = neighbourhood)
+  std::vector<double> angle_deg;  ///< interior angle at each chain vertex (degrees)
+  std::vector<double> length;     ///< length of the segment starting at each chain vertex
+  int centre = 0;                 ///< index of v in chain
+  double size = 1;                ///< target size l0 at v
+  double aspect = 1;              ///< target height/width at v
+  std::vector<Index> nearby;      ///< front segments (start vertex ids) within reach of the step
   /// Chain vertex at offset o from v (o in [-k, k]).
   Index at(int o) const { return chain[std::size_t(centre + o)]; }
   /// Angle (degrees) at offset o.

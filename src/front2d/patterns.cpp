@@ -10,14 +10,19 @@ namespace ila::front2d {
 
 int pattern_number(PlanKind k) {
   switch (k) {
-    case PlanKind::P0: return 0;
+    case PlanKind::P0:
+      return 0;
     case PlanKind::P1Prev:
-    case PlanKind::P1Next: return 1;
+    case PlanKind::P1Next:
+      return 1;
     case PlanKind::P2:
-    case PlanKind::P2Seam: return 2;
+    case PlanKind::P2Seam:
+      return 2;
     case PlanKind::P3Next:
-    case PlanKind::P3Prev: return 3;
-    case PlanKind::None: break;
+    case PlanKind::P3Prev:
+      return 3;
+    case PlanKind::None:
+      break;
   }
   return -1;
 }
@@ -157,9 +162,9 @@ Plan pattern2_seam(const Ctx& c, Vec2 around, double radius) {
 /// the fuzzy grid, X first with Y following as the parallelogram, then Y with X fixed.
 Plan pattern3(const Ctx& c, int k, int side) {
   const Vec2 v = c.P(0);
-  const Vec2 a = c.P(side);        // far end of the base segment (n1 or p1)
-  const Vec2 a2 = c.P(2 * side);   // beyond it (n2 or p2)
-  const Vec2 o = c.P(-side);       // the other neighbour of v
+  const Vec2 a = c.P(side);       // far end of the base segment (n1 or p1)
+  const Vec2 a2 = c.P(2 * side);  // beyond it (n2 or p2)
+  const Vec2 o = c.P(-side);      // the other neighbour of v
   const double theta = c.f.angle(c.li.v);
   const Vec2 d = a - v;
   const double dl = norm(d);
@@ -170,13 +175,12 @@ Plan pattern3(const Ctx& c, int k, int side) {
   const Vec2 u = (1.0 / dl) * Vec2{d.x * std::cos(phi) - d.y * std::sin(phi),
                                    d.x * std::sin(phi) + d.y * std::cos(phi)};
   const double height = c.target.aspect * c.target.size;
-  const std::array<Index, 4> consumed = {side > 0 ? c.li.at(0) : c.li.at(-1), kNone, kNone,
-                                         kNone};
+  const std::array<Index, 4> consumed = {side > 0 ? c.li.at(0) : c.li.at(-1), kNone, kNone, kNone};
   auto quad_of = [&](Vec2 x, Vec2 y) -> std::array<Vec2, 4> {
     return side > 0 ? std::array<Vec2, 4>{v, a, y, x} : std::array<Vec2, 4>{a, v, x, y};
   };
-  const unsigned fresh = side > 0 ? (1u << 1) | (1u << 2) | (1u << 3) : (1u << 1) | (1u << 2) |
-                                                                           (1u << 3);
+  const unsigned fresh =
+      side > 0 ? (1u << 1) | (1u << 2) | (1u << 3) : (1u << 1) | (1u << 2) | (1u << 3);
   auto base_score = [&](Vec2 x, Vec2 y) {
     const auto q = quad_of(x, y);
     double mu = shape(c, q);
@@ -207,7 +211,9 @@ Plan pattern3(const Ctx& c, int k, int side) {
   return p;
 }
 
-bool is_c1(double deg) { return deg <= 105.0; }
+bool is_c1(double deg) {
+  return deg <= 105.0;
+}
 
 }  // namespace
 
@@ -257,8 +263,9 @@ Plan plan_step(const Front& front, const LocalInfo& li, const PlanParams& params
     if (best.kind == PlanKind::None) consider(pattern3(c, k, -side));
     if (best.kind == PlanKind::None && params.allow_seams) {
       // A reflex place facing a close front: join across.
-      consider(pattern2_seam(c, c.P(0) + c.target.size * perp(c.P(1) - c.P(-1)) *
-                                              (1.0 / std::max(1e-300, norm(c.P(1) - c.P(-1)))),
+      consider(pattern2_seam(c,
+                             c.P(0) + c.target.size * perp(c.P(1) - c.P(-1)) *
+                                          (1.0 / std::max(1e-300, norm(c.P(1) - c.P(-1)))),
                              0.8 * li.size));
     }
   }

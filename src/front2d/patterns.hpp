@@ -40,12 +40,12 @@ struct Plan {
 
 /// Tunables of the pattern choice.
 struct PlanParams {
-  fuzzy::GridOptions grid;            ///< xi-eta grid resolution
-  fuzzy::MembershipWidths widths;     ///< membership widths
-  double pattern1_guard = 0.5;        ///< pattern 1 wins unless pattern 2 scores 1/guard times more
-  double front_angle_good = 75.0;     ///< remaining front angles below this (deg) are penalised
-  double clearance_good = 2.0;        ///< gaps beyond this * l0 are fine whatever their size
-  bool allow_seams = true;            ///< may join to non-adjacent front vertices
+  fuzzy::GridOptions grid;         ///< xi-eta grid resolution
+  fuzzy::MembershipWidths widths;  ///< membership widths
+  double pattern1_guard = 0.5;     ///< pattern 1 wins unless pattern 2 scores 1/guard times more
+  double front_angle_good = 75.0;  ///< remaining front angles below this (deg) are penalised
+  double clearance_good = 2.0;     ///< gaps beyond this * l0 are fine whatever their size
+  bool allow_seams = true;         ///< may join to non-adjacent front vertices
 };
 
 /// Choose and place the element at li.v (Table 2 priority with the fuzzy quality guard).

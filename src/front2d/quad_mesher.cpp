@@ -5,9 +5,9 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <map>
 #include <memory>
 #include <queue>
@@ -110,8 +110,8 @@ class QuadMesher {
     const std::size_t bound = 50 * (estimate_ + domain_.segment_count()) + 10000;
     while (front_->size() > 0) {
       if (++iterations_ > bound)
-        fail(domain_.source + ": no progress after " + std::to_string(bound) +
-                           " steps near " + where(last_place_));
+        fail(domain_.source + ": no progress after " + std::to_string(bound) + " steps near " +
+             where(last_place_));
       if (heap_.empty()) requeue_all();
       const Entry e = heap_.top();
       heap_.pop();
@@ -128,7 +128,8 @@ class QuadMesher {
         if (opt_.validate) validate();
         continue;
       }
-      const auto li = front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
+      const auto li =
+          front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
       const Plan plan = front2d::plan_step(*front_, li, params_);
       if (plan.kind == PlanKind::None) {
         ++(*front_)[f].failures;
@@ -143,7 +144,8 @@ class QuadMesher {
       commit(li, plan);
       if (opt_.validate) validate();
       if (opt_.progress && (stats_.steps & 1023) == 0)
-        opt_.progress(std::min(1.0, double(quads_.size()) / double(std::max<std::size_t>(1, estimate_))));
+        opt_.progress(
+            std::min(1.0, double(quads_.size()) / double(std::max<std::size_t>(1, estimate_))));
     }
     return outcome(false);
   }
@@ -258,7 +260,8 @@ class QuadMesher {
       if (plan.kind == PlanKind::P2Seam) s.action += "-seam";
       s.category = name(plan.category);
       s.angle_deg = li.angle_at(0);
-      s.place = nodes_[std::size_t(q[plan.kind == PlanKind::P1Prev ? 2 : (plan.kind == PlanKind::P3Next ? 0 : 1)])];
+      s.place = nodes_[std::size_t(
+          q[plan.kind == PlanKind::P1Prev ? 2 : (plan.kind == PlanKind::P3Next ? 0 : 1)])];
       s.new_nodes = (nn.x != kNone) + (nn.y != kNone);
       if (nn.x != kNone) s.node = plan.x;
       s.score = plan.score;
@@ -290,14 +293,12 @@ class QuadMesher {
               near);
       for (Index s : near)
         if (F[s].alive && s != n1 && s != p1 && s != f &&
-            (F[s].node == node || F[F[s].next].node == node) && F[s].next != p1 &&
-            F[s].next != n1)
+            (F[s].node == node || F[F[s].next].node == node) && F[s].next != p1 && F[s].next != n1)
           return false;
     }
-    const Vec2 target = fa || fb ? nodes_[std::size_t(a)]
-                                 : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
-    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(target))
-      return false;
+    const Vec2 target =
+        fa || fb ? nodes_[std::size_t(a)] : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
+    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(target)) return false;
     // In a small loop, the sewing must shrink the loop, never turn it inside out.
     const double area_before = small_loop_area(f);
     // Try it: move a to target, replace b by a in b's quads, check every quad around.
@@ -307,7 +308,8 @@ class QuadMesher {
     for (Index q : qb) saved.push_back(quads_[std::size_t(q)]);
     nodes_[std::size_t(a)] = target;
     for (Index q : qb)
-      for (Index& n : quads_[std::size_t(q)]) if (n == b) n = a;
+      for (Index& n : quads_[std::size_t(q)])
+        if (n == b) n = a;
     bool ok = true;
     for (const auto* list : {&node_quads_[std::size_t(a)], &qb})
       for (Index q : *list) {
@@ -477,13 +479,13 @@ class QuadMesher {
   void handle_stall(Index f) {
     const Vec2 c = front_->pos(f);
     if (fill_loops(0.2)) return;
-    const std::size_t limit = opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations)
-                                                          : 40 + estimate_ / 200;
+    const std::size_t limit =
+        opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations) : 40 + estimate_ / 200;
     if (stats_.regenerations >= limit && fill_loops(0.0)) return;  // last resort: any valid fill
     if (stats_.regenerations >= limit)
       fail(domain_.source + ": front stuck near " + where(c) + " with " +
-                         std::to_string(front_->size()) + " segments left after " +
-                         std::to_string(stats_.regenerations) + " regenerations");
+           std::to_string(front_->size()) + " segments left after " +
+           std::to_string(stats_.regenerations) + " regenerations");
     ++stats_.regenerations;
     // Attempts are counted by distance to earlier stalls (not by grid cell, which would make the
     // result depend on the orientation of the input).
@@ -567,8 +569,8 @@ class QuadMesher {
         if (g <= f || !(*front_)[g].alive) continue;
         const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
         if (geom::segments_conflict(a, b, c, d) && !(a == d && b == c))
-          fail(domain_.source + ": front crosses itself near " + where(a) +
-                             " after step " + std::to_string(stats_.steps));
+          fail(domain_.source + ": front crosses itself near " + where(a) + " after step " +
+               std::to_string(stats_.steps));
       }
     }
     // The front bounds exactly what is not meshed: loop areas + quad areas = domain area.
@@ -580,8 +582,8 @@ class QuadMesher {
     const double want = domain_area(domain_);
     if (std::fabs(area - want) > 1e-9 * std::fabs(want))
       fail(domain_.source + ": front and elements do not tile the domain (area " +
-                         std::to_string(area) + " != " + std::to_string(want) + ") after step " +
-                         std::to_string(stats_.steps));
+           std::to_string(area) + " != " + std::to_string(want) + ") after step " +
+           std::to_string(stats_.steps));
     if (quads_.empty()) return;
     const Quad& q = quads_.back();
     const std::array<Vec2, 4> p = {nodes_[std::size_t(q[0])], nodes_[std::size_t(q[1])],
@@ -607,27 +609,27 @@ class QuadMesher {
     return o;
   }
 
-  const Domain2D& domain_;             ///< the input
-  const Fields& fields_;               ///< size, aspect, priority
-  const QuadOptions& opt_;             ///< run parameters
-  double scale_ = 1;                   ///< size field multiplier
-  bool leftover_ok_ = false;           ///< return open loops instead of failing
-  geom::Rect extent_;                  ///< bounding box of the domain
-  double cell_;                        ///< bucket cell size (mean boundary segment)
-  std::vector<Vec2> nodes_;            ///< every node made (boundary first)
-  std::unique_ptr<Front> front_;       ///< the current front
-  std::vector<std::vector<Index>> boundary_;  ///< boundary loops as node ids
-  std::vector<Quad> quads_;            ///< elements made so far
+  const Domain2D& domain_;                      ///< the input
+  const Fields& fields_;                        ///< size, aspect, priority
+  const QuadOptions& opt_;                      ///< run parameters
+  double scale_ = 1;                            ///< size field multiplier
+  bool leftover_ok_ = false;                    ///< return open loops instead of failing
+  geom::Rect extent_;                           ///< bounding box of the domain
+  double cell_;                                 ///< bucket cell size (mean boundary segment)
+  std::vector<Vec2> nodes_;                     ///< every node made (boundary first)
+  std::unique_ptr<Front> front_;                ///< the current front
+  std::vector<std::vector<Index>> boundary_;    ///< boundary loops as node ids
+  std::vector<Quad> quads_;                     ///< elements made so far
   std::vector<std::vector<Index>> node_quads_;  ///< quads around each node
-  std::vector<char> is_boundary_;      ///< node lies on the input boundary (never moves)
-  front2d::PlanParams params_;         ///< pattern tunables
+  std::vector<char> is_boundary_;               ///< node lies on the input boundary (never moves)
+  front2d::PlanParams params_;                  ///< pattern tunables
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  ///< places
-  std::vector<std::uint32_t> version_; ///< per front vertex: latest heap entry
-  std::vector<Vec2> stalls_;           ///< where regenerations happened
-  QuadStats stats_;                    ///< what was done
-  std::size_t estimate_ = 0;           ///< expected element count
-  std::size_t iterations_ = 0;         ///< heap pops (progress bound)
-  Vec2 last_place_;                    ///< for messages
+  std::vector<std::uint32_t> version_;  ///< per front vertex: latest heap entry
+  std::vector<Vec2> stalls_;            ///< where regenerations happened
+  QuadStats stats_;                     ///< what was done
+  std::size_t estimate_ = 0;            ///< expected element count
+  std::size_t iterations_ = 0;          ///< heap pops (progress bound)
+  Vec2 last_place_;                     ///< for messages
 };
 
 /// The Mesh of an outcome: used nodes only (boundary first), quads tagged 1, boundary segments
@@ -637,7 +639,8 @@ Mesh assemble(const Domain2D& d, const Outcome& o) {
   m.kind = MeshKind::Planar;
   std::vector<Index> map(o.nodes.size(), kNone);
   auto id = [&](Index n) {
-    if (map[std::size_t(n)] == kNone) map[std::size_t(n)] = m.add_node(lift(o.nodes[std::size_t(n)]));
+    if (map[std::size_t(n)] == kNone)
+      map[std::size_t(n)] = m.add_node(lift(o.nodes[std::size_t(n)]));
     return map[std::size_t(n)];
   };
   for (const auto& b : o.boundary)
@@ -663,7 +666,8 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
   if (domain.loops.empty()) throw InputError(domain.source + ": no boundary loops");
   if (domain.segment_count() % 2)
     throw InputError(domain.source + ": odd number of boundary segments (" +
-                     std::to_string(domain.segment_count()) + "); an all-quad mesh needs an even one");
+                     std::to_string(domain.segment_count()) +
+                     "); an all-quad mesh needs an even one");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   Outcome o;
   Domain2D aligned = domain;  // the domain as the outcome's boundary runs (rotated loops)
@@ -701,8 +705,8 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
           }
           options.on_failure(assemble(coarse, partial), loops);
         }
-        throw MeshingError(std::string(e.what()) + "; the subdivision closure failed too: " +
-                           e2.what());
+        throw MeshingError(std::string(e.what()) +
+                           "; the subdivision closure failed too: " + e2.what());
       }
     }
   });
@@ -715,9 +719,10 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     auto worst = [&] {
       double w = 1;
       for (const Quad& q : r.mesh.quads)
-        w = std::min(w, fuzzy::quad_scaled_jacobian(
-                            {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
-                             xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
+        w = std::min(
+            w, fuzzy::quad_scaled_jacobian(
+                   {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
+                    xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
       return w;
     };
     untangle_quads(r.mesh, 20);

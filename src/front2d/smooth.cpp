@@ -45,8 +45,10 @@ std::size_t smooth_quads(Mesh& mesh, int iterations) {
       const Vec3 old = mesh.nodes[v];
       const double before = worst(v);
       mesh.nodes[v] = {c.x, c.y, old.z};
-      if (worst(v) < before) mesh.nodes[v] = old;
-      else ++moves;
+      if (worst(v) < before)
+        mesh.nodes[v] = old;
+      else
+        ++moves;
     }
   return moves;
 }
@@ -66,8 +68,9 @@ std::size_t untangle_quads(Mesh& mesh, int passes) {
     for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
   auto sj = [&](Index q) {
     const Quad& Q = mesh.quads[std::size_t(q)];
-    return fuzzy::quad_scaled_jacobian({xy(mesh.nodes[std::size_t(Q[0])]), xy(mesh.nodes[std::size_t(Q[1])]),
-                                        xy(mesh.nodes[std::size_t(Q[2])]), xy(mesh.nodes[std::size_t(Q[3])])});
+    return fuzzy::quad_scaled_jacobian(
+        {xy(mesh.nodes[std::size_t(Q[0])]), xy(mesh.nodes[std::size_t(Q[1])]),
+         xy(mesh.nodes[std::size_t(Q[2])]), xy(mesh.nodes[std::size_t(Q[3])])});
   };
   std::size_t moves = 0;
   for (int pass = 0; pass < passes; ++pass) {

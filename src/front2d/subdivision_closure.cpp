@@ -1,7 +1,7 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -94,8 +94,8 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
       }
     }
     if (best == o.leftover.size())
-      throw MeshingError(src + ": an open hole loop near " + at(o.nodes[std::size_t(o.leftover[h][0])]) +
-                         " lies in no open region");
+      throw MeshingError(src + ": an open hole loop near " +
+                         at(o.nodes[std::size_t(o.leftover[h][0])]) + " lies in no open region");
     holes_of[best].push_back(h);
   }
   std::vector<std::array<Index, 3>> tris;
@@ -112,7 +112,8 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
       throw MeshingError(src + ": the open region near " +
                          at(o.nodes[std::size_t(o.leftover[r][0])]) + " cannot be triangulated");
     for (const auto& tri : *t)
-      tris.push_back({ids[std::size_t(tri[0])], ids[std::size_t(tri[1])], ids[std::size_t(tri[2])]});
+      tris.push_back(
+          {ids[std::size_t(tri[0])], ids[std::size_t(tri[1])], ids[std::size_t(tri[2])]});
   }
   return tris;
 }

@@ -26,10 +26,10 @@ struct LocalFrame {
 
 /// Resolution of the search.
 struct GridOptions {
-  int points = 11;        ///< grid points per axis (odd, >= 3)
-  int refine_points = 5;  ///< grid points per axis of each zoomed grid (odd, >= 3)
-  int refinements = 2;    ///< zoom-ins around the best point, each to the neighbouring cells
-  std::size_t grain = 64; ///< TBB grain: grid points per task (small grids stay serial)
+  int points = 11;         ///< grid points per axis (odd, >= 3)
+  int refine_points = 5;   ///< grid points per axis of each zoomed grid (odd, >= 3)
+  int refinements = 2;     ///< zoom-ins around the best point, each to the neighbouring cells
+  std::size_t grain = 64;  ///< TBB grain: grid points per task (small grids stay serial)
 };
 
 /// Best point found and its superposed membership.
@@ -46,8 +46,8 @@ struct Placement {
 /// for the intersection test. Ties go to the lowest grid index, so the result is the same for any
 /// thread count. Empty when no point with a positive score is feasible.
 template <class Score, class Feasible>
-std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions& opt,
-                                     Score&& score, Feasible&& feasible) {
+std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions& opt, Score&& score,
+                                     Feasible&& feasible) {
   std::vector<double> values;
   std::vector<std::uint32_t> order;
   LocalFrame f = frame;
@@ -71,9 +71,10 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
     std::size_t m = 0;
     for (std::size_t k = 0; k < values.size(); ++k)
       if (values[k] > 0) order[m++] = std::uint32_t(k);
-    std::sort(order.begin(), order.begin() + std::ptrdiff_t(m), [&](std::uint32_t a, std::uint32_t b) {
-      return values[a] != values[b] ? values[a] > values[b] : a < b;
-    });
+    std::sort(order.begin(), order.begin() + std::ptrdiff_t(m),
+              [&](std::uint32_t a, std::uint32_t b) {
+                return values[a] != values[b] ? values[a] > values[b] : a < b;
+              });
     std::optional<Placement> here;
     for (std::size_t i = 0; i < m; ++i) {
       const Vec2 p = point(order[i]);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace ila::fuzzy {
 
 QuadParameters quad_parameters(const std::array<Vec2, 4>& p) {

@@ -9,30 +9,30 @@ namespace ila::fuzzy {
 
 /// What the step wants the element to look like.
 struct ShapeTarget {
-  double size = 1;    ///< l0: target element size from the size field
-  double aspect = 1;  ///< target height/width; width runs along side S1 (p[0] -> p[1])
+  double size = 1;          ///< l0: target element size from the size field
+  double aspect = 1;        ///< target height/width; width runs along side S1 (p[0] -> p[1])
   bool weight_size = true;  ///< false: ignore the size terms (closure templates)
 };
 
 /// Widths of the membership functions (documented in docs/algorithm.md).
 struct MembershipWidths {
-  double opposite_edges = 0.55;  ///< S1/S3, S2/S4
-  double diagonals = 0.5;        ///< l1/l2
-  double size = 0.45;            ///< sqrt(A) / sqrt(aspect * l0^2)
-  double height = 0.45;          ///< mean of S2, S4 against aspect * l0
-  double opposite_angles = 0.35; ///< theta1/theta3, theta2/theta4
-  double mean_edge_ratio = 0.5;  ///< (S1/S3 + S2/S4) / 2
-  double sum_ratio = 0.5;        ///< (S1 + S2) / (S3 + S4)
-  double right_angle = 1.0;      ///< radians: each corner against 90 degrees
+  double opposite_edges = 0.55;   ///< S1/S3, S2/S4
+  double diagonals = 0.5;         ///< l1/l2
+  double size = 0.45;             ///< sqrt(A) / sqrt(aspect * l0^2)
+  double height = 0.45;           ///< mean of S2, S4 against aspect * l0
+  double opposite_angles = 0.35;  ///< theta1/theta3, theta2/theta4
+  double mean_edge_ratio = 0.5;   ///< (S1/S3 + S2/S4) / 2
+  double sum_ratio = 0.5;         ///< (S1 + S2) / (S3 + S4)
+  double right_angle = 1.0;       ///< radians: each corner against 90 degrees
 };
 
 /// The paper's six parameter kinds (eight numbers) of quad p[0..3] (counter-clockwise).
 struct QuadParameters {
-  double s[4];         ///< side lengths S1..S4 (S_i from p[i] to p[i+1])
-  double diag_ratio;   ///< l1 / l2
-  double sqrt_area;    ///< sqrt(A) (A signed: <= 0 when inverted)
-  double theta[4];     ///< corner angles (radians), reflex corners > pi
-  bool convex;         ///< every corner turns left (strictly)
+  double s[4];        ///< side lengths S1..S4 (S_i from p[i] to p[i+1])
+  double diag_ratio;  ///< l1 / l2
+  double sqrt_area;   ///< sqrt(A) (A signed: <= 0 when inverted)
+  double theta[4];    ///< corner angles (radians), reflex corners > pi
+  bool convex;        ///< every corner turns left (strictly)
 };
 
 /// Compute the parameters of quad p (counter-clockwise).

@@ -43,11 +43,11 @@ class BucketGrid {
   struct Span {
     int x0 = -1, y0 = 0, x1 = 0, y1 = 0;  ///< inclusive cell index range
   };
-  int cx(double x) const;  ///< clamped column of x
-  int cy(double y) const;  ///< clamped row of y
-  Vec2 origin_;            ///< lower-left corner of the grid
-  double inv_cell_ = 1;    ///< 1 / cell side
-  int nx_ = 1, ny_ = 1;    ///< cells per axis
+  int cx(double x) const;                         ///< clamped column of x
+  int cy(double y) const;                         ///< clamped row of y
+  Vec2 origin_;                                   ///< lower-left corner of the grid
+  double inv_cell_ = 1;                           ///< 1 / cell side
+  int nx_ = 1, ny_ = 1;                           ///< cells per axis
   std::vector<std::vector<std::int32_t>> cells_;  ///< ids per cell, row-major
   std::vector<Span> span_;                        ///< where each id is stored
 };

@@ -77,7 +77,8 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(
     if (best < 0) return std::nullopt;
     // ring: ... r, hole from m around back to m, r (duplicated), ...
     std::vector<int> ins;
-    for (std::size_t k = 0; k <= hole.size(); ++k) ins.push_back(int(first[h] + (m + k) % hole.size()));
+    for (std::size_t k = 0; k <= hole.size(); ++k)
+      ins.push_back(int(first[h] + (m + k) % hole.size()));
     ins.push_back(ring[std::size_t(best)]);
     ring.insert(ring.begin() + best + 1, ins.begin(), ins.end());
   }
@@ -107,7 +108,8 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(
     ring.erase(ring.begin() + best);
   }
   if (ring.size() == 3) {
-    if (orient2d(pts[std::size_t(ring[0])], pts[std::size_t(ring[1])], pts[std::size_t(ring[2])]) <= 0)
+    if (orient2d(pts[std::size_t(ring[0])], pts[std::size_t(ring[1])], pts[std::size_t(ring[2])]) <=
+        0)
       return std::nullopt;
     tris.push_back({ring[0], ring[1], ring[2]});
   }

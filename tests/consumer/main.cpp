@@ -1,8 +1,7 @@
 // Meshes a unit square through the installed library and checks the result.
+#include <cstdio>
 #include <ila/quad.hpp>
 #include <ila/quality.hpp>
-
-#include <cstdio>
 
 int main() {
   ila::Domain2D d;
@@ -11,8 +10,10 @@ int main() {
   for (int i = 0; i < 16; ++i) {
     const int side = i / 4, k = i % 4;
     const double t = k / 4.0;
-    const ila::Vec2 p = side == 0 ? ila::Vec2{t, 0} : side == 1 ? ila::Vec2{1, t}
-                      : side == 2 ? ila::Vec2{1 - t, 1} : ila::Vec2{0, 1 - t};
+    const ila::Vec2 p = side == 0   ? ila::Vec2{t, 0}
+                        : side == 1 ? ila::Vec2{1, t}
+                        : side == 2 ? ila::Vec2{1 - t, 1}
+                                    : ila::Vec2{0, 1 - t};
     loop.points.push_back(p);
     loop.curve_tags.push_back(side + 1);
   }

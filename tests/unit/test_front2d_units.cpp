@@ -61,7 +61,9 @@ TEST(BucketGrid, InsertQueryRemove) {
 }
 
 TEST(GridSearch, FindsTheMaximumAndIgnoresThreadCount) {
-  auto score = [](Vec2 p) { return std::exp(-((p.x - 0.3) * (p.x - 0.3) + (p.y + 0.2) * (p.y + 0.2))); };
+  auto score = [](Vec2 p) {
+    return std::exp(-((p.x - 0.3) * (p.x - 0.3) + (p.y + 0.2) * (p.y + 0.2)));
+  };
   fuzzy::LocalFrame f{{0, 0}, {1, 0}, {0, 1}};
   fuzzy::GridOptions go;
   go.grain = 8;
@@ -216,8 +218,8 @@ TEST(SubdivisionClosure, KeepsTheBoundaryAndTilesTheDomain) {
 TEST(Refine, QuadsIntoFourHexesIntoEight) {
   Mesh m;
   m.kind = MeshKind::Planar;
-  for (Vec3 p : {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{2, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 1, 0},
-                 Vec3{2, 1, 0}})
+  for (Vec3 p :
+       {Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{2, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 1, 0}, Vec3{2, 1, 0}})
     m.add_node(p);
   m.quads = {{0, 1, 4, 3}, {1, 2, 5, 4}};
   m.segs = {{0, 1}};

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <set>
-#include <cstdlib>
 
 #include "domains.hpp"
 #include "fuzzy/quad_shape.hpp"
@@ -53,7 +53,9 @@ Summary summarise(const Mesh& m) {
 }
 
 void dump_state(const Mesh& m, const std::vector<std::vector<Vec2>>& front);
-Fields constant_fields(const Domain2D& d, double h) { return Fields::constant(h, bounding_box(d), 2); }
+Fields constant_fields(const Domain2D& d, double h) {
+  return Fields::constant(h, bounding_box(d), 2);
+}
 
 }  // namespace
 
@@ -81,10 +83,10 @@ TEST(QuadMesher, PlateWithHole) {
   EXPECT_NEAR(s.area, domain_area(d), 1e-9);
   EXPECT_GT(s.min_sj, 0.0);  // valid; quality figures are reported by the CLI example tests
   RecordProperty("min_sj", std::to_string(s.min_sj));
-  std::printf("plate: quads %zu min %.3f mean %.3f irregular %.3f regen %zu seams %zu p=%zu/%zu/%zu/%zu\n",
-              r.mesh.quads.size(), s.min_sj, s.mean_sj, s.irregular, r.stats.regenerations,
-              r.stats.seams, r.stats.pattern[0], r.stats.pattern[1], r.stats.pattern[2],
-              r.stats.pattern[3]);
+  std::printf(
+      "plate: quads %zu min %.3f mean %.3f irregular %.3f regen %zu seams %zu p=%zu/%zu/%zu/%zu\n",
+      r.mesh.quads.size(), s.min_sj, s.mean_sj, s.irregular, r.stats.regenerations, r.stats.seams,
+      r.stats.pattern[0], r.stats.pattern[1], r.stats.pattern[2], r.stats.pattern[3]);
 }
 
 // Debug aid: ILA_DUMP=path writes the state of a failed run as JSON (scripts/dev/plot_state.py).

@@ -53,8 +53,8 @@ void check_valid(const Domain2D& d, const Mesh& m) {
 }  // namespace
 
 RC_GTEST_PROP(QuadProperties, RandomDomainsGiveValidAllQuadMeshes, ()) {
-  const auto radii = *rc::gen::container<std::vector<int>>(
-      *rc::gen::inRange<std::size_t>(5, 14), rc::gen::inRange(0, 9));
+  const auto radii = *rc::gen::container<std::vector<int>>(*rc::gen::inRange<std::size_t>(5, 14),
+                                                           rc::gen::inRange(0, 9));
   const int holes = *rc::gen::inRange(0, 3);
   const double h = *rc::gen::element(0.6, 0.8, 1.0);
   const Domain2D d = random_domain(radii, holes, h);
