@@ -20,6 +20,8 @@ struct Command {
 
 Command add_check(CLI::App& root, const Common& common);
 Command add_convert(CLI::App& root, const Common& common);
+Command add_extrude_surface(CLI::App& root, const Common& common);
+Command add_hex(CLI::App& root, const Common& common);
 Command add_quad(CLI::App& root, const Common& common);
 Command add_refine(CLI::App& root, const Common& common);
 

@@ -76,8 +76,9 @@ int main(int argc, char** argv) {
   root.add_flag("-q,--quiet", common.quiet, "No progress or summary output");
   root.add_option("--threads", common.threads, "Worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
-  std::vector<Command> commands = {add_check(root, common), add_convert(root, common),
-                                   add_quad(root, common), add_refine(root, common)};
+  std::vector<Command> commands = {
+      add_check(root, common), add_convert(root, common), add_extrude_surface(root, common),
+      add_hex(root, common),   add_quad(root, common),    add_refine(root, common)};
   // --quiet and --threads may also be given after the verb (`ila quad F -o M -q`).
   for (auto& c : commands) c.sub->fallthrough();
   try {

@@ -1,0 +1,78 @@
+// 3-D ILA: all-hex meshing of the volume bounded by a closed all-quad surface (paper sections
+// 3.1-3.4, 3-D). This first version finishes prismatic surfaces by a directional sweep (the
+// creation priority "as water fills a vase", section 3.5 (2)) and two-shell surfaces (a cavity
+// whose surface has the quad topology of the outer one) by layers between the shells. The input
+// quads are kept unchanged as the boundary faces of the hex mesh.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ila/fields.hpp"
+#include "ila/mesh.hpp"
+
+namespace ila {
+
+/// One hex made, as reported to a trace callback (`--trace`).
+struct HexTraceStep {
+  std::size_t step = 0;  ///< running hex number
+  Index face = kNone;    ///< front face (index into the input quads) the hex was built on
+  int layer = 0;         ///< sweep layer of the hex (0 = on the source cap / inner shell)
+  std::string pattern;   ///< 3-D pattern name (docs/algorithm.md): "0", "1", "2", "2a", ... "7"
+  int front_faces = 0;   ///< faces of the hex that were on the front when it was made
+  int new_nodes = 0;     ///< nodes of the hex that were not on the front before it
+  Hex hex{};             ///< the hex (node ids of the output mesh)
+  std::size_t front_size = 0;  ///< front faces after the step
+};
+
+/// Parameters of a 3-D run (no global state: everything the mesher reads is here).
+struct HexOptions {
+  int neighbourhood = 2;  ///< rings of front faces collected around a face (section 3.2)
+  int threads = 0;        ///< worker threads (0 = all); the output does not depend on it
+  bool allow_boundary_change = false;  ///< may change input quads (not used yet: never changed)
+  std::function<void(const HexTraceStep&)> trace;  ///< called after every hex when set
+  std::function<void(double fraction)> progress;   ///< called now and then with hexes done
+  std::function<void(const std::string&)> warn;    ///< one-line warnings (an inward surface)
+  /// Called before a MeshingError is thrown with the hexes made so far (volume mesh) and the
+  /// front (quad surface, faces tagged by category of their smallest dihedral angle).
+  std::function<void(const Mesh& partial, const Mesh& front)> on_failure;
+};
+
+/// What happened during a run.
+struct HexStats {
+  std::string strategy;                  ///< e.g. "directional sweep along +z, 12 layers"
+  int layers = 0;                        ///< hex layers made
+  std::size_t source_faces = 0;          ///< faces of the source cap / inner shell
+  std::size_t flipped_faces = 0;         ///< input quads re-oriented to face outwards
+  std::array<std::size_t, 9> pattern{};  ///< hexes per pattern 0,1,2,2a,3,4,5,6,7 (that order)
+};
+
+/// Result of a run: the volume mesh (hexes tagged 1, boundary quads = the input quads with their
+/// tags, or tag 1 when the input had none) and statistics.
+struct HexResult {
+  Mesh mesh;       ///< the all-hex mesh (MeshKind::Volume)
+  HexStats stats;  ///< what was done
+};
+
+/// Names of the nine patterns in HexStats::pattern order.
+inline constexpr const char* kHexPatternNames[9] = {"0", "1", "2", "2a", "3", "4", "5", "6", "7"};
+
+/// Check that `surface` can bound a hex mesh: closed, edge- and vertex-manifold, consistently
+/// oriented, no degenerate quad, an even number of quads, not self-intersecting. A surface (or a
+/// shell of it) facing inwards is flipped in place, and warn() says so. Throws InputError with
+/// a one-line reason (no file name: the caller adds it). Returns the number of flipped quads.
+std::size_t prepare_hex_surface(Mesh& surface, const std::function<void(const std::string&)>& warn);
+
+/// Mesh the volume bounded by `surface` with hexes. `fields` gives the target size (layers of
+/// the two-shell sweep). Throws InputError for an invalid surface and MeshingError (with the
+/// reason) when no implemented strategy applies or the result would be invalid.
+HexResult mesh_hex(const Mesh& surface, const Fields& fields, const HexOptions& options);
+
+/// A closed quad surface made from a planar quad mesh: bottom cap = the mesh at z = 0 (tag 1),
+/// top cap = a copy at z = height (tag 2), sides = boundary edges x `layers` (tag 3). Throws
+/// InputError for a mesh that is not planar with quads, height <= 0 or layers < 1.
+Mesh extrude_surface(const Mesh& planar, double height, int layers);
+
+}  // namespace ila

@@ -1,0 +1,290 @@
+// mesh_hex: validation, front, sweep search, then the layers of hexes. Each hex is made on one
+// front face of the previous layer and its pattern (docs/algorithm.md, reading of Figure 6) is
+// the configuration of its faces already on the front when it is made.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "front3d/front.hpp"
+#include "front3d/sweep.hpp"
+#include "ila/error.hpp"
+#include "ila/hex.hpp"
+#include "ila/quality.hpp"
+#include "quality/quality_internal.hpp"
+
+namespace ila {
+
+namespace {
+
+using front3d::Front;
+using front3d::SweepPlan;
+using quality_detail::kHexFaces;
+
+/// Opposite face of each hex face (kHexFaces order: bottom, top, front, right, back, left).
+constexpr int kOppositeFace[6] = {1, 0, 4, 5, 2, 3};
+
+/// Index into HexStats::pattern of a hex with the given faces on the front (notes' reading of
+/// Figure 6: 6 faces -> 0, tube -> 1, 5 -> 2, 4 with two adjacent missing -> 2a, U-trough -> 3,
+/// sandwich -> 4, corner -> 5, two adjacent -> 6, one face -> 7).
+int pattern_index(const std::array<bool, 6>& on) {
+  int n = 0;
+  for (bool b : on) n += b;
+  auto has_opposite_pair = [&](bool value) {
+    for (int f = 0; f < 6; ++f)
+      if (on[f] == value && on[kOppositeFace[f]] == value) return true;
+    return false;
+  };
+  switch (n) {
+    case 6:
+      return 0;
+    case 5:
+      return 2;
+    case 4:
+      return has_opposite_pair(false) ? 1 : 3;
+    case 3:
+      return has_opposite_pair(true) ? 4 : 6;
+    case 2:
+      return has_opposite_pair(true) ? 5 : 7;
+    default:
+      return 8;
+  }
+}
+
+/// Sorted corners of a face: the key of the face in the front set.
+std::array<Index, 4> face_key(const Hex& h, int f) {
+  std::array<Index, 4> k;
+  for (int i = 0; i < 4; ++i) k[i] = h[kHexFaces[f][i]];
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+/// Node ids of every layer above each source node: layer 0 = the node, the last = its image;
+/// in between the side columns (prismatic boundary nodes) or new nodes placed by blending.
+/// New node of source node u at layer k: (1 - s) x_u + s x_image(u) + D, where, for prismatic
+/// sweeps, s and D are inverse-distance (power 2) blends over the source boundary nodes v of
+/// their side column's arc-length parameter s_k(v) and deviation D_k(v) from the straight
+/// blend, so that interior layers follow the side layers (exact for straight extrusions);
+/// for two-shell sweeps s = k / layers and D = 0 (linear offset between the shells).
+std::vector<std::vector<Index>> build_layers(Mesh& mesh, const SweepPlan& plan,
+                                             const std::vector<Index>& source_nodes) {
+  const int L = plan.layers;
+  const auto& x = mesh.nodes;
+  std::vector<Index> boundary;
+  for (Index v : source_nodes)
+    if (!plan.column[v].empty()) boundary.push_back(v);
+  // Column parameters of the boundary nodes.
+  std::vector<std::vector<double>> s(boundary.size(), std::vector<double>(L + 1, 0));
+  std::vector<std::vector<Vec3>> dev(boundary.size(), std::vector<Vec3>(L + 1));
+  for (std::size_t b = 0; b < boundary.size(); ++b) {
+    const auto& col = plan.column[boundary[b]];
+    double total = 0;
+    std::vector<double> acc(L + 1, 0);
+    for (int k = 1; k <= L; ++k) acc[k] = total += norm(x[col[k]] - x[col[k - 1]]);
+    const Vec3 p = x[col[0]], q = x[col[L]];
+    for (int k = 0; k <= L; ++k) {
+      s[b][k] = total > 0 ? acc[k] / total : double(k) / L;
+      dev[b][k] = x[col[k]] - ((1 - s[b][k]) * p + s[b][k] * q);
+    }
+  }
+  std::vector<std::vector<Index>> layer(std::size_t(L + 1), std::vector<Index>(x.size(), kNone));
+  for (Index u : source_nodes) {
+    layer[0][u] = u;
+    layer[L][u] = plan.image[u];
+    if (!plan.column[u].empty()) {
+      for (int k = 1; k < L; ++k) layer[k][u] = plan.column[u][k];
+      continue;
+    }
+    std::vector<double> w(boundary.size());
+    double wsum = 0;
+    for (std::size_t b = 0; b < boundary.size(); ++b) {
+      const Vec3 d = mesh.nodes[boundary[b]] - mesh.nodes[u];
+      wsum += w[b] = 1.0 / std::max(dot(d, d), 1e-300);
+    }
+    const Vec3 p = mesh.nodes[u], q = mesh.nodes[plan.image[u]];
+    for (int k = 1; k < L; ++k) {
+      double sk = double(k) / L;
+      Vec3 dk{};
+      if (!boundary.empty()) {
+        sk = 0;
+        for (std::size_t b = 0; b < boundary.size(); ++b) {
+          sk += w[b] / wsum * s[b][k];
+          dk = dk + (w[b] / wsum) * dev[b][k];
+        }
+      }
+      layer[k][u] = mesh.add_node((1 - sk) * p + sk * q + dk);
+    }
+  }
+  return layer;
+}
+
+/// The front as a surface for --dump-on-failure: faces tagged by the category of their
+/// smallest dihedral angle (0 = Sharp, 1 = C1, ... 5 = C4).
+Mesh front_mesh(const Front& fr) {
+  Mesh m;
+  m.kind = MeshKind::Surface;
+  m.nodes = fr.nodes;
+  m.quads = fr.faces;
+  for (std::size_t f = 0; f < fr.faces.size(); ++f) {
+    double a = 360;
+    for (double d : fr.dihedral[f]) a = std::min(a, d);
+    m.quad_tags.push_back(int(categorise(a)));
+  }
+  m.normalise_tags();
+  return m;
+}
+
+[[noreturn]] void fail(const HexOptions& o, const Front& fr, const Mesh& partial,
+                       const std::string& why) {
+  if (o.on_failure) o.on_failure(partial, front_mesh(fr));
+  throw MeshingError(why);
+}
+
+}  // namespace
+
+HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o) {
+  Mesh surf = input;
+  HexResult res;
+  res.stats.flipped_faces = prepare_hex_surface(surf, o.warn);
+  const Front fr = front3d::build_front(surf.nodes, surf.quads);
+  Mesh& mesh = res.mesh;
+  mesh.kind = MeshKind::Volume;
+  mesh.nodes = surf.nodes;
+  mesh.quads = surf.quads;
+  mesh.quad_tags = surf.quad_tags;
+  mesh.names = surf.names;
+  if (std::all_of(mesh.quad_tags.begin(), mesh.quad_tags.end(), [](int t) { return t == 0; })) {
+    std::fill(mesh.quad_tags.begin(), mesh.quad_tags.end(), 1);
+    mesh.names[{2, 1}] = "boundary";
+  }
+  if (!mesh.names.count({3, 1})) mesh.names[{3, 1}] = "volume";
+
+  // Strategy: one shell -> prismatic sweep; two nested shells -> two-shell sweep.
+  front3d::SweepSearch search;
+  if (fr.shells == 1) {
+    search = front3d::find_prismatic_sweep(fr);
+  } else if (fr.shells == 2) {
+    int inner = -1;
+    for (int s = 0; s < 2; ++s) {
+      std::vector<Quad> q;
+      for (Index f : front3d::shell_faces(fr, s)) q.push_back(fr.faces[f]);
+      if (enclosed_volume(fr.nodes, q) < 0) inner = s;
+    }
+    if (inner < 0) {
+      search.reason = "two separate bodies (no shell is a cavity of the other)";
+    } else {
+      search = front3d::find_two_shell_sweep(fr, inner);
+      if (search.plan) {
+        // Layers from the target size at the midpoints between matched nodes.
+        double h = 0;
+        std::size_t n = 0;
+        for (std::size_t v = 0; v < search.plan->image.size(); ++v)
+          if (search.plan->image[v] != kNone) {
+            h += fields.size(0.5 * (fr.nodes[v] + fr.nodes[search.plan->image[v]]));
+            ++n;
+          }
+        h /= double(std::max<std::size_t>(1, n));
+        search.plan->layers = std::max(1, int(std::lround(search.plan->mean_distance / h)));
+      }
+    }
+  } else {
+    search.reason = fmt::format("{} shells", fr.shells);
+  }
+  if (!search.plan) {
+    if (search.mismatch)
+      fail(o, fr, Mesh{}, "sweep found but it cannot be closed: " + search.reason);
+    fail(o, fr, Mesh{},
+         "no sweep direction found (" + search.reason +
+             "); general 3-D ILA front not yet implemented for this surface");
+  }
+  const SweepPlan& plan = *search.plan;
+  std::vector<Index> source_nodes;
+  for (Index f : plan.source)
+    for (Index v : fr.faces[f]) source_nodes.push_back(v);
+  std::sort(source_nodes.begin(), source_nodes.end());
+  source_nodes.erase(std::unique(source_nodes.begin(), source_nodes.end()), source_nodes.end());
+  const auto layer = build_layers(mesh, plan, source_nodes);
+
+  // Hexes, layer by layer from the source ("as water fills a vase"), face by face. A source
+  // face (p0 p1 p2 p3) faces away from the volume: seen from inside it is clockwise, so the hex
+  // bottom is (p0 p3 p2 p1) and its top the same nodes one layer up.
+  std::set<std::array<Index, 4>> front;
+  for (const Quad& q : mesh.quads) {
+    std::array<Index, 4> k = q;
+    std::sort(k.begin(), k.end());
+    front.insert(k);
+  }
+  std::vector<char> known(mesh.nodes.size(), 0);
+  for (const Quad& q : mesh.quads)
+    for (Index v : q) known[v] = 1;
+  std::size_t step = 0;
+  for (int k = 0; k < plan.layers; ++k) {
+    for (Index f : plan.source) {
+      const Quad& q = fr.faces[f];
+      const std::array<Index, 4> bottom = {q[0], q[3], q[2], q[1]};
+      Hex h;
+      for (int i = 0; i < 4; ++i) {
+        h[i] = layer[k][bottom[i]];
+        h[i + 4] = layer[k + 1][bottom[i]];
+      }
+      std::array<bool, 6> on{};
+      for (int i = 0; i < 6; ++i) on[i] = front.count(face_key(h, i)) > 0;
+      for (int i = 0; i < 6; ++i) {
+        const auto key = face_key(h, i);
+        if (on[i])
+          front.erase(key);
+        else
+          front.insert(key);
+      }
+      int fresh = 0;
+      for (Index v : h)
+        if (!known[v]) {
+          known[v] = 1;
+          ++fresh;
+        }
+      const int p = pattern_index(on);
+      if (p < 9) ++res.stats.pattern[p];
+      mesh.hexes.push_back(h);
+      mesh.hex_tags.push_back(1);
+      if (o.trace) {
+        HexTraceStep t;
+        t.step = step;
+        t.face = f;
+        t.layer = k;
+        t.pattern = p < 9 ? kHexPatternNames[p] : "none";
+        t.front_faces = int(std::count(on.begin(), on.end(), true));
+        t.new_nodes = fresh;
+        t.hex = h;
+        t.front_size = front.size();
+        o.trace(t);
+      }
+      ++step;
+    }
+    if (o.progress) o.progress(double(k + 1) / plan.layers);
+  }
+  mesh.normalise_tags();
+  res.stats.layers = plan.layers;
+  res.stats.source_faces = plan.source.size();
+  res.stats.strategy =
+      plan.two_shell
+          ? fmt::format(
+                "two-shell sweep from the inner shell outwards, {} layers (mean gap {:.4g})",
+                plan.layers, plan.mean_distance)
+          : fmt::format("directional sweep along {}, {} layers",
+                        front3d::direction_name(plan.direction), plan.layers);
+  if (!front.empty())
+    fail(o, fr, mesh,
+         fmt::format("internal: {} faces left on the front after the sweep", front.size()));
+  // A sweep between badly matched caps can fold: refuse an inverted result.
+  const QualityReport q = check_mesh(mesh);
+  if (!q.valid)
+    fail(o, fr, mesh,
+         "the sweep (" + res.stats.strategy + ") gives an invalid mesh: " +
+             (q.problems.empty() ? std::string("?") : q.problems.front()));
+  return res;
+}
+
+}  // namespace ila

@@ -1,0 +1,267 @@
+// Input validation of `ila hex` (see surface_check.hpp). Every failure is one InputError line.
+#include "front3d/surface_check.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include "front3d/front.hpp"
+#include "ila/error.hpp"
+#include "ila/hex.hpp"
+#include "ila/quality.hpp"
+
+namespace ila::front3d {
+
+namespace {
+
+/// Axis-aligned bounding box of some points.
+struct Bounds {
+  Vec3 lo{INFINITY, INFINITY, INFINITY};     ///< minimum corner
+  Vec3 hi{-INFINITY, -INFINITY, -INFINITY};  ///< maximum corner
+  void add(Vec3 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  bool overlaps(const Bounds& o, double eps) const {
+    return lo.x <= o.hi.x + eps && o.lo.x <= hi.x + eps && lo.y <= o.hi.y + eps &&
+           o.lo.y <= hi.y + eps && lo.z <= o.hi.z + eps && o.lo.z <= hi.z + eps;
+  }
+};
+
+/// The two triangles of a quad, split along the diagonal 0-2.
+std::array<std::array<Vec3, 3>, 2> quad_triangles(const std::vector<Vec3>& x, const Quad& q) {
+  return {{{x[q[0]], x[q[1]], x[q[2]]}, {x[q[0]], x[q[2]], x[q[3]]}}};
+}
+
+/// Does point p (in the triangle's plane) lie in triangle t, with tolerance eps (barycentric
+/// coordinates through areas along the normal n)?
+bool in_triangle(Vec3 p, const std::array<Vec3, 3>& t, Vec3 n, double eps) {
+  const double nn = norm(n);
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 a = t[i], b = t[(i + 1) % 3];
+    // Signed distance of p from edge a-b inside the plane (positive inside).
+    const double d = dot(cross(b - a, p - a), n) / (nn * std::max(norm(b - a), 1e-300));
+    if (d < -eps) return false;
+  }
+  return true;
+}
+
+/// Does segment [p, q] meet triangle t (with its normal n and plane distances dp, dq)?
+bool segment_meets(Vec3 p, Vec3 q, double dp, double dq, const std::array<Vec3, 3>& t, Vec3 n,
+                   double eps) {
+  if ((dp > eps && dq > eps) || (dp < -eps && dq < -eps)) return false;
+  const double den = dp - dq;
+  const Vec3 x = std::fabs(den) > 0 ? p + (dp / den) * (q - p) : p;
+  return in_triangle(x, t, n, eps);
+}
+
+/// 2-D overlap of coplanar triangles, projected along the dominant axis of n.
+bool coplanar_overlap(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, Vec3 n,
+                      double eps) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      // Edge-edge crossing in the plane: each edge's endpoints on both sides of the other.
+      const Vec3 p = a[i], q = a[(i + 1) % 3], r = b[j], s = b[(j + 1) % 3];
+      const double o1 = dot(cross(q - p, r - p), n), o2 = dot(cross(q - p, s - p), n);
+      const double o3 = dot(cross(s - r, p - r), n), o4 = dot(cross(s - r, q - r), n);
+      const double tol = eps * norm(n) * std::max(norm(q - p), norm(s - r));
+      if (((o1 <= tol && o2 >= -tol) || (o1 >= -tol && o2 <= tol)) &&
+          ((o3 <= tol && o4 >= -tol) || (o3 >= -tol && o4 <= tol)))
+        return true;
+    }
+  return in_triangle(a[0], b, n, eps) || in_triangle(b[0], a, n, eps);
+}
+
+}  // namespace
+
+bool triangles_intersect(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, double eps) {
+  const Vec3 na = cross(a[1] - a[0], a[2] - a[0]);
+  const Vec3 nb = cross(b[1] - b[0], b[2] - b[0]);
+  const double la = norm(na), lb = norm(nb);
+  if (!(la > 0) || !(lb > 0)) return false;  // degenerate triangles are reported elsewhere
+  double da[3], db[3];
+  for (int i = 0; i < 3; ++i) {
+    da[i] = dot(nb, a[i] - b[0]) / lb;  // distance of a's corners from b's plane
+    db[i] = dot(na, b[i] - a[0]) / la;
+  }
+  auto one_side = [eps](const double* d) {
+    return (d[0] > eps && d[1] > eps && d[2] > eps) || (d[0] < -eps && d[1] < -eps && d[2] < -eps);
+  };
+  if (one_side(da) || one_side(db)) return false;
+  if (std::fabs(da[0]) <= eps && std::fabs(da[1]) <= eps && std::fabs(da[2]) <= eps)
+    return coplanar_overlap(a, b, nb, eps);
+  // Not coplanar: the intersection segment ends on edges of a crossing b or edges of b
+  // crossing a, so the six segment-triangle tests find every intersection.
+  for (int i = 0; i < 3; ++i) {
+    if (segment_meets(a[i], a[(i + 1) % 3], da[i], da[(i + 1) % 3], b, nb, eps)) return true;
+    if (segment_meets(b[i], b[(i + 1) % 3], db[i], db[(i + 1) % 3], a, na, eps)) return true;
+  }
+  return false;
+}
+
+std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<Vec3>& nodes,
+                                                              const std::vector<Quad>& quads) {
+  if (quads.size() < 2) return std::nullopt;
+  Bounds all;
+  std::vector<Bounds> box(quads.size());
+  double edge_sum = 0;
+  for (std::size_t f = 0; f < quads.size(); ++f) {
+    for (int i = 0; i < 4; ++i) {
+      box[f].add(nodes[quads[f][i]]);
+      edge_sum += norm(nodes[quads[f][(i + 1) % 4]] - nodes[quads[f][i]]);
+    }
+    all.add(box[f].lo);
+    all.add(box[f].hi);
+  }
+  const Vec3 ext = all.hi - all.lo;
+  const double scale = std::max({ext.x, ext.y, ext.z, 1e-300});
+  const double eps = 1e-10 * scale;
+  // Bucket grid: cells about twice the mean edge, at most 256 per axis.
+  const double cell = std::max(2 * edge_sum / double(4 * quads.size()), scale / 256);
+  auto cell_of = [&](double v, double lo) {
+    return static_cast<std::int64_t>(std::floor((v - lo) / cell));
+  };
+  std::unordered_map<std::uint64_t, std::vector<Index>> grid;
+  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return (std::uint64_t(i) << 42) ^ (std::uint64_t(j) << 21) ^ std::uint64_t(k);
+  };
+  for (std::size_t f = 0; f < quads.size(); ++f)
+    for (auto i = cell_of(box[f].lo.x - eps, all.lo.x); i <= cell_of(box[f].hi.x + eps, all.lo.x);
+         ++i)
+      for (auto j = cell_of(box[f].lo.y - eps, all.lo.y); j <= cell_of(box[f].hi.y + eps, all.lo.y);
+           ++j)
+        for (auto k = cell_of(box[f].lo.z - eps, all.lo.z);
+             k <= cell_of(box[f].hi.z + eps, all.lo.z); ++k)
+          grid[key(i, j, k)].push_back(Index(f));
+  std::vector<std::pair<Index, Index>> candidates;
+  for (const auto& [k, list] : grid)
+    for (std::size_t a = 0; a < list.size(); ++a)
+      for (std::size_t b = a + 1; b < list.size(); ++b)
+        if (box[list[a]].overlaps(box[list[b]], eps))
+          candidates.emplace_back(std::min(list[a], list[b]), std::max(list[a], list[b]));
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  for (const auto& [f, g] : candidates) {
+    bool shared = false;
+    for (Index u : quads[f])
+      for (Index v : quads[g]) shared = shared || u == v;
+    if (shared) continue;
+    const auto tf = quad_triangles(nodes, quads[f]), tg = quad_triangles(nodes, quads[g]);
+    for (const auto& s : tf)
+      for (const auto& t : tg)
+        if (triangles_intersect(s, t, eps)) return std::make_pair(f, g);
+  }
+  return std::nullopt;
+}
+
+bool point_inside(Vec3 p, const std::vector<Vec3>& nodes, const std::vector<Quad>& quads) {
+  // A fixed, "irrational" direction makes hits on edges and vertices unlikely.
+  const Vec3 d{0.5773502691896258, 0.6123724356957945, 0.5400617248673217};
+  int crossings = 0;
+  for (const Quad& q : quads)
+    for (const auto& t : quad_triangles(nodes, q)) {
+      // Moeller-Trumbore.
+      const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+      const Vec3 h = cross(d, e2);
+      const double det = dot(e1, h);
+      if (std::fabs(det) < 1e-300) continue;
+      const Vec3 s = p - t[0];
+      const double u = dot(s, h) / det;
+      if (u < 0 || u > 1) continue;
+      const Vec3 qv = cross(s, e1);
+      const double v = dot(d, qv) / det;
+      if (v < 0 || u + v > 1) continue;
+      if (dot(e2, qv) / det > 0) ++crossings;
+    }
+  return crossings % 2 == 1;
+}
+
+Index find_degenerate_quad(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads,
+                           double scale) {
+  for (std::size_t f = 0; f < quads.size(); ++f) {
+    const Quad& q = quads[f];
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (q[i] == q[j]) return Index(f);
+    for (int i = 0; i < 4; ++i)
+      if (!(norm(nodes[q[(i + 1) % 4]] - nodes[q[i]]) > 1e-12 * scale)) return Index(f);
+    const double area = 0.5 * norm(cross(nodes[q[2]] - nodes[q[0]], nodes[q[3]] - nodes[q[1]]));
+    if (!(area > 1e-12 * scale * scale)) return Index(f);
+  }
+  return kNone;
+}
+
+}  // namespace ila::front3d
+
+namespace ila {
+
+std::size_t prepare_hex_surface(Mesh& s, const std::function<void(const std::string&)>& warn) {
+  using namespace front3d;
+  if (!s.hexes.empty()) throw InputError("is a hex mesh, not a closed quad surface");
+  if (s.quads.empty()) throw InputError("has no quads: a closed all-quad surface is needed");
+  for (const Quad& q : s.quads)
+    for (Index v : q)
+      if (v < 0 || std::size_t(v) >= s.nodes.size())
+        throw InputError(fmt::format("a quad uses node {} of {}", v, s.nodes.size()));
+  s.normalise_tags();
+  Bounds all;
+  for (const Quad& q : s.quads)
+    for (Index v : q) all.add(s.nodes[v]);
+  const Vec3 ext = all.hi - all.lo;
+  const double scale = std::max({ext.x, ext.y, ext.z});
+  if (!(scale > 0) || !std::isfinite(scale))
+    throw InputError("surface has no extent (all nodes coincide or are not finite)");
+  if (const Index d = find_degenerate_quad(s.nodes, s.quads, scale); d != kNone)
+    throw InputError(
+        fmt::format("quad {} is degenerate (repeated node, zero edge or zero area)", d));
+  const SurfaceTopology t = surface_topology(s.nodes, s.quads);
+  if (t.open_edges > 0)
+    throw InputError(
+        fmt::format("surface is not closed: {} edges are used by one quad only", t.open_edges));
+  if (t.nonmanifold_edges > 0)
+    throw InputError(fmt::format(
+        "surface is not manifold: {} edges are used by more than two quads", t.nonmanifold_edges));
+  if (t.nonmanifold_vertices > 0)
+    throw InputError(fmt::format("surface is not manifold: {} vertices where separate sheets touch",
+                                 t.nonmanifold_vertices));
+  if (t.misoriented_edges > 0)
+    throw InputError(fmt::format(
+        "surface is not consistently oriented: {} edges are used twice in the same direction",
+        t.misoriented_edges));
+  if (!t.even())
+    throw InputError(fmt::format(
+        "surface has an odd number of quads ({}); a closed quad surface bounds an all-hex mesh "
+        "only with an even number",
+        t.faces));
+  if (const auto hit = find_self_intersection(s.nodes, s.quads))
+    throw InputError(
+        fmt::format("surface intersects itself: quads {} and {} cross", hit->first, hit->second));
+  // Orientation: a shell inside an odd number of other shells bounds a cavity and must enclose
+  // a negative volume; the others a positive one. Wrong shells are flipped.
+  const Front fr = build_front(s.nodes, s.quads);
+  std::vector<std::vector<Quad>> shells(std::size_t(fr.shells));
+  for (std::size_t f = 0; f < s.quads.size(); ++f) shells[fr.shell[f]].push_back(s.quads[f]);
+  std::size_t flipped = 0;
+  for (int a = 0; a < fr.shells; ++a) {
+    int depth = 0;
+    const Vec3 probe = s.nodes[shells[a][0][0]];
+    for (int b = 0; b < fr.shells; ++b)
+      if (b != a && point_inside(probe, s.nodes, shells[b])) ++depth;
+    const double vol = enclosed_volume(s.nodes, shells[a]);
+    if ((vol > 0) == (depth % 2 == 0)) continue;
+    for (std::size_t f = 0; f < s.quads.size(); ++f)
+      if (fr.shell[f] == a) {
+        std::swap(s.quads[f][1], s.quads[f][3]);
+        ++flipped;
+      }
+  }
+  if (flipped > 0 && warn)
+    warn(fmt::format("surface faces inwards: {} of {} quads flipped to face outwards", flipped,
+                     s.quads.size()));
+  return flipped;
+}
+
+}  // namespace ila

@@ -1,0 +1,32 @@
+// Validation of the input of hex meshing (issue 4, priority 1): the closed quad surface that will
+// be the initial 3-D front (paper section 3.1). The combinatorial part reuses
+// quality's surface_topology(); this adds degeneracy, nesting/orientation of shells and a
+// self-intersection test (bucket grid + bounding boxes + triangle-triangle test).
+#pragma once
+#include <array>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "ila/mesh.hpp"
+
+namespace ila::front3d {
+
+/// True when triangles (a0, a1, a2) and (b0, b1, b2) share a point, up to a tolerance `eps`
+/// (distances; touching counts as intersecting). Coplanar triangles are tested in 2-D.
+bool triangles_intersect(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, double eps);
+
+/// The first pair (i < j, in index order) of quads that share no node and whose triangles
+/// (0,1,2) and (0,2,3) intersect, or nothing. Quads sharing a node are not tested.
+std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<Vec3>& nodes,
+                                                              const std::vector<Quad>& quads);
+
+/// True when point p is inside the closed surface made of quads (ray casting, parity).
+bool point_inside(Vec3 p, const std::vector<Vec3>& nodes, const std::vector<Quad>& quads);
+
+/// First quad that is degenerate (a repeated node, a zero-length edge or a zero area relative
+/// to the model size `scale`), or kNone.
+Index find_degenerate_quad(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads,
+                           double scale);
+
+}  // namespace ila::front3d

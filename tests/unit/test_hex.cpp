@@ -1,0 +1,322 @@
+// ila hex: input validation, the 3-D front, sweep detection and the sweep's hexes on tiny fronts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "front3d/front.hpp"
+#include "front3d/surface_check.hpp"
+#include "front3d/sweep.hpp"
+#include "ila/error.hpp"
+#include "ila/hex.hpp"
+#include "ila/quality.hpp"
+
+using namespace ila;
+
+namespace {
+
+/// Planar nx x ny grid of unit quads (counter-clockwise from +z), origin at (x0, y0).
+Mesh grid2d(int nx, int ny, double x0 = 0, double y0 = 0) {
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) m.add_node({x0 + i, y0 + j, 0});
+  auto id = [&](int i, int j) { return Index(j * (nx + 1) + i); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      m.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  m.normalise_tags();
+  return m;
+}
+
+/// Box [x0, x0 + n]^2 x [0, n] with n x n quads per face.
+Mesh box(int n, double x0 = 0, double y0 = 0) {
+  return extrude_surface(grid2d(n, n, x0, y0), n, n);
+}
+
+/// Two surfaces in one, coincident nodes (within 1e-12) merged.
+Mesh merge(const Mesh& a, const Mesh& b) {
+  Mesh m = a;
+  std::map<std::tuple<double, double, double>, Index> at;
+  for (std::size_t v = 0; v < m.nodes.size(); ++v)
+    at[{m.nodes[v].x, m.nodes[v].y, m.nodes[v].z}] = Index(v);
+  std::vector<Index> renum;
+  for (const Vec3& p : b.nodes) {
+    auto it = at.find({p.x, p.y, p.z});
+    renum.push_back(it != at.end() ? it->second : m.add_node(p));
+  }
+  for (Quad q : b.quads) {
+    for (Index& v : q) v = renum[v];
+    m.quads.push_back(q);
+  }
+  m.normalise_tags();
+  return m;
+}
+
+std::string input_error(Mesh m) {
+  try {
+    prepare_hex_surface(m, {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Sorted corner ids of a quad (faces compared without orientation).
+std::array<Index, 4> key(Quad q) {
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+Fields unit_fields(double h) {
+  return Fields::constant(h, Box{{-10, -10, -10}, {10, 10, 10}}, 3);
+}
+
+}  // namespace
+
+TEST(HexValidation, GoodBoxPasses) {
+  Mesh b = box(2);
+  EXPECT_EQ(prepare_hex_surface(b, {}), 0u);
+}
+
+TEST(HexValidation, InwardSurfaceIsFlippedWithWarning) {
+  Mesh b = box(2);
+  for (Quad& q : b.quads) std::swap(q[1], q[3]);
+  std::string warning;
+  EXPECT_EQ(prepare_hex_surface(b, [&](const std::string& w) { warning = w; }), b.quads.size());
+  EXPECT_NE(warning.find("inwards"), std::string::npos);
+  EXPECT_GT(enclosed_volume(b.nodes, b.quads), 0);
+}
+
+TEST(HexValidation, OpenSurface) {
+  Mesh b = box(2);
+  b.quads.pop_back();
+  b.quads.pop_back();
+  b.quad_tags.resize(b.quads.size());
+  EXPECT_NE(input_error(b).find("not closed"), std::string::npos);
+}
+
+TEST(HexValidation, NonManifoldEdge) {
+  // Two cubes sharing one vertical edge (x = y = 1).
+  EXPECT_NE(input_error(merge(box(1), box(1, 1, 1))).find("edges are used by more than two"),
+            std::string::npos);
+}
+
+TEST(HexValidation, NonManifoldVertex) {
+  // Two cubes sharing one corner (1, 1, 1).
+  Mesh b = box(1, 1, 1);
+  for (Vec3& p : b.nodes) p.z += 1;
+  EXPECT_NE(input_error(merge(box(1), b)).find("vertices"), std::string::npos);
+}
+
+TEST(HexValidation, InconsistentOrientation) {
+  Mesh b = box(2);
+  std::swap(b.quads[3][1], b.quads[3][3]);
+  EXPECT_NE(input_error(b).find("consistently oriented"), std::string::npos);
+}
+
+TEST(HexValidation, DegenerateQuad) {
+  Mesh b = box(2);
+  b.nodes[b.quads[0][1]] = b.nodes[b.quads[0][0]];
+  EXPECT_NE(input_error(b).find("degenerate"), std::string::npos);
+}
+
+TEST(HexValidation, OddQuadCount) {
+  // Unit cube, one quad per face, the top split into two quads by a node near its diagonal.
+  Mesh b = box(1);
+  const auto top = std::find(b.quad_tags.begin(), b.quad_tags.end(), 2) - b.quad_tags.begin();
+  const Quad q = b.quads[top];  // (A B C D) counter-clockwise from +z
+  const Index p = b.add_node({0.5, 0.45, 1});
+  b.quads[top] = {q[0], q[1], q[2], p};
+  b.quads.push_back({q[0], p, q[2], q[3]});
+  b.normalise_tags();
+  EXPECT_NE(input_error(b).find("odd number of quads (7)"), std::string::npos);
+}
+
+TEST(HexValidation, SelfIntersection) {
+  Mesh a = box(2);
+  Mesh c = box(2, 1.1, 1.1);
+  for (Vec3& p : c.nodes) p.z += 0.7;
+  EXPECT_NE(input_error(merge(a, c)).find("intersects itself"), std::string::npos);
+}
+
+TEST(HexValidation, TriangleTriangle) {
+  using T = std::array<Vec3, 3>;
+  const T a{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}};
+  EXPECT_TRUE(
+      front3d::triangles_intersect(a, T{{{0.2, 0.2, -1}, {0.2, 0.2, 1}, {0.3, 0.3, 1}}}, 1e-12));
+  EXPECT_FALSE(front3d::triangles_intersect(a, T{{{2, 2, -1}, {2, 2, 1}, {3, 3, 1}}}, 1e-12));
+  EXPECT_FALSE(front3d::triangles_intersect(a, T{{{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}}, 1e-12));
+  EXPECT_TRUE(front3d::triangles_intersect(a, T{{{0.1, 0.1, 0}, {2, 0.1, 0}, {0.1, 2, 0}}}, 1e-12));
+}
+
+TEST(HexFront, BoxAdjacencyAndDihedrals) {
+  const Mesh b = box(2);
+  const front3d::Front fr = front3d::build_front(b.nodes, b.quads);
+  ASSERT_EQ(fr.faces.size(), 24u);
+  EXPECT_EQ(fr.shells, 1);
+  int right = 0, flat = 0;
+  for (std::size_t f = 0; f < fr.faces.size(); ++f)
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_NE(fr.neighbour[f][i], kNone);
+      const Index g = fr.neighbour[f][i];
+      EXPECT_EQ(fr.neighbour[g][fr.neighbour_edge[f][i]], Index(f));
+      if (std::fabs(fr.dihedral[f][i] - 90) < 1e-9) ++right;
+      if (std::fabs(fr.dihedral[f][i] - 180) < 1e-9) ++flat;
+      EXPECT_EQ(fr.category(Index(f), i), fr.dihedral[f][i] < 100 ? Category::C1 : Category::C2);
+    }
+  EXPECT_EQ(right, 12 * 2 * 2);  // 12 box edges x 2 segments x 2 sides
+  EXPECT_EQ(flat, 96 - 48);
+  const front3d::LocalInfo li = front3d::local_info(fr, 0, 1);
+  EXPECT_EQ(li.faces.size(), 5u);
+  EXPECT_DOUBLE_EQ(li.smallest_angle, 90);
+}
+
+TEST(HexFront, TwoShellsAreFound) {
+  Mesh outer = box(3);
+  Mesh inner = box(1, 1, 1);
+  for (Vec3& p : inner.nodes) p.z += 1;
+  const Mesh m = merge(outer, inner);
+  EXPECT_EQ(front3d::build_front(m.nodes, m.quads).shells, 2);
+}
+
+TEST(HexSweep, ExtrudedGridIsPrismatic) {
+  const Mesh s = extrude_surface(grid2d(3, 2), 2.0, 4);
+  const front3d::Front fr = front3d::build_front(s.nodes, s.quads);
+  const front3d::SweepSearch r = front3d::find_prismatic_sweep(fr);
+  ASSERT_TRUE(r.plan) << r.reason;
+  EXPECT_EQ(r.plan->layers, 4);
+  EXPECT_EQ(r.plan->source.size(), 6u);
+  EXPECT_EQ(r.plan->target.size(), 6u);
+  EXPECT_EQ(front3d::direction_name(r.plan->direction), "+z");
+}
+
+TEST(HexSweep, ClosedSphereHasNoSweep) {
+  // A cube's 4 x 4 face grids projected on a sphere: one smooth patch without boundary.
+  Mesh s = box(4);
+  for (Vec3& p : s.nodes) {
+    const Vec3 d = p - Vec3{2, 2, 2};
+    p = Vec3{2, 2, 2} + (2.0 / norm(d)) * d;
+  }
+  try {
+    mesh_hex(s, unit_fields(1), {});
+    FAIL() << "expected MeshingError";
+  } catch (const MeshingError& e) {
+    EXPECT_NE(std::string(e.what()).find("no sweep direction found"), std::string::npos);
+  }
+}
+
+TEST(HexSweep, MismatchedTargetCapFails) {
+  // Octagonal prism: bottom = 4 kites around a centre node, top = a trapezoid + 3 quads around
+  // an off-centre node (same 8-edge boundary, different topology).
+  Mesh s;
+  s.kind = MeshKind::Surface;
+  std::vector<Index> b, t;
+  for (int k = 0; k < 8; ++k)
+    b.push_back(s.add_node({std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 0}));
+  for (int k = 0; k < 8; ++k)
+    t.push_back(s.add_node({std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 1}));
+  const Index c = s.add_node({0, 0, 0});
+  Vec3 mid{};
+  for (int k : {3, 4, 5, 6, 7, 0}) mid = mid + (1.0 / 6) * s.nodes[t[k]];
+  const Index u = s.add_node(mid);
+  for (int i = 0; i < 8; i += 2) s.quads.push_back({c, b[(i + 2) % 8], b[i + 1], b[i]});  // -z
+  s.quads.push_back({t[0], t[1], t[2], t[3]});
+  s.quads.push_back({u, t[3], t[4], t[5]});
+  s.quads.push_back({u, t[5], t[6], t[7]});
+  s.quads.push_back({u, t[7], t[0], t[3]});
+  for (int i = 0; i < 8; ++i) s.quads.push_back({b[i], b[(i + 1) % 8], t[(i + 1) % 8], t[i]});
+  s.normalise_tags();
+  EXPECT_EQ(input_error(s), "");
+  try {
+    mesh_hex(s, unit_fields(1), {});
+    FAIL() << "expected MeshingError";
+  } catch (const MeshingError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not match"), std::string::npos) << e.what();
+  }
+}
+
+TEST(HexMesh, ExtrusionPatternsOnTinyFronts) {
+  // One cube: the hex closes the front at once (all 6 faces on it: pattern 0).
+  HexResult r = mesh_hex(box(1), unit_fields(1), {});
+  ASSERT_EQ(r.mesh.hexes.size(), 1u);
+  EXPECT_EQ(r.stats.pattern[0], 1u);
+  // 1 x 1 x 2: the first hex is built on the bottom face with its 4 sides on the front (5
+  // faces: pattern 2), the second closes (pattern 0). Trace sees both.
+  std::vector<HexTraceStep> steps;
+  HexOptions o;
+  o.trace = [&](const HexTraceStep& s) { steps.push_back(s); };
+  r = mesh_hex(extrude_surface(grid2d(1, 1), 2, 2), unit_fields(1), o);
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].pattern, "2");
+  EXPECT_EQ(steps[0].new_nodes, 0);
+  EXPECT_EQ(steps[1].pattern, "0");
+  EXPECT_EQ(steps[1].front_size, 0u);
+  // 2 x 1 x 1 (the extrusion of two quads with one layer): first hex has 5 faces on the front
+  // (pattern 2), the second 6 (pattern 0).
+  r = mesh_hex(extrude_surface(grid2d(2, 1), 1, 1), unit_fields(1), {});
+  EXPECT_EQ(r.stats.pattern[2], 1u);
+  EXPECT_EQ(r.stats.pattern[0], 1u);
+}
+
+TEST(HexMesh, SweptGridKeepsBoundaryAndIsPerfect) {
+  const Mesh s = extrude_surface(grid2d(3, 2), 3.0, 3);
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_EQ(r.mesh.hexes.size(), 18u);
+  EXPECT_EQ(r.stats.layers, 3);
+  std::set<std::array<Index, 4>> in, out;
+  for (const Quad& q : s.quads) in.insert(key(q));
+  for (const Quad& q : boundary_faces(r.mesh.hexes)) out.insert(key(q));
+  EXPECT_EQ(in, out);
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_NEAR(q.scaled_jacobian.min, 1.0, 1e-12);
+  EXPECT_NEAR(q.measure, 18.0, 1e-9);
+}
+
+TEST(HexMesh, CapWithHoleAndInteriorNodes) {
+  // A 4 x 4 grid with the middle 2 x 2 removed (a square annulus), swept 2 layers.
+  Mesh g = grid2d(4, 4);
+  std::vector<Quad> keep;
+  for (const Quad& q : g.quads) {
+    const Vec3 c = 0.25 * (g.nodes[q[0]] + g.nodes[q[1]] + g.nodes[q[2]] + g.nodes[q[3]]);
+    if (!(c.x > 1 && c.x < 3 && c.y > 1 && c.y < 3)) keep.push_back(q);
+  }
+  g.quads = keep;
+  g.normalise_tags();
+  g.quad_tags.resize(g.quads.size());
+  const Mesh s = extrude_surface(g, 1.0, 2);
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_EQ(r.mesh.hexes.size(), 24u);
+  EXPECT_TRUE(check_mesh(r.mesh).valid);
+}
+
+TEST(HexMesh, TwoShellSweep) {
+  Mesh outer = box(2);                                      // [0, 2]^3
+  for (Vec3& p : outer.nodes) p = 3.0 * p - Vec3{3, 3, 3};  // [-3, 3]^3
+  Mesh inner = box(2);
+  for (Vec3& p : inner.nodes) p = p - Vec3{1, 1, 1};  // [-1, 1]^3
+  for (Quad& q : inner.quads) std::swap(q[1], q[3]);  // faces into the cavity
+  const Mesh m = merge(outer, inner);
+  const HexResult r = mesh_hex(m, unit_fields(1.5), {});
+  EXPECT_EQ(r.stats.layers, 2);  // gaps 2 (face centres) .. 2 sqrt 3 (corners): mean 2.83 / 1.5
+  EXPECT_EQ(r.mesh.hexes.size(), 24u * std::size_t(r.stats.layers));
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_NEAR(q.measure, 216 - 8, 1e-9);
+}
+
+TEST(HexExtrude, SurfaceIsClosedAndTagged) {
+  const Mesh s = extrude_surface(grid2d(2, 3), 1.5, 2);
+  const SurfaceTopology t = surface_topology(s.nodes, s.quads);
+  EXPECT_TRUE(t.closed());
+  EXPECT_TRUE(t.oriented());
+  EXPECT_NEAR(t.enclosed_volume, 6 * 1.5, 1e-12);
+  EXPECT_EQ(s.quads.size(), 6u + 6u + 10u * 2u);
+  EXPECT_EQ(std::count(s.quad_tags.begin(), s.quad_tags.end(), 3), 20);
+  EXPECT_THROW(extrude_surface(grid2d(1, 1), 0, 1), InputError);
+  EXPECT_THROW(extrude_surface(grid2d(1, 1), 1, 0), InputError);
+}
