@@ -273,6 +273,7 @@ SweepSearch find_two_shell_sweep(const Front& fr, int inner) {
   SweepSearch out;
   SweepPlan plan;
   plan.two_shell = true;
+  plan.column.assign(fr.nodes.size(), {});
   std::vector<char> in_source(fr.faces.size(), 0);
   for (std::size_t f = 0; f < fr.faces.size(); ++f)
     (fr.shell[f] == inner ? plan.source : plan.target).push_back(Index(f));

@@ -265,8 +265,8 @@ TEST(HexMesh, ExtrusionPatternsOnTinyFronts) {
 TEST(HexMesh, SweptGridKeepsBoundaryAndIsPerfect) {
   const Mesh s = extrude_surface(grid2d(3, 2), 3.0, 3);
   const HexResult r = mesh_hex(s, unit_fields(1), {});
-  EXPECT_EQ(r.mesh.hexes.size(), 18u);
-  EXPECT_EQ(r.stats.layers, 3);
+  EXPECT_EQ(r.mesh.hexes.size(), 18u);  // any axis of the box may be chosen: 3 x 2 x 3 hexes
+  EXPECT_EQ(r.stats.source_faces * std::size_t(r.stats.layers), 18u);
   std::set<std::array<Index, 4>> in, out;
   for (const Quad& q : s.quads) in.insert(key(q));
   for (const Quad& q : boundary_faces(r.mesh.hexes)) out.insert(key(q));
