@@ -283,16 +283,37 @@ SweepSearch find_two_shell_sweep(const Front& fr, int inner) {
                              plan.target.size());
     return out;
   }
-  // Seed: the first inner face against the outer faces most likely to be its offset (normal
-  // opposite to the inner face's, which faces the cavity; then nearest), 4 rotations each; of
-  // the complete matches the one with the smallest sum of squared node distances wins.
-  const Index f0 = plan.source.front();
-  std::vector<Index> cand = plan.target;
-  auto score = [&](Index g) {
-    return dot(fr.normal[g], fr.normal[f0]) + 1e-3 * norm(fr.centroid[g] - fr.centroid[f0]);
+  // Seed: the first inner face against the outer faces most likely to be its offset: nearest in
+  // coordinates normalised to each shell's bounding box (offset and scaled shells agree there),
+  // with opposite normals (the inner face faces the cavity); 4 rotations each. Of the complete
+  // matches the one with the smallest sum of squared node distances wins.
+  auto box_of = [&](const std::vector<Index>& faces) {
+    std::pair<Vec3, Vec3> b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+    for (Index f : faces)
+      for (Index v : fr.faces[f]) {
+        const Vec3 p = fr.nodes[v];
+        b.first = {std::min(b.first.x, p.x), std::min(b.first.y, p.y), std::min(b.first.z, p.z)};
+        b.second = {std::max(b.second.x, p.x), std::max(b.second.y, p.y),
+                    std::max(b.second.z, p.z)};
+      }
+    return b;
   };
-  std::stable_sort(cand.begin(), cand.end(), [&](Index a, Index b) { return score(a) < score(b); });
-  cand.resize(std::min<std::size_t>(cand.size(), 12));
+  const auto bin = box_of(plan.source), bout = box_of(plan.target);
+  auto normalised = [](Vec3 p, const std::pair<Vec3, Vec3>& b) {
+    const Vec3 e = b.second - b.first;
+    return Vec3{(p.x - b.first.x) / std::max(e.x, 1e-300),
+                (p.y - b.first.y) / std::max(e.y, 1e-300),
+                (p.z - b.first.z) / std::max(e.z, 1e-300)};
+  };
+  const Index f0 = plan.source.front();
+  const Vec3 p0 = normalised(fr.centroid[f0], bin);
+  std::vector<Index> cand = plan.target;
+  std::vector<double> score(fr.faces.size(), 0);
+  for (Index g : cand)
+    score[g] =
+        norm(normalised(fr.centroid[g], bout) - p0) + 0.5 * (1 + dot(fr.normal[g], fr.normal[f0]));
+  std::stable_sort(cand.begin(), cand.end(), [&](Index a, Index b) { return score[a] < score[b]; });
+  cand.resize(std::min<std::size_t>(cand.size(), 16));
   double best = INFINITY;
   for (Index g : cand)
     for (int r = 0; r < 4; ++r) {
