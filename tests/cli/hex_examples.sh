@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# `ila hex` on example surfaces built with the project itself, as a user would:
+#   ila quad GEOMETRY -> ila extrude-surface -> ila hex -> meshcheck --boundary SURFACE,
+# plus the two-shell example examples/box-cavity.obj and `ila refine` (1 -> 8) of a hex mesh.
+# Asserted: every step exits 0; meshcheck says VALID with every input quad kept; `ila check`
+# agrees (verdict, hex count, min/mean scaled Jacobian within 1e-6); the volume is the 2-D area
+# times the height (1e-9 relative); the report's hex count and strategy; the hexes' min scaled
+# Jacobian is at least MIN (0.5 for the prismatic examples whose 2-D mesh allows it) and never
+# below the 2-D mesh's (a straight sweep must not lose quality).
+set -uo pipefail
+: "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
+PY=${PYTHON:-/usr/bin/python3}
+src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
+ex=$src/examples
+mkdir -p "$ILA_TMP"
+
+# name | geometry | ila quad arguments | height | layers | MIN scaled Jacobian of the hexes
+PRISMATIC=(
+  "cylinder|$ex/disk.geo|--size 1.0 --smooth 30|8|8|0.5"
+  "bearing|$ex/annulus.geo|--smooth 20|3|4|0.5"
+  "plate-with-hole|$ex/plate-with-hole.geo|--smooth 20|2|3|0.5"
+  "spur-gear|$ex/spur-gear.json|--size 0.8 --smooth 30|4|4|0.2"
+)
+fail=0
+failed=()
+
+# referee NAME DIR SURFACE HEXMESH MIN [2-D mesh] [height]: meshcheck + ila check + report.
+referee() {
+  local name=$1 d=$2 surf=$3 mesh=$4 min=$5 m2d=${6:-} height=${7:-0}
+  "$PY" "$MESHCHECK" "$mesh" --boundary "$surf" --json "$d/m.json" >"$d/meshcheck.txt" 2>&1
+  local rc_m=$?
+  "$ILA" check "$mesh" --json "$d/c.json" >"$d/check.txt" 2>&1
+  local rc_c=$?
+  local rc_2=0
+  if [ -n "$m2d" ]; then
+    "$PY" "$MESHCHECK" "$m2d" --json "$d/m2d.json" >/dev/null 2>&1
+    rc_2=$?
+  fi
+  "$PY" - "$name" "$d" "$rc_m" "$rc_c" "$rc_2" "$min" "$m2d" "$height" <<'PYEOF'
+import json, sys
+name, d, rc_m, rc_c, rc_2, min_sj, m2d, height = sys.argv[1:]
+errs = []
+m = json.load(open(f"{d}/m.json"))
+c = json.load(open(f"{d}/c.json"))
+r = json.load(open(f"{d}/r.json"))
+if rc_m != "0" or not m.get("valid"):
+    errs.append(f"meshcheck: exit {rc_m}, problems {m.get('problems')}")
+kept = m.get("boundary_quads_kept")
+if kept is None or (isinstance(kept, str) and kept.split("/")[0] != kept.split("/")[1]):
+    errs.append(f"boundary quads kept: {kept}")
+if rc_c != "0" or c.get("valid") != m.get("valid"):
+    errs.append(f"ila check: exit {rc_c}, valid {c.get('valid')} vs meshcheck {m.get('valid')}")
+if not (c.get("elements") == m.get("elements") == r.get("hexes")):
+    errs.append(f"hexes: report {r.get('hexes')}, ila check {c.get('elements')}, meshcheck {m.get('elements')}")
+for s in ("min", "mean"):
+    x, y = c["scaled_jacobian"].get(s), m["scaled_jacobian"].get(s)
+    if x is None or y is None or abs(x - y) > 1e-6:
+        errs.append(f"scaled Jacobian {s}: ila check {x!r} vs meshcheck {y!r}")
+sj = m["scaled_jacobian"]["min"]
+if sj < float(min_sj):
+    errs.append(f"min scaled Jacobian {sj:.4f} < {min_sj}")
+if m2d:
+    q = json.load(open(f"{d}/m2d.json"))
+    if sj < q["scaled_jacobian"]["min"] - 1e-6:
+        errs.append(f"min scaled Jacobian {sj:.4f} below the 2-D mesh's {q['scaled_jacobian']['min']:.4f}")
+    want = q["area"] * float(height)
+    if abs(m["volume"] - want) > 1e-9 * want:
+        errs.append(f"volume {m['volume']!r} is not area x height {want!r}")
+    if "directional sweep along +z" not in r.get("strategy", "") and "along -z" not in r.get("strategy", ""):
+        errs.append(f"strategy: {r.get('strategy')!r}")
+print(f"  {name}: {m['elements']} hexes, scaled Jacobian min {sj:.3f} mean "
+      f"{m['scaled_jacobian']['mean']:.3f}, boundary kept {kept}; {r.get('strategy')}")
+for e in errs:
+    print(f"FAIL {name}: {e}")
+sys.exit(1 if errs else 0)
+PYEOF
+}
+
+for entry in "${PRISMATIC[@]}"; do
+  IFS='|' read -r name geo qargs height layers min <<<"$entry"
+  d=$ILA_TMP/$name
+  rm -rf "$d"
+  mkdir -p "$d"
+  # shellcheck disable=SC2086
+  if ! "$ILA" quad "$geo" -o "$d/m2d.msh" $qargs >"$d/quad.txt" 2>&1; then
+    echo "FAIL $name: ila quad $geo $qargs"; tail -3 "$d/quad.txt"; fail=1; failed+=("$name"); continue
+  fi
+  if ! "$ILA" extrude-surface "$d/m2d.msh" -o "$d/surf.vtu" --height "$height" --layers "$layers" \
+      >"$d/extrude.txt" 2>&1; then
+    echo "FAIL $name: ila extrude-surface"; cat "$d/extrude.txt"; fail=1; failed+=("$name"); continue
+  fi
+  if ! "$ILA" hex "$d/surf.vtu" -o "$d/hex.vtu" --report "$d/r.json" --trace "$d/t.jsonl" \
+      >"$d/hex.txt" 2>&1; then
+    echo "FAIL $name: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("$name"); continue
+  fi
+  if [ "$(wc -l <"$d/t.jsonl")" -ne "$("$PY" -c "import json;print(json.load(open('$d/r.json'))['hexes'])")" ]; then
+    echo "FAIL $name: trace lines != hexes"; fail=1; failed+=("$name")
+  fi
+  referee "$name" "$d" "$d/surf.vtu" "$d/hex.vtu" "$min" "$d/m2d.msh" "$height" || {
+    fail=1
+    failed+=("$name")
+  }
+done
+
+# Two-shell sweep: box with an off-centre box cavity (examples/make_box_cavity.py).
+d=$ILA_TMP/box-cavity
+rm -rf "$d"
+mkdir -p "$d"
+if "$ILA" hex "$ex/box-cavity.obj" -o "$d/hex.msh" --size 0.5 --report "$d/r.json" >"$d/hex.txt" 2>&1; then
+  referee box-cavity "$d" "$ex/box-cavity.obj" "$d/hex.msh" 0.4 || { fail=1; failed+=(box-cavity); }
+  grep -q "two-shell sweep" "$d/r.json" || { echo "FAIL box-cavity: strategy"; fail=1; }
+else
+  echo "FAIL box-cavity: ila hex"; cat "$d/hex.txt"; fail=1; failed+=(box-cavity)
+fi
+
+# ila refine on a hex mesh: 1 -> 8, still valid, boundary quads 1 -> 4.
+d=$ILA_TMP/cylinder
+if [ -f "$d/hex.vtu" ]; then
+  "$ILA" refine "$d/hex.vtu" -o "$d/fine.vtu" >/dev/null 2>&1 || { echo "FAIL refine"; fail=1; }
+  "$PY" "$MESHCHECK" "$d/fine.vtu" --json "$d/fine.json" >/dev/null 2>&1 || { echo "FAIL refine: meshcheck"; fail=1; }
+  "$PY" - "$d" <<'PYEOF' || fail=1
+import json, sys
+d = sys.argv[1]
+a, b = json.load(open(f"{d}/m.json")), json.load(open(f"{d}/fine.json"))
+ok = b["valid"] and b["elements"] == 8 * a["elements"] and b["boundary_quads"] == 4 * a["boundary_quads"] \
+    and abs(b["volume"] - a["volume"]) < 1e-9 * a["volume"]
+print(f"  refine: {a['elements']} -> {b['elements']} hexes, min SJ {b['scaled_jacobian']['min']:.3f}" + ("" if ok else "  FAIL"))
+sys.exit(0 if ok else 1)
+PYEOF
+fi
+
+[ $fail = 0 ] && echo "hex_examples: all passed" || echo "hex_examples: FAILED: ${failed[*]:-refine}"
+exit $fail
