@@ -132,7 +132,12 @@ Command add_hex(CLI::App& root, const Common& common) {
         std::fprintf(stderr, "ila: state written to %s/front.vtu%s\n", dir.c_str(),
                      partial.hexes.empty() ? " (no hexes made)" : " and partial.vtu");
       };
-    HexResult result = mesh_hex(surface, fields, opt);
+    HexResult result;
+    try {
+      result = mesh_hex(surface, fields, opt);
+    } catch (const MeshingError& e) {
+      throw MeshingError(a->surface + ": " + e.what());
+    }
     if (opt.progress) std::fprintf(stderr, "\r              \r");
     QualityOptions qo;
     qo.file = a->out;

@@ -1,0 +1,162 @@
+#!/usr/bin/env bash
+# `ila hex` on bad and unsupported surfaces, generated here as tiny OBJ files:
+#   - invalid input (open, non-manifold edge / vertex, inconsistent orientation, degenerate
+#     quad, odd quad count, self-intersection, a hex mesh, a bad output name): exit 2, one line
+#     "ila: error: FILE: problem" naming the file, no output file;
+#   - an inward surface: exit 0 with a one-line warning, and the mesh is valid;
+#   - surfaces no strategy handles (a sphere, three shells) and a prism whose target cap does
+#     not match its source cap: exit 1, one line "ila: meshing failed: ...", no output file,
+#     --dump-on-failure writes the front.
+set -uo pipefail
+: "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
+PY=${PYTHON:-/usr/bin/python3}
+rm -rf "$ILA_TMP"
+mkdir -p "$ILA_TMP"
+cd "$ILA_TMP" || exit 1
+
+"$PY" - <<'PYEOF'
+import math
+
+def box(lo, hi, n, inward=False, nodes=None, quads=None):
+    """Quads of the box [lo, hi] with n x n quads per face, nodes shared (appended to nodes)."""
+    index = {}
+    def node(c):
+        if c not in index:
+            index[c] = len(nodes)
+            nodes.append(tuple(lo[a] + (hi[a] - lo[a]) * c[a] / n for a in range(3)))
+        return index[c]
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        for side in (0, n):
+            for a in range(n):
+                for b in range(n):
+                    def p(da, db):
+                        c = [0, 0, 0]
+                        c[axis], c[u], c[v] = side, a + da, b + db
+                        return node(tuple(c))
+                    q = [p(0, 0), p(1, 0), p(1, 1), p(0, 1)]
+                    if (side == 0) != inward:
+                        q.reverse()
+                    quads.append(q)
+
+def write(name, nodes, quads):
+    with open(name, "w") as f:
+        for x in nodes:
+            f.write("v %.17g %.17g %.17g\n" % x)
+        for q in quads:
+            f.write("f %s\n" % " ".join(str(k + 1) for k in q))
+
+def merged(*boxes):
+    nodes, quads, at = [], [], {}
+    for b in boxes:
+        bn, bq = [], []
+        box(*b, nodes=bn, quads=bq)
+        ren = []
+        for x in bn:
+            key = tuple(round(c, 12) for c in x)
+            if key not in at:
+                at[key] = len(nodes)
+                nodes.append(x)
+            ren.append(at[key])
+        quads += [[ren[k] for k in q] for q in bq]
+    return nodes, quads
+
+n, q = merged(((0, 0, 0), (2, 2, 2), 2))
+write("good.obj", n, q)
+write("open.obj", n, q[:-2])
+write("flipped-one.obj", n, q[:3] + [q[3][::-1]] + q[4:])
+write("inward.obj", n, [x[::-1] for x in q])
+dn = list(n); dn[q[0][1]] = dn[q[0][0]]
+write("degenerate.obj", dn, q)
+write("nonmanifold-edge.obj", *merged(((0, 0, 0), (1, 1, 1), 1), ((1, 1, 0), (2, 2, 1), 1)))
+write("nonmanifold-vertex.obj", *merged(((0, 0, 0), (1, 1, 1), 1), ((1, 1, 1), (2, 2, 2), 1)))
+write("self-intersecting.obj", *merged(((0, 0, 0), (2, 2, 2), 2), ((1.1, 1.1, 0.7), (3.1, 3.1, 2.7), 2)))
+# Odd: a unit cube whose top face is split in two by a node near its diagonal (7 quads).
+n1, q1 = merged(((0, 0, 0), (1, 1, 1), 1))
+top = [k for k in q1 if all(n1[v][2] == 1 for v in k)][0]
+q1.remove(top)
+a, b, c, d = top
+n1.append((0.5, 0.45, 1)) if n1[b][0] == 1 and n1[b][1] == 0 else n1.append((0.45, 0.5, 1))
+p = len(n1) - 1
+q1 += [[a, b, c, p], [a, p, c, d]]
+write("odd.obj", n1, q1)
+# Unsupported: a sphere (a cube's 4 x 4 face grids projected), and three shells.
+ns, qs = merged(((0, 0, 0), (4, 4, 4), 4))
+ns = [tuple(2 + 2 * (x[i] - 2) / math.dist(x, (2, 2, 2)) for i in range(3)) for x in ns]
+write("sphere.obj", ns, qs)
+n3, q3 = [], []
+box((0, 0, 0), (6, 6, 6), 2, nodes=n3, quads=q3)
+box((1, 1, 1), (2, 2, 2), 2, inward=True, nodes=n3, quads=q3)
+box((3, 3, 3), (5, 5, 5), 2, inward=True, nodes=n3, quads=q3)
+write("three-shells.obj", n3, q3)
+# Octagonal prism whose top cap (a trapezoid + 3 quads) does not match the bottom (4 kites).
+oc = [(math.cos(k * math.pi / 4), math.sin(k * math.pi / 4)) for k in range(8)]
+no = [(x, y, 0.0) for x, y in oc] + [(x, y, 1.0) for x, y in oc] + [(0.0, 0.0, 0.0)]
+hexa = [no[8 + k] for k in (3, 4, 5, 6, 7, 0)]
+no.append(tuple(sum(p[i] for p in hexa) / 6 for i in range(3)))
+B, T, C, U = list(range(8)), list(range(8, 16)), 16, 17
+qo = [[C, B[(i + 2) % 8], B[i + 1], B[i]] for i in range(0, 8, 2)]
+qo += [[T[0], T[1], T[2], T[3]], [U, T[3], T[4], T[5]], [U, T[5], T[6], T[7]], [U, T[7], T[0], T[3]]]
+qo += [[B[i], B[(i + 1) % 8], T[(i + 1) % 8], T[i]] for i in range(8)]
+write("mismatched-caps.obj", no, qo)
+PYEOF
+"$ILA" hex good.obj -o good-hex.vtu -q || { echo "FAIL: good.obj does not mesh"; exit 1; }
+
+fail=0
+# file | wanted exit | message part | extra arguments
+CASES=(
+  "open.obj|2|surface is not closed: 6 edges are used by one quad only|"
+  "nonmanifold-edge.obj|2|edges are used by more than two quads|"
+  "nonmanifold-vertex.obj|2|vertices where separate sheets touch|"
+  "flipped-one.obj|2|not consistently oriented|"
+  "degenerate.obj|2|is degenerate|"
+  "odd.obj|2|odd number of quads (7)|"
+  "self-intersecting.obj|2|intersects itself|"
+  "good-hex.vtu|2|is a hex mesh|"
+  "good.obj|2|unknown hex mesh extension|-o out.obj"
+  "sphere.obj|1|no sweep direction found|--dump-on-failure dump-sphere"
+  "three-shells.obj|1|general 3-D ILA front not yet implemented|"
+  "mismatched-caps.obj|1|does not match the source cap|--dump-on-failure dump-caps"
+)
+for entry in "${CASES[@]}"; do
+  IFS='|' read -r file want msg extra <<<"$entry"
+  rm -f out.vtu out.obj
+  # shellcheck disable=SC2086
+  set -- $extra
+  [ "${1:-}" = -o ] || set -- -o out.vtu "$@"
+  timeout 60 "$ILA" hex "$file" "$@" >stdout.txt 2>stderr.txt
+  rc=$?
+  problems=()
+  [ "$rc" = "$want" ] || problems+=("exit $rc, wanted $want")
+  lines=$(grep -vc "^ila: state written" stderr.txt)
+  [ "$lines" = 1 ] || problems+=("stderr has $lines lines, wanted 1")
+  prefix="ila: error: "
+  [ "$want" = 1 ] && prefix="ila: meshing failed: "
+  grep -q "^$prefix" stderr.txt || problems+=("stderr does not start with '$prefix'")
+  grep -qF -- "$msg" stderr.txt || problems+=("stderr lacks: $msg")
+  [ "${extra:0:2}" != "-o" ] && ! grep -qF "$file: " stderr.txt && problems+=("message does not name $file")
+  [ -e out.vtu ] || [ -e out.obj ] && problems+=("output file written")
+  case $extra in *dump-on-failure*)
+    d=${extra##* }
+    [ -f "$d/front.vtu" ] || problems+=("no $d/front.vtu") ;;
+  esac
+  if ((${#problems[@]})); then
+    echo "FAIL $file"
+    for p in "${problems[@]}"; do echo "     $p"; done
+    sed 's/^/     stderr: /' stderr.txt
+    fail=1
+  else
+    echo "ok   $file -> $rc: $(grep -v "^ila: state written" stderr.txt)"
+  fi
+done
+
+# Inward surface: flipped with a one-line warning, then meshed.
+"$ILA" hex inward.obj -o inward.vtu -q 2>stderr.txt
+rc=$?
+if [ $rc != 0 ] || [ "$(wc -l <stderr.txt)" != 1 ] || ! grep -q "flipped" stderr.txt ||
+  ! "$PY" "$MESHCHECK" inward.vtu --boundary inward.obj >/dev/null 2>&1; then
+  echo "FAIL inward.obj: exit $rc"; cat stderr.txt; fail=1
+else
+  echo "ok   inward.obj -> 0: $(cat stderr.txt)"
+fi
+exit $fail
