@@ -143,64 +143,12 @@ Mesh front_mesh(const Front& fr) {
   throw MeshingError(why);
 }
 
-}  // namespace
-
-HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o) {
-  Mesh surf = input;
-  HexResult res;
-  res.stats.flipped_faces = prepare_hex_surface(surf, o.warn);
-  const Front fr = front3d::build_front(surf.nodes, surf.quads);
+/// Build the hexes of one plan into res.mesh (which holds the surface), layer by layer from the
+/// source ("as water fills a vase"), face by face; trace steps go to `steps`. Returns "" on
+/// success, else why the plan's hexes are not a valid mesh.
+std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions& o, HexResult& res,
+                        std::vector<HexTraceStep>& steps) {
   Mesh& mesh = res.mesh;
-  mesh.kind = MeshKind::Volume;
-  mesh.nodes = surf.nodes;
-  mesh.quads = surf.quads;
-  mesh.quad_tags = surf.quad_tags;
-  mesh.names = surf.names;
-  if (std::all_of(mesh.quad_tags.begin(), mesh.quad_tags.end(), [](int t) { return t == 0; })) {
-    std::fill(mesh.quad_tags.begin(), mesh.quad_tags.end(), 1);
-    mesh.names[{2, 1}] = "boundary";
-  }
-  if (!mesh.names.count({3, 1})) mesh.names[{3, 1}] = "volume";
-
-  // Strategy: one shell -> prismatic sweep; two nested shells -> two-shell sweep.
-  front3d::SweepSearch search;
-  if (fr.shells == 1) {
-    search = front3d::find_prismatic_sweep(fr);
-  } else if (fr.shells == 2) {
-    int inner = -1;
-    for (int s = 0; s < 2; ++s) {
-      std::vector<Quad> q;
-      for (Index f : front3d::shell_faces(fr, s)) q.push_back(fr.faces[f]);
-      if (enclosed_volume(fr.nodes, q) < 0) inner = s;
-    }
-    if (inner < 0) {
-      search.reason = "two separate bodies (no shell is a cavity of the other)";
-    } else {
-      search = front3d::find_two_shell_sweep(fr, inner);
-      if (search.plan) {
-        // Layers from the target size at the midpoints between matched nodes.
-        double h = 0;
-        std::size_t n = 0;
-        for (std::size_t v = 0; v < search.plan->image.size(); ++v)
-          if (search.plan->image[v] != kNone) {
-            h += fields.size(0.5 * (fr.nodes[v] + fr.nodes[search.plan->image[v]]));
-            ++n;
-          }
-        h /= double(std::max<std::size_t>(1, n));
-        search.plan->layers = std::max(1, int(std::lround(search.plan->mean_distance / h)));
-      }
-    }
-  } else {
-    search.reason = fmt::format("{} shells", fr.shells);
-  }
-  if (!search.plan) {
-    if (search.mismatch)
-      fail(o, fr, Mesh{}, "sweep found but it cannot be closed: " + search.reason);
-    fail(o, fr, Mesh{},
-         "no sweep direction found (" + search.reason +
-             "); general 3-D ILA front not yet implemented for this surface");
-  }
-  const SweepPlan& plan = *search.plan;
   std::vector<Index> source_nodes;
   for (Index f : plan.source)
     for (Index v : fr.faces[f]) source_nodes.push_back(v);
@@ -259,7 +207,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
         t.new_nodes = fresh;
         t.hex = h;
         t.front_size = front.size();
-        o.trace(t);
+        steps.push_back(std::move(t));
       }
       ++step;
     }
@@ -276,15 +224,90 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
           : fmt::format("directional sweep along {}, {} layers",
                         front3d::direction_name(plan.direction), plan.layers);
   if (!front.empty())
-    fail(o, fr, mesh,
-         fmt::format("internal: {} faces left on the front after the sweep", front.size()));
+    return fmt::format("internal: {} faces left on the front after the sweep", front.size());
   // A sweep between badly matched caps can fold: refuse an inverted result.
   const QualityReport q = check_mesh(mesh);
   if (!q.valid)
-    fail(o, fr, mesh,
-         "the sweep (" + res.stats.strategy + ") gives an invalid mesh: " +
-             (q.problems.empty() ? std::string("?") : q.problems.front()));
-  return res;
+    return fmt::format("the sweep ({}) gives an invalid mesh: {}", res.stats.strategy,
+                       q.problems.empty() ? std::string("?") : q.problems.front());
+  return "";
+}
+
+}  // namespace
+
+HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o) {
+  Mesh surf = input;
+  HexResult res;
+  res.stats.flipped_faces = prepare_hex_surface(surf, o.warn);
+  const Front fr = front3d::build_front(surf.nodes, surf.quads);
+  Mesh& mesh = res.mesh;
+  mesh.kind = MeshKind::Volume;
+  mesh.nodes = surf.nodes;
+  mesh.quads = surf.quads;
+  mesh.quad_tags = surf.quad_tags;
+  mesh.names = surf.names;
+  if (std::all_of(mesh.quad_tags.begin(), mesh.quad_tags.end(), [](int t) { return t == 0; })) {
+    std::fill(mesh.quad_tags.begin(), mesh.quad_tags.end(), 1);
+    mesh.names[{2, 1}] = "boundary";
+  }
+  if (!mesh.names.count({3, 1})) mesh.names[{3, 1}] = "volume";
+
+  // Strategy: one shell -> prismatic sweep; two nested shells -> two-shell sweep.
+  front3d::SweepSearch search;
+  if (fr.shells == 1) {
+    search = front3d::find_prismatic_sweep(fr);
+  } else if (fr.shells == 2) {
+    int inner = -1;
+    for (int s = 0; s < 2; ++s) {
+      std::vector<Quad> q;
+      for (Index f : front3d::shell_faces(fr, s)) q.push_back(fr.faces[f]);
+      if (enclosed_volume(fr.nodes, q) < 0) inner = s;
+    }
+    if (inner < 0) {
+      search.reason = "two separate bodies (no shell is a cavity of the other)";
+    } else {
+      search = front3d::find_two_shell_sweep(fr, inner);
+      if (search.plan) {
+        // Layers from the target size at the midpoints between matched nodes.
+        double h = 0;
+        std::size_t n = 0;
+        for (std::size_t v = 0; v < search.plan->image.size(); ++v)
+          if (search.plan->image[v] != kNone) {
+            h += fields.size(0.5 * (fr.nodes[v] + fr.nodes[search.plan->image[v]]));
+            ++n;
+          }
+        h /= double(std::max<std::size_t>(1, n));
+        search.plan->layers = std::max(1, int(std::lround(search.plan->mean_distance / h)));
+      }
+    }
+  } else {
+    search.reason = fmt::format("{} shells", fr.shells);
+  }
+  if (!search.plan) {
+    if (search.mismatch)
+      fail(o, fr, Mesh{}, fmt::format("sweep found but it cannot be closed: {}", search.reason));
+    fail(o, fr, Mesh{},
+         fmt::format("no sweep direction found ({}); general 3-D ILA front not yet implemented "
+                     "for this surface",
+                     search.reason));
+  }
+  // The first plan whose hexes are all valid wins; the others are tried when one folds.
+  std::vector<const SweepPlan*> plans{&*search.plan};
+  for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
+  const Mesh base = mesh;
+  std::string why;
+  for (const SweepPlan* plan : plans) {
+    HexResult attempt;
+    attempt.mesh = base;
+    attempt.stats.flipped_faces = res.stats.flipped_faces;
+    std::vector<HexTraceStep> steps;
+    why = sweep_hexes(fr, *plan, o, attempt, steps);
+    if (!why.empty()) continue;
+    if (o.trace)
+      for (const HexTraceStep& t : steps) o.trace(t);
+    return attempt;
+  }
+  fail(o, fr, base, why);
 }
 
 }  // namespace ila

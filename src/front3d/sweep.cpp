@@ -261,12 +261,23 @@ SweepSearch find_prismatic_sweep(const Front& fr, int max_tries) {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] > area[b]; });
   SweepSearch best;
   best.reason = "no flat patch to start from";
+  SweepSearch found;
   for (int k = 0; k < std::min(n, max_tries); ++k) {
     SweepSearch s = try_source(fr, patch, order[k]);
-    if (s.plan) return s;
+    if (s.plan) {
+      // The reverse of a sweep already found makes the same hexes: skip it.
+      bool reverse = found.plan && found.plan->target == s.plan->source;
+      for (const SweepPlan& a : found.alternatives) reverse = reverse || a.target == s.plan->source;
+      if (reverse) continue;
+      if (!found.plan)
+        found.plan = std::move(s.plan);
+      else
+        found.alternatives.push_back(std::move(*s.plan));
+      continue;
+    }
     if (k == 0 || (s.mismatch && !best.mismatch)) best = s;
   }
-  return best;
+  return found.plan ? found : best;
 }
 
 SweepSearch find_two_shell_sweep(const Front& fr, int inner) {

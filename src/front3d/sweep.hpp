@@ -31,9 +31,10 @@ struct SweepPlan {
 
 /// Outcome of a search: a plan, or the reason none was found.
 struct SweepSearch {
-  std::optional<SweepPlan> plan;  ///< the sweep, when found
-  std::string reason;             ///< why not (the most specific failure seen)
-  bool mismatch = false;          ///< columns were fine but the target cap did not match
+  std::optional<SweepPlan> plan;        ///< the sweep, when found
+  std::vector<SweepPlan> alternatives;  ///< further sweeps found (tried when `plan` folds)
+  std::string reason;                   ///< why not (the most specific failure seen)
+  bool mismatch = false;                ///< columns were fine but the target cap did not match
 };
 
 /// Planar-ish patches: faces joined across edges whose dihedral category is C2 (nearly flat).
