@@ -68,6 +68,15 @@ bool coplanar_overlap(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b
       const double o1 = dot(cross(q - p, r - p), n), o2 = dot(cross(q - p, s - p), n);
       const double o3 = dot(cross(s - r, p - r), n), o4 = dot(cross(s - r, q - r), n);
       const double tol = eps * norm(n) * std::max(norm(q - p), norm(s - r));
+      if (std::fabs(o1) <= tol && std::fabs(o2) <= tol && std::fabs(o3) <= tol &&
+          std::fabs(o4) <= tol) {
+        // Collinear: the segments meet when their intervals along the line overlap.
+        const Vec3 d = q - p;
+        const double dd = dot(d, d), t1 = dot(r - p, d) / dd, t2 = dot(s - p, d) / dd;
+        const double te = eps / std::sqrt(dd);
+        if (std::max(t1, t2) >= -te && std::min(t1, t2) <= 1 + te) return true;
+        continue;
+      }
       if (((o1 <= tol && o2 >= -tol) || (o1 >= -tol && o2 <= tol)) &&
           ((o3 <= tol && o4 >= -tol) || (o3 >= -tol && o4 <= tol)))
         return true;

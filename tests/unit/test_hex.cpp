@@ -151,6 +151,9 @@ TEST(HexValidation, TriangleTriangle) {
   EXPECT_FALSE(front3d::triangles_intersect(a, T{{{2, 2, -1}, {2, 2, 1}, {3, 3, 1}}}, 1e-12));
   EXPECT_FALSE(front3d::triangles_intersect(a, T{{{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}}, 1e-12));
   EXPECT_TRUE(front3d::triangles_intersect(a, T{{{0.1, 0.1, 0}, {2, 0.1, 0}, {0.1, 2, 0}}}, 1e-12));
+  // Coplanar with collinear but disjoint edges (a structured row of a 2-D mesh): no hit.
+  EXPECT_FALSE(front3d::triangles_intersect(a, T{{{3, 0, 0}, {2, -1, 0}, {2, 0, 0}}}, 1e-12));
+  EXPECT_TRUE(front3d::triangles_intersect(a, T{{{1, 0, 0}, {2, -1, 0}, {2, 0, 0}}}, 1e-12));
 }
 
 TEST(HexFront, BoxAdjacencyAndDihedrals) {
