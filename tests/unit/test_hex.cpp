@@ -323,3 +323,40 @@ TEST(HexExtrude, SurfaceIsClosedAndTagged) {
   EXPECT_THROW(extrude_surface(grid2d(1, 1), 0, 1), InputError);
   EXPECT_THROW(extrude_surface(grid2d(1, 1), 1, 0), InputError);
 }
+
+TEST(HexMesh, TaperedShearedPrismWithUnevenLayers) {
+  // Layers are placed from the side columns (arc length and deviation blended inwards), so a
+  // prism that tapers, leans and has uneven layer heights still gives good hexes.
+  Mesh s = extrude_surface(grid2d(4, 4), 4.0, 4);
+  for (Vec3& p : s.nodes) {
+    const double z = p.z * p.z / 4;  // uneven layers: 0, 0.25, 1, 2.25, 4
+    const double shrink = 1 - 0.08 * z;
+    p = {2 + (p.x - 2) * shrink + 0.3 * z, 2 + (p.y - 2) * shrink, z};
+  }
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_EQ(r.mesh.hexes.size(), 64u);
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_GT(q.scaled_jacobian.min, 0.8);
+  EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9);
+}
+
+TEST(HexMesh, TwoShellSpheres) {
+  // A cube-sphere cavity of radius 1 inside one of radius 3 (same 3 x 3 face grids).
+  auto sphere = [](double radius, bool inward) {
+    Mesh m = box(3);
+    for (Vec3& p : m.nodes) {
+      const Vec3 d = p - Vec3{1.5, 1.5, 1.5};
+      p = (radius / norm(d)) * d;
+    }
+    if (inward)
+      for (Quad& q : m.quads) std::swap(q[1], q[3]);
+    return m;
+  };
+  const Mesh m = merge(sphere(3, false), sphere(1, true));
+  const HexResult r = mesh_hex(m, unit_fields(0.5), {});
+  EXPECT_EQ(r.stats.layers, 4);
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_GT(q.scaled_jacobian.min, 0.3);
+}
