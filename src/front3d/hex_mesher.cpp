@@ -264,7 +264,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       if (enclosed_volume(fr.nodes, q) < 0) inner = s;
     }
     if (inner < 0) {
-      search.reason = "two separate bodies (no shell is a cavity of the other)";
+      search.reason = "2 shells, two separate bodies (neither is a cavity of the other)";
     } else {
       search = front3d::find_two_shell_sweep(fr, inner);
       if (search.plan) {

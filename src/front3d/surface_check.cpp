@@ -49,39 +49,49 @@ bool in_triangle(Vec3 p, const std::array<Vec3, 3>& t, Vec3 n, double eps) {
   return true;
 }
 
+/// Do coplanar segments [p, q] and [r, s] meet (n: normal of their plane)?
+bool coplanar_segments_meet(Vec3 p, Vec3 q, Vec3 r, Vec3 s, Vec3 n, double eps) {
+  const double o1 = dot(cross(q - p, r - p), n), o2 = dot(cross(q - p, s - p), n);
+  const double o3 = dot(cross(s - r, p - r), n), o4 = dot(cross(s - r, q - r), n);
+  const double tol = eps * norm(n) * std::max(norm(q - p), norm(s - r));
+  if (std::fabs(o1) <= tol && std::fabs(o2) <= tol && std::fabs(o3) <= tol &&
+      std::fabs(o4) <= tol) {
+    // Collinear: the segments meet when their intervals along the line overlap.
+    const Vec3 d = q - p;
+    const double dd = dot(d, d), t1 = dot(r - p, d) / dd, t2 = dot(s - p, d) / dd;
+    const double te = eps / std::sqrt(dd);
+    return std::max(t1, t2) >= -te && std::min(t1, t2) <= 1 + te;
+  }
+  return ((o1 <= tol && o2 >= -tol) || (o1 >= -tol && o2 <= tol)) &&
+         ((o3 <= tol && o4 >= -tol) || (o3 >= -tol && o4 <= tol));
+}
+
+/// Does segment [p, q], lying in the plane of triangle t (normal n), meet t?
+bool coplanar_segment_meets(Vec3 p, Vec3 q, const std::array<Vec3, 3>& t, Vec3 n, double eps) {
+  if (in_triangle(p, t, n, eps) || in_triangle(q, t, n, eps)) return true;
+  for (int j = 0; j < 3; ++j)
+    if (coplanar_segments_meet(p, q, t[j], t[(j + 1) % 3], n, eps)) return true;
+  return false;
+}
+
 /// Does segment [p, q] meet triangle t (with its normal n and plane distances dp, dq)?
 bool segment_meets(Vec3 p, Vec3 q, double dp, double dq, const std::array<Vec3, 3>& t, Vec3 n,
                    double eps) {
   if ((dp > eps && dq > eps) || (dp < -eps && dq < -eps)) return false;
+  // In the plane (within eps): the crossing point below would be ill-conditioned.
+  if (std::fabs(dp) <= eps && std::fabs(dq) <= eps) return coplanar_segment_meets(p, q, t, n, eps);
   const double den = dp - dq;
   const Vec3 x = std::fabs(den) > 0 ? p + (dp / den) * (q - p) : p;
   return in_triangle(x, t, n, eps);
 }
 
-/// 2-D overlap of coplanar triangles, projected along the dominant axis of n.
+/// Overlap of coplanar triangles (n: normal of b; a's edges against b, then containment).
 bool coplanar_overlap(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, Vec3 n,
                       double eps) {
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      // Edge-edge crossing in the plane: each edge's endpoints on both sides of the other.
-      const Vec3 p = a[i], q = a[(i + 1) % 3], r = b[j], s = b[(j + 1) % 3];
-      const double o1 = dot(cross(q - p, r - p), n), o2 = dot(cross(q - p, s - p), n);
-      const double o3 = dot(cross(s - r, p - r), n), o4 = dot(cross(s - r, q - r), n);
-      const double tol = eps * norm(n) * std::max(norm(q - p), norm(s - r));
-      if (std::fabs(o1) <= tol && std::fabs(o2) <= tol && std::fabs(o3) <= tol &&
-          std::fabs(o4) <= tol) {
-        // Collinear: the segments meet when their intervals along the line overlap.
-        const Vec3 d = q - p;
-        const double dd = dot(d, d), t1 = dot(r - p, d) / dd, t2 = dot(s - p, d) / dd;
-        const double te = eps / std::sqrt(dd);
-        if (std::max(t1, t2) >= -te && std::min(t1, t2) <= 1 + te) return true;
-        continue;
-      }
-      if (((o1 <= tol && o2 >= -tol) || (o1 >= -tol && o2 <= tol)) &&
-          ((o3 <= tol && o4 >= -tol) || (o3 >= -tol && o4 <= tol)))
-        return true;
-    }
-  return in_triangle(a[0], b, n, eps) || in_triangle(b[0], a, n, eps);
+    if (coplanar_segment_meets(a[i], a[(i + 1) % 3], b, n, eps)) return true;
+  const Vec3 na = cross(a[1] - a[0], a[2] - a[0]);
+  return in_triangle(b[0], a, dot(na, n) >= 0 ? n : -1.0 * n, eps);
 }
 
 }  // namespace
