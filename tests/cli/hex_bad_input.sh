@@ -89,6 +89,10 @@ box((0, 0, 0), (6, 6, 6), 2, nodes=n3, quads=q3)
 box((1, 1, 1), (2, 2, 2), 2, inward=True, nodes=n3, quads=q3)
 box((3, 3, 3), (5, 5, 5), 2, inward=True, nodes=n3, quads=q3)
 write("three-shells.obj", n3, q3)
+n4, q4 = [], []
+box((0, 0, 0), (6, 6, 6), 2, nodes=n4, quads=q4)
+box((2, 2, 2), (4, 4, 4), 1, inward=True, nodes=n4, quads=q4)
+write("cavity-other-topology.obj", n4, q4)
 # Octagonal prism whose top cap (a trapezoid + 3 quads) does not match the bottom (4 kites).
 oc = [(math.cos(k * math.pi / 4), math.sin(k * math.pi / 4)) for k in range(8)]
 no = [(x, y, 0.0) for x, y in oc] + [(x, y, 1.0) for x, y in oc] + [(0.0, 0.0, 0.0)]
@@ -116,6 +120,7 @@ CASES=(
   "good.obj|2|unknown hex mesh extension|-o out.obj"
   "sphere.obj|1|no sweep direction found|--dump-on-failure dump-sphere"
   "three-shells.obj|1|general 3-D ILA front not yet implemented|"
+  "cavity-other-topology.obj|1|inner shell has 6 quads, outer shell 24|"
   "mismatched-caps.obj|1|does not match the source cap|--dump-on-failure dump-caps"
 )
 for entry in "${CASES[@]}"; do

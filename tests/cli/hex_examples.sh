@@ -115,9 +115,13 @@ else
   echo "FAIL box-cavity: ila hex"; cat "$d/hex.txt"; fail=1; failed+=(box-cavity)
 fi
 
-# ila refine on a hex mesh: 1 -> 8, still valid, boundary quads 1 -> 4.
+# ila refine on a hex mesh: 1 -> 8, still valid, boundary quads 1 -> 4. And determinism: the
+# same surface meshed again (with --threads 1) gives a byte-identical file.
 d=$ILA_TMP/cylinder
 if [ -f "$d/hex.vtu" ]; then
+  "$ILA" hex "$d/surf.vtu" -o "$d/again.vtu" --threads 1 -q &&
+    cmp -s "$d/hex.vtu" "$d/again.vtu" && echo "  deterministic: yes" ||
+    { echo "FAIL determinism: $d/hex.vtu and $d/again.vtu differ"; fail=1; }
   "$ILA" refine "$d/hex.vtu" -o "$d/fine.vtu" >/dev/null 2>&1 || { echo "FAIL refine"; fail=1; }
   "$PY" "$MESHCHECK" "$d/fine.vtu" --json "$d/fine.json" >/dev/null 2>&1 || { echo "FAIL refine: meshcheck"; fail=1; }
   "$PY" - "$d" <<'PYEOF' || fail=1
