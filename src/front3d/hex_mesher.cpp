@@ -69,8 +69,18 @@ std::array<Index, 4> face_key(const Hex& h, int f) {
 /// their side column's arc-length parameter s_k(v) and deviation D_k(v) from the straight
 /// blend, so that interior layers follow the side layers (exact for straight extrusions);
 /// for two-shell sweeps s = k / layers and D = 0 (linear offset between the shells).
-std::vector<std::vector<Index>> build_layers(Mesh& mesh, const SweepPlan& plan,
-                                             const std::vector<Index>& source_nodes) {
+/// Node ids of the layers above the source nodes (memory: source nodes x layers).
+struct Layers {
+  int layers = 0;            ///< L: layers 0..L
+  std::vector<Index> local;  ///< per mesh node: its index among the source nodes (or kNone)
+  std::vector<Index> ids;    ///< ids[local * (L + 1) + k]: node of layer k
+  /// Node of layer k above source node u.
+  Index at(int k, Index u) const { return ids[std::size_t(local[u]) * (layers + 1) + k]; }
+  /// Mutable slot of layer k above source node u.
+  Index& slot(int k, Index u) { return ids[std::size_t(local[u]) * (layers + 1) + k]; }
+};
+
+Layers build_layers(Mesh& mesh, const SweepPlan& plan, const std::vector<Index>& source_nodes) {
   const int L = plan.layers;
   const auto& x = mesh.nodes;
   std::vector<Index> boundary;
@@ -90,12 +100,16 @@ std::vector<std::vector<Index>> build_layers(Mesh& mesh, const SweepPlan& plan,
       dev[b][k] = x[col[k]] - ((1 - s[b][k]) * p + s[b][k] * q);
     }
   }
-  std::vector<std::vector<Index>> layer(std::size_t(L + 1), std::vector<Index>(x.size(), kNone));
+  Layers layer;
+  layer.layers = L;
+  layer.local.assign(x.size(), kNone);
+  for (std::size_t i = 0; i < source_nodes.size(); ++i) layer.local[source_nodes[i]] = Index(i);
+  layer.ids.assign(source_nodes.size() * std::size_t(L + 1), kNone);
   for (Index u : source_nodes) {
-    layer[0][u] = u;
-    layer[L][u] = plan.image[u];
+    layer.slot(0, u) = u;
+    layer.slot(L, u) = plan.image[u];
     if (!plan.column[u].empty()) {
-      for (int k = 1; k < L; ++k) layer[k][u] = plan.column[u][k];
+      for (int k = 1; k < L; ++k) layer.slot(k, u) = plan.column[u][k];
       continue;
     }
     std::vector<double> w(boundary.size());
@@ -115,7 +129,8 @@ std::vector<std::vector<Index>> build_layers(Mesh& mesh, const SweepPlan& plan,
           dk = dk + (w[b] / wsum) * dev[b][k];
         }
       }
-      layer[k][u] = mesh.add_node((1 - sk) * p + sk * q + dk);
+      const Index id = mesh.add_node((1 - sk) * p + sk * q + dk);
+      layer.slot(k, u) = id;
     }
   }
   return layer;
@@ -175,8 +190,8 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
       const std::array<Index, 4> bottom = {q[0], q[3], q[2], q[1]};
       Hex h;
       for (int i = 0; i < 4; ++i) {
-        h[i] = layer[k][bottom[i]];
-        h[i + 4] = layer[k + 1][bottom[i]];
+        h[i] = layer.at(k, bottom[i]);
+        h[i + 4] = layer.at(k + 1, bottom[i]);
       }
       std::array<bool, 6> on{};
       for (int i = 0; i < 6; ++i) on[i] = front.count(face_key(h, i)) > 0;
