@@ -31,6 +31,7 @@ struct HexArgs {
   std::string trace;           ///< --trace FILE (JSON lines)
   std::string dump;            ///< --dump-on-failure DIR
   bool allow_change = false;   ///< --allow-boundary-change
+  int smooth = 0;              ///< --smooth N
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -87,6 +88,8 @@ Command add_hex(CLI::App& root, const Common& common) {
   c.sub->add_option("--report", a->report, "Write the run report as JSON");
   c.sub->add_option("--trace", a->trace, "Write every hex made (JSON lines)");
   c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
+  c.sub->add_option("--smooth", a->smooth, "Quality-guarded smoothing passes (default 0)")
+      ->check(CLI::Range(0, 1000));
   c.sub->add_flag("--allow-boundary-change", a->allow_change,
                   "Allow changing input quads (accepted; this version never changes them)");
   c.run = [a, &common]() -> int {
@@ -108,6 +111,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     HexOptions opt;
     opt.threads = common.threads;
     opt.allow_boundary_change = a->allow_change;
+    opt.smooth_iterations = a->smooth;
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {
@@ -161,6 +165,7 @@ Command add_hex(CLI::App& root, const Common& common) {
                           {"layers", st.layers},
                           {"source_faces", st.source_faces},
                           {"flipped_faces", st.flipped_faces},
+                          {"smoothed_moves", st.smoothed_nodes},
                           {"patterns", patterns},
                           {"quality",
                            {{"valid", q.valid},

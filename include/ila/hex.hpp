@@ -32,6 +32,7 @@ struct HexOptions {
   int neighbourhood = 2;  ///< rings of front faces collected around a face (section 3.2)
   int threads = 0;        ///< worker threads (0 = all); the output does not depend on it
   bool allow_boundary_change = false;  ///< may change input quads (not used yet: never changed)
+  int smooth_iterations = 0;  ///< quality-guarded smoothing passes over the new nodes (0 = off)
   std::function<void(const HexTraceStep&)> trace;  ///< called after every hex when set
   std::function<void(double fraction)> progress;   ///< called now and then with hexes done
   std::function<void(const std::string&)> warn;    ///< one-line warnings (an inward surface)
@@ -47,6 +48,7 @@ struct HexStats {
   std::size_t source_faces = 0;          ///< faces of the source cap / inner shell
   std::size_t flipped_faces = 0;         ///< input quads re-oriented to face outwards
   std::array<std::size_t, 9> pattern{};  ///< hexes per pattern 0,1,2,2a,3,4,5,6,7 (that order)
+  std::size_t smoothed_nodes = 0;        ///< node moves accepted by smoothing
 };
 
 /// Result of a run: the volume mesh (hexes tagged 1, boundary quads = the input quads with their
@@ -69,6 +71,11 @@ std::size_t prepare_hex_surface(Mesh& surface, const std::function<void(const st
 /// the two-shell sweep). Throws InputError for an invalid surface and MeshingError (with the
 /// reason) when no implemented strategy applies or the result would be invalid.
 HexResult mesh_hex(const Mesh& surface, const Fields& fields, const HexOptions& options);
+
+/// Quality-guarded Laplacian smoothing of the nodes >= first_free of a hex mesh: a move to the
+/// mean of the edge neighbours is kept only when the worst scaled Jacobian of the node's hexes
+/// does not drop. Returns the number of accepted moves.
+std::size_t smooth_hexes(Mesh& mesh, Index first_free, int iterations);
 
 /// A closed quad surface made from a planar quad mesh: bottom cap = the mesh at z = 0 (tag 1),
 /// top cap = a copy at z = height (tag 2), sides = boundary edges x `layers` (tag 3). Throws

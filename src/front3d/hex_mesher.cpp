@@ -240,6 +240,8 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
                         front3d::direction_name(plan.direction), plan.layers);
   if (!front.empty())
     return fmt::format("internal: {} faces left on the front after the sweep", front.size());
+  if (o.smooth_iterations > 0)
+    res.stats.smoothed_nodes = smooth_hexes(mesh, Index(fr.nodes.size()), o.smooth_iterations);
   // A sweep between badly matched caps can fold: refuse an inverted result.
   const QualityReport q = check_mesh(mesh);
   if (!q.valid)

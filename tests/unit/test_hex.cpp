@@ -360,3 +360,15 @@ TEST(HexMesh, TwoShellSpheres) {
   EXPECT_TRUE(q.valid);
   EXPECT_GT(q.scaled_jacobian.min, 0.3);
 }
+
+TEST(HexMesh, SmoothingRepairsAPerturbedInteriorNode) {
+  HexResult r = mesh_hex(extrude_surface(grid2d(3, 3), 3, 3), unit_fields(1), {});
+  const Index first_free = Index(extrude_surface(grid2d(3, 3), 3, 3).nodes.size());
+  ASSERT_LT(std::size_t(first_free), r.mesh.nodes.size());
+  r.mesh.nodes[first_free] = r.mesh.nodes[first_free] + Vec3{0.3, -0.2, 0.25};
+  const double before = check_mesh(r.mesh).scaled_jacobian.min;
+  EXPECT_GT(smooth_hexes(r.mesh, first_free, 3), 0u);
+  const double after = check_mesh(r.mesh).scaled_jacobian.min;
+  EXPECT_GT(after, before);
+  EXPECT_GT(after, 0.99);
+}
