@@ -11,8 +11,10 @@
 #include <set>
 #include <string>
 
+#include "domains.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
+#include "ila/quad.hpp"
 #include "ila/quality.hpp"
 
 using namespace ila;
@@ -41,7 +43,48 @@ Vec3 rotate(Vec3 p, double a, double b, double c) {
   return {std::cos(c) * p.x - std::sin(c) * p.y, std::sin(c) * p.x + std::cos(c) * p.y, p.z};
 }
 
+/// A random star-shaped polygon (radii 4..8) with 0-1 circular holes (as in
+/// test_quad_properties.cpp, smaller so that the 2-D meshes stay quick).
+Domain2D random_star(const std::vector<int>& radii, bool hole, double h) {
+  Domain2D d;
+  d.source = "random";
+  std::vector<Vec2> outer;
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    const double a = 2 * M_PI * double(i) / double(radii.size());
+    const double r = 4.0 + double(radii[i]) * 0.5;
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  d.loops.push_back(shapes::polygon_loop(outer, h, 1));
+  if (hole) d.loops.push_back(shapes::circle_loop({0, 0}, 1.2, 12, true, 100));
+  return d;
+}
+
 }  // namespace
+
+RC_GTEST_PROP(HexProperties, ExtrudedRandomQuadMeshesSweepWithoutLoss, ()) {
+  const auto radii = *rc::gen::container<std::vector<int>>(*rc::gen::inRange<std::size_t>(5, 10),
+                                                           rc::gen::inRange(0, 9));
+  const bool hole = *rc::gen::arbitrary<bool>();
+  const double h = *rc::gen::element(0.8, 1.0);
+  const int layers = *rc::gen::inRange(1, 4);
+  const double height = *rc::gen::element(1.0, 3.0);
+  const Domain2D d = random_star(radii, hole, h);
+  Mesh m2;
+  try {
+    m2 = mesh_quad(d, Fields::constant(h, bounding_box(d), 2), {}).mesh;
+  } catch (const MeshingError&) {
+    RC_DISCARD("2-D mesher failed (not what this property tests)");
+  }
+  const Mesh s = extrude_surface(m2, height, layers);
+  const HexResult r = mesh_hex(s, Fields::constant(h, Box{{-10, -10, -1}, {10, 10, 4}}, 3), {});
+  const QualityReport q2 = check_mesh(m2), q = check_mesh(r.mesh);
+  RC_ASSERT(q.valid);
+  RC_ASSERT(r.mesh.hexes.size() == m2.quads.size() * std::size_t(layers));
+  RC_ASSERT(q.scaled_jacobian.min >=
+            q2.scaled_jacobian.min - 1e-9);  // a straight sweep loses nothing
+  RC_ASSERT(std::fabs(q.measure - q2.measure * height) < 1e-9 * q.measure);
+  RC_ASSERT(boundary_faces(r.mesh.hexes).size() == s.quads.size());
+}
 
 RC_GTEST_PROP(HexProperties, ExtrudedRandomDomainsGiveValidHexMeshes, ()) {
   const int nx = *rc::gen::inRange(1, 7), ny = *rc::gen::inRange(1, 7);
