@@ -256,6 +256,21 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   Mesh surf = input;
   HexResult res;
   res.stats.flipped_faces = prepare_hex_surface(surf, o.warn);
+  // Nodes no quad uses (e.g. geometry points of a .msh) are dropped; order is kept.
+  {
+    std::vector<Index> renum(surf.nodes.size(), kNone);
+    for (const Quad& q : surf.quads)
+      for (Index v : q) renum[v] = 0;
+    std::vector<Vec3> used;
+    for (std::size_t v = 0; v < renum.size(); ++v)
+      if (renum[v] == 0) {
+        renum[v] = Index(used.size());
+        used.push_back(surf.nodes[v]);
+      }
+    for (Quad& q : surf.quads)
+      for (Index& v : q) v = renum[v];
+    surf.nodes = std::move(used);
+  }
   const Front fr = front3d::build_front(surf.nodes, surf.quads);
   Mesh& mesh = res.mesh;
   mesh.kind = MeshKind::Volume;

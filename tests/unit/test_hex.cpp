@@ -372,3 +372,11 @@ TEST(HexMesh, SmoothingRepairsAPerturbedInteriorNode) {
   EXPECT_GT(after, before);
   EXPECT_GT(after, 0.99);
 }
+
+TEST(HexMesh, UnusedInputNodesAreDropped) {
+  Mesh s = extrude_surface(grid2d(2, 2), 1, 1);
+  s.add_node({100, 100, 100});
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_EQ(r.mesh.nodes.size(), s.nodes.size() - 1);
+  EXPECT_TRUE(check_mesh(r.mesh).valid);
+}
