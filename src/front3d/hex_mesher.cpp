@@ -100,6 +100,15 @@ Layers build_layers(Mesh& mesh, const SweepPlan& plan, const std::vector<Index>&
       dev[b][k] = x[col[k]] - ((1 - s[b][k]) * p + s[b][k] * q);
     }
   }
+  // Uniform columns (every side column has the same arc-length parameters and runs straight,
+  // e.g. an extrusion): the blend below reduces to s_k, D = 0 for every node; skip its
+  // O(interior x boundary) cost.
+  double scale = 0;
+  for (Index v : boundary) scale = std::max(scale, norm(x[plan.image[v]] - x[v]));
+  bool uniform = !boundary.empty();
+  for (std::size_t b = 0; b < boundary.size() && uniform; ++b)
+    for (int k = 0; k <= L && uniform; ++k)
+      uniform = std::fabs(s[b][k] - s[0][k]) <= 1e-12 && norm(dev[b][k]) <= 1e-12 * scale;
   Layers layer;
   layer.layers = L;
   layer.local.assign(x.size(), kNone);
@@ -112,22 +121,27 @@ Layers build_layers(Mesh& mesh, const SweepPlan& plan, const std::vector<Index>&
       for (int k = 1; k < L; ++k) layer.slot(k, u) = plan.column[u][k];
       continue;
     }
+    const Vec3 p = mesh.nodes[u], q = mesh.nodes[plan.image[u]];
+    if (uniform || boundary.empty()) {
+      for (int k = 1; k < L; ++k) {
+        const double sk = boundary.empty() ? double(k) / L : s[0][k];
+        const Index id = mesh.add_node((1 - sk) * p + sk * q);
+        layer.slot(k, u) = id;
+      }
+      continue;
+    }
     std::vector<double> w(boundary.size());
     double wsum = 0;
     for (std::size_t b = 0; b < boundary.size(); ++b) {
       const Vec3 d = mesh.nodes[boundary[b]] - mesh.nodes[u];
       wsum += w[b] = 1.0 / std::max(dot(d, d), 1e-300);
     }
-    const Vec3 p = mesh.nodes[u], q = mesh.nodes[plan.image[u]];
     for (int k = 1; k < L; ++k) {
-      double sk = double(k) / L;
+      double sk = 0;
       Vec3 dk{};
-      if (!boundary.empty()) {
-        sk = 0;
-        for (std::size_t b = 0; b < boundary.size(); ++b) {
-          sk += w[b] / wsum * s[b][k];
-          dk = dk + (w[b] / wsum) * dev[b][k];
-        }
+      for (std::size_t b = 0; b < boundary.size(); ++b) {
+        sk += w[b] / wsum * s[b][k];
+        dk = dk + (w[b] / wsum) * dev[b][k];
       }
       const Index id = mesh.add_node((1 - sk) * p + sk * q + dk);
       layer.slot(k, u) = id;
