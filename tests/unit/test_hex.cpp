@@ -380,3 +380,20 @@ TEST(HexMesh, UnusedInputNodesAreDropped) {
   EXPECT_EQ(r.mesh.nodes.size(), s.nodes.size() - 1);
   EXPECT_TRUE(check_mesh(r.mesh).valid);
 }
+
+TEST(HexMesh, BentDuctFollowsItsWalls) {
+  // A 3 x 3 square duct bent through 90 degrees around an axis 5 away: the layers follow the
+  // side walls' arcs (inverse-distance blend of their deviation from the straight chord).
+  Mesh s = extrude_surface(grid2d(3, 3), 3, 8);
+  const double R = 5;
+  for (Vec3& p : s.nodes) {
+    const double t = p.z / 3 * M_PI / 2;
+    p = {(R + p.x) * std::cos(t) - R, p.y, (R + p.x) * std::sin(t)};
+  }
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_EQ(r.mesh.hexes.size(), 72u);
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_GT(q.scaled_jacobian.min, 0.9);
+  EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
+}
