@@ -2,6 +2,7 @@
 // front face of the previous layer and its pattern (docs/algorithm.md, reading of Figure 6) is
 // the configuration of its faces already on the front when it is made.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -10,6 +11,7 @@
 #include <set>
 
 #include "front3d/front.hpp"
+#include "front3d/surface_check.hpp"
 #include "front3d/sweep.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
@@ -189,13 +191,14 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   // face (p0 p1 p2 p3) faces away from the volume: seen from inside it is clockwise, so the hex
   // bottom is (p0 p3 p2 p1) and its top the same nodes one layer up.
   std::set<std::array<Index, 4>> front;
-  for (const Quad& q : mesh.quads) {
+  const Index first_new = Index(mesh.nodes.size());
+  for (const Quad& q : fr.faces) {
     std::array<Index, 4> k = q;
     std::sort(k.begin(), k.end());
     front.insert(k);
   }
   std::vector<char> known(mesh.nodes.size(), 0);
-  for (const Quad& q : mesh.quads)
+  for (const Quad& q : fr.faces)
     for (Index v : q) known[v] = 1;
   std::size_t step = 0;
   for (int k = 0; k < plan.layers; ++k) {
@@ -255,7 +258,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   if (!front.empty())
     return fmt::format("internal: {} faces left on the front after the sweep", front.size());
   if (o.smooth_iterations > 0)
-    res.stats.smoothed_nodes = smooth_hexes(mesh, Index(fr.nodes.size()), o.smooth_iterations);
+    res.stats.smoothed_nodes = smooth_hexes(mesh, first_new, o.smooth_iterations);
   // A sweep between badly matched caps can fold: refuse an inverted result.
   const QualityReport q = check_mesh(mesh);
   if (!q.valid)
@@ -298,62 +301,111 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   }
   if (!mesh.names.count({3, 1})) mesh.names[{3, 1}] = "volume";
 
-  // Strategy: one shell -> prismatic sweep; two nested shells -> two-shell sweep.
-  front3d::SweepSearch search;
-  if (fr.shells == 1) {
-    search = front3d::find_prismatic_sweep(fr);
-  } else if (fr.shells == 2) {
-    int inner = -1;
-    for (int s = 0; s < 2; ++s) {
-      std::vector<Quad> q;
-      for (Index f : front3d::shell_faces(fr, s)) q.push_back(fr.faces[f]);
-      if (enclosed_volume(fr.nodes, q) < 0) inner = s;
-    }
-    if (inner < 0) {
-      search.reason = "2 shells, two separate bodies (neither is a cavity of the other)";
-    } else {
-      search = front3d::find_two_shell_sweep(fr, inner);
+  // Bodies: every outer shell (inside an even number of shells) with the cavities directly in
+  // it (section 3.1: outer and inner front boundaries). Each body is swept on its own.
+  std::vector<std::vector<Quad>> shell_quads(std::size_t(fr.shells));
+  for (std::size_t f = 0; f < fr.faces.size(); ++f) shell_quads[fr.shell[f]].push_back(fr.faces[f]);
+  std::vector<std::vector<int>> containers(std::size_t(fr.shells));
+  for (int a = 0; a < fr.shells; ++a)
+    for (int b = 0; b < fr.shells; ++b)
+      if (a != b && front3d::point_inside(fr.nodes[shell_quads[a][0][0]], fr.nodes, shell_quads[b]))
+        containers[a].push_back(b);
+  std::vector<int> body_of(std::size_t(fr.shells), -1);
+  int bodies = 0;
+  for (int a = 0; a < fr.shells; ++a)
+    if (containers[a].size() % 2 == 0) body_of[a] = bodies++;
+  for (int c = 0; c < fr.shells; ++c) {
+    if (containers[c].size() % 2 == 0) continue;
+    for (int b : containers[c])  // the parent: the container one level up
+      if (containers[b].size() + 1 == containers[c].size()) body_of[c] = body_of[b];
+  }
+
+  Mesh& acc = res.mesh;  // nodes and hexes of the bodies done so far
+  std::vector<std::string> strategies;
+  std::size_t step_offset = 0;
+  for (int body = 0; body < bodies; ++body) {
+    std::vector<Index> ids;  // global face ids of the body
+    for (std::size_t f = 0; f < fr.faces.size(); ++f)
+      if (body_of[fr.shell[f]] == body) ids.push_back(Index(f));
+    std::vector<Quad> quads;
+    for (Index f : ids) quads.push_back(fr.faces[f]);
+    const Front bf = front3d::build_front(surf.nodes, quads);
+    const std::string where = bodies > 1 ? fmt::format("body {} of {}: ", body + 1, bodies) : "";
+    // Strategy: one shell -> prismatic sweep; a shell and one cavity -> two-shell sweep.
+    front3d::SweepSearch search;
+    if (bf.shells == 1) {
+      search = front3d::find_prismatic_sweep(bf);
+    } else if (bf.shells == 2) {
+      int inner = -1;
+      for (int sh = 0; sh < 2; ++sh) {
+        std::vector<Quad> q;
+        for (Index f : front3d::shell_faces(bf, sh)) q.push_back(bf.faces[f]);
+        if (enclosed_volume(bf.nodes, q) < 0) inner = sh;
+      }
+      search = front3d::find_two_shell_sweep(bf, inner < 0 ? 1 : inner);
       if (search.plan) {
         // Layers from the target size at the midpoints between matched nodes.
         double h = 0;
         std::size_t n = 0;
         for (std::size_t v = 0; v < search.plan->image.size(); ++v)
           if (search.plan->image[v] != kNone) {
-            h += fields.size(0.5 * (fr.nodes[v] + fr.nodes[search.plan->image[v]]));
+            h += fields.size(0.5 * (bf.nodes[v] + bf.nodes[search.plan->image[v]]));
             ++n;
           }
         h /= double(std::max<std::size_t>(1, n));
         search.plan->layers = std::max(1, int(std::lround(search.plan->mean_distance / h)));
       }
+    } else {
+      search.reason = fmt::format("a body with {} cavities", bf.shells - 1);
     }
-  } else {
-    search.reason = fmt::format("{} shells", fr.shells);
+    if (!search.plan) {
+      if (search.mismatch)
+        fail(o, fr, acc,
+             fmt::format("{}sweep found but it cannot be closed: {}", where, search.reason));
+      fail(o, fr, acc,
+           fmt::format("{}no sweep direction found ({}); general 3-D ILA front not yet "
+                       "implemented for this surface",
+                       where, search.reason));
+    }
+    // The first plan whose hexes are all valid wins; the others are tried when one folds.
+    std::vector<const SweepPlan*> plans{&*search.plan};
+    for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
+    std::string why;
+    bool done = false;
+    for (const SweepPlan* plan : plans) {
+      HexResult attempt;
+      attempt.mesh.kind = MeshKind::Volume;
+      attempt.mesh.nodes = acc.nodes;
+      attempt.mesh.quads = quads;
+      attempt.mesh.normalise_tags();
+      std::vector<HexTraceStep> steps;
+      why = sweep_hexes(bf, *plan, o, attempt, steps);
+      if (!why.empty()) continue;
+      if (o.trace)
+        for (HexTraceStep& t : steps) {
+          t.step += step_offset;
+          t.face = ids[t.face];
+          o.trace(t);
+        }
+      step_offset += attempt.mesh.hexes.size();
+      acc.nodes = std::move(attempt.mesh.nodes);
+      acc.hexes.insert(acc.hexes.end(), attempt.mesh.hexes.begin(), attempt.mesh.hexes.end());
+      const HexStats& st = attempt.stats;
+      res.stats.layers = std::max(res.stats.layers, st.layers);
+      res.stats.source_faces += st.source_faces;
+      res.stats.smoothed_nodes += st.smoothed_nodes;
+      for (std::size_t i = 0; i < st.pattern.size(); ++i) res.stats.pattern[i] += st.pattern[i];
+      strategies.push_back(st.strategy);
+      done = true;
+      break;
+    }
+    if (!done) fail(o, fr, acc, where + why);
   }
-  if (!search.plan) {
-    if (search.mismatch)
-      fail(o, fr, Mesh{}, fmt::format("sweep found but it cannot be closed: {}", search.reason));
-    fail(o, fr, Mesh{},
-         fmt::format("no sweep direction found ({}); general 3-D ILA front not yet implemented "
-                     "for this surface",
-                     search.reason));
-  }
-  // The first plan whose hexes are all valid wins; the others are tried when one folds.
-  std::vector<const SweepPlan*> plans{&*search.plan};
-  for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
-  const Mesh base = mesh;
-  std::string why;
-  for (const SweepPlan* plan : plans) {
-    HexResult attempt;
-    attempt.mesh = base;
-    attempt.stats.flipped_faces = res.stats.flipped_faces;
-    std::vector<HexTraceStep> steps;
-    why = sweep_hexes(fr, *plan, o, attempt, steps);
-    if (!why.empty()) continue;
-    if (o.trace)
-      for (const HexTraceStep& t : steps) o.trace(t);
-    return attempt;
-  }
-  fail(o, fr, base, why);
+  acc.hex_tags.assign(acc.hexes.size(), 1);
+  res.stats.strategy = strategies.size() == 1 ? strategies[0]
+                                              : fmt::format("{} bodies: {}", strategies.size(),
+                                                            fmt::join(strategies, "; "));
+  return res;
 }
 
 }  // namespace ila

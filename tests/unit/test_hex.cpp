@@ -397,3 +397,25 @@ TEST(HexMesh, BentDuctFollowsItsWalls) {
   EXPECT_GT(q.scaled_jacobian.min, 0.9);
   EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
 }
+
+TEST(HexMesh, SeveralBodiesAreSweptOneByOne) {
+  // Two separate prisms, and a box with a cavity, in one surface.
+  Mesh a = extrude_surface(grid2d(2, 1), 1, 2);
+  Mesh b = extrude_surface(grid2d(1, 3, 5, 0), 2, 1);
+  Mesh outer = box(2);
+  for (Vec3& p : outer.nodes) p = 3.0 * p + Vec3{10, 0, 0};  // [10, 16] x [0, 6] x [0, 6]
+  Mesh inner = box(2);
+  for (Vec3& p : inner.nodes) p = p + Vec3{12, 2, 2};  // [12, 14] x [2, 4] x [2, 4]
+  for (Quad& q : inner.quads) std::swap(q[1], q[3]);
+  const Mesh m = merge(merge(merge(a, b), outer), inner);
+  std::vector<HexTraceStep> steps;
+  HexOptions o;
+  o.trace = [&](const HexTraceStep& t) { steps.push_back(t); };
+  const HexResult r = mesh_hex(m, unit_fields(1), o);
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_NE(r.stats.strategy.find("3 bodies"), std::string::npos) << r.stats.strategy;
+  EXPECT_NEAR(q.measure, 2 + 6 + 216 - 8, 1e-9);
+  ASSERT_EQ(steps.size(), r.mesh.hexes.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i].step, i);
+}

@@ -1,7 +1,8 @@
 // Property tests of `ila hex` on extruded random 2-D domains: random unit-square masks (with
 // holes and notches), random height and layers, a random rotation. Either a valid hex mesh whose
-// boundary is exactly the input quads and whose volume is the enclosed volume, or a clean error
-// for masks that are not one manifold body (InputError "manifold", MeshingError "shells").
+// boundary is exactly the input quads and whose volume is the enclosed volume (masks falling
+// apart into several bodies included), or a clean InputError for masks whose cells touch only
+// at a corner (not manifold).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
@@ -106,9 +107,7 @@ RC_GTEST_PROP(HexProperties, ExtrudedRandomDomainsGiveValidHexMeshes, ()) {
     RC_TAG("not manifold");
     return;
   } catch (const MeshingError& e) {
-    RC_ASSERT(std::string(e.what()).find("shells") != std::string::npos);
-    RC_TAG("several bodies");
-    return;
+    RC_FAIL(std::string("meshing failed: ") + e.what());  // separate bodies are swept one by one
   }
   RC_TAG("meshed");
   const QualityReport q = check_mesh(r.mesh);
