@@ -65,6 +65,7 @@ double mean_edge(const Mesh& m) {
   return n && sum > 0 ? sum / double(n) : 1.0;
 }
 
+/// Bounding box of the nodes (the background grid of the size field).
 Box mesh_box(const Mesh& m) {
   Box b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
   for (const Vec3& p : m.nodes) {

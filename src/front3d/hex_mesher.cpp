@@ -168,6 +168,7 @@ Mesh front_mesh(const Front& fr) {
   return m;
 }
 
+/// Hand the state to on_failure, then throw MeshingError(why).
 [[noreturn]] void fail(const HexOptions& o, const Front& fr, const Mesh& partial,
                        const std::string& why) {
   if (o.on_failure) o.on_failure(partial, front_mesh(fr));

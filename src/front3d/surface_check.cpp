@@ -21,10 +21,12 @@ namespace {
 struct Bounds {
   Vec3 lo{INFINITY, INFINITY, INFINITY};     ///< minimum corner
   Vec3 hi{-INFINITY, -INFINITY, -INFINITY};  ///< maximum corner
+  /// Grow the box to contain p.
   void add(Vec3 p) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
+  /// Do the boxes overlap, up to eps?
   bool overlaps(const Bounds& o, double eps) const {
     return lo.x <= o.hi.x + eps && o.lo.x <= hi.x + eps && lo.y <= o.hi.y + eps &&
            o.lo.y <= hi.y + eps && lo.z <= o.hi.z + eps && o.lo.z <= hi.z + eps;

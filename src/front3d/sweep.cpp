@@ -14,6 +14,7 @@ namespace ila::front3d {
 
 namespace {
 
+/// A directed edge a -> b as one integer key.
 std::uint64_t directed(Index a, Index b) {
   return (std::uint64_t{static_cast<std::uint32_t>(a)} << 32) | static_cast<std::uint32_t>(b);
 }
@@ -26,9 +27,9 @@ class Matcher {
   Matcher(const Front& fr, const std::vector<char>& in_source, const std::vector<Index>& target)
       : fr_(fr),
         in_source_(in_source),
-        image(fr.nodes.size(), kNone),
         preimage_(fr.nodes.size(), kNone),
-        match_(fr.faces.size(), kNone) {
+        match_(fr.faces.size(), kNone),
+        image(fr.nodes.size(), kNone) {
     for (Index g : target)
       for (int j = 0; j < 4; ++j)
         edge_[directed(fr.faces[g][j], fr.faces[g][(j + 1) % 4])] = {g, j};
@@ -85,18 +86,16 @@ class Matcher {
   }
 
  private:
-  const Front& fr_;
-  const std::vector<char>& in_source_;
-  std::unordered_map<std::uint64_t, std::pair<Index, int>> edge_;
-  std::vector<char> taken_;  ///< target faces already matched
+  const Front& fr_;                                                ///< the front matched on
+  const std::vector<char>& in_source_;                             ///< per face: in the source
+  std::unordered_map<std::uint64_t, std::pair<Index, int>> edge_;  ///< target directed edges
+  std::vector<char> taken_;      ///< per face: a target face already matched
+  std::vector<Index> preimage_;  ///< per node: the source node mapped onto it (or kNone)
+  std::vector<Index> match_;     ///< per source face: its target face (or kNone)
+  std::vector<Index> queue_;     ///< matched source faces whose neighbours are still to do
 
  public:
-  std::vector<Index> image;  ///< per node: its image (kNone: not mapped yet)
-
- private:
-  std::vector<Index> preimage_;
-  std::vector<Index> match_;
-  std::vector<Index> queue_;
+  std::vector<Index> image;  ///< per node: its image on the target (kNone: not mapped yet)
 };
 
 /// Mean direction and distance from source nodes to their images.
