@@ -419,3 +419,20 @@ TEST(HexMesh, SeveralBodiesAreSweptOneByOne) {
   ASSERT_EQ(steps.size(), r.mesh.hexes.size());
   for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i].step, i);
 }
+
+TEST(HexMesh, TwistedPrisms) {
+  // A 4 x 4 prism (one layer) twisted about its axis: by 60 degrees it still sweeps into valid
+  // (twisted) hexes; by 170 degrees its walls cross each other and the input is refused.
+  auto twisted = [](double degrees) {
+    Mesh s = extrude_surface(grid2d(4, 4, -2, -2), 1, 1);
+    for (Vec3& p : s.nodes) {
+      const double t = p.z * degrees * M_PI / 180;
+      p = {std::cos(t) * p.x - std::sin(t) * p.y, std::sin(t) * p.x + std::cos(t) * p.y, p.z};
+    }
+    return s;
+  };
+  const HexResult r = mesh_hex(twisted(60), unit_fields(1), {});
+  EXPECT_TRUE(check_mesh(r.mesh).valid);
+  EXPECT_EQ(r.mesh.hexes.size(), 16u);
+  EXPECT_NE(input_error(twisted(170)).find("intersects itself"), std::string::npos);
+}
