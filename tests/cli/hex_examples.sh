@@ -91,6 +91,10 @@ for entry in "${PRISMATIC[@]}"; do
       >"$d/extrude.txt" 2>&1; then
     echo "FAIL $name: ila extrude-surface"; cat "$d/extrude.txt"; fail=1; failed+=("$name"); continue
   fi
+  # The surface itself: a closed, manifold, oriented, outward quad surface for the referee.
+  if ! "$PY" "$MESHCHECK" "$d/surf.vtu" >"$d/surf-check.txt" 2>&1; then
+    echo "FAIL $name: meshcheck rejects the extruded surface"; tail -5 "$d/surf-check.txt"; fail=1
+  fi
   if ! "$ILA" hex "$d/surf.vtu" -o "$d/hex.vtu" --report "$d/r.json" --trace "$d/t.jsonl" \
       >"$d/hex.txt" 2>&1; then
     echo "FAIL $name: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("$name"); continue
