@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
-#include <set>
+#include <unordered_set>
 
 #include "front3d/front.hpp"
 #include "front3d/surface_check.hpp"
@@ -55,6 +56,16 @@ int pattern_index(const std::array<bool, 6>& on) {
       return 8;
   }
 }
+
+/// Hash of a sorted face key (FNV-1a over the four ids); only membership is asked, never order,
+/// so the output does not depend on it.
+struct FaceHash {
+  std::size_t operator()(const std::array<Index, 4>& k) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (Index v : k) h = (h ^ std::uint64_t(std::uint32_t(v))) * 1099511628211ull;
+    return std::size_t(h);
+  }
+};
 
 /// Sorted corners of a face: the key of the face in the front set.
 std::array<Index, 4> face_key(const Hex& h, int f) {
@@ -191,7 +202,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   // Hexes, layer by layer from the source ("as water fills a vase"), face by face. A source
   // face (p0 p1 p2 p3) faces away from the volume: seen from inside it is clockwise, so the hex
   // bottom is (p0 p3 p2 p1) and its top the same nodes one layer up.
-  std::set<std::array<Index, 4>> front;
+  std::unordered_set<std::array<Index, 4>, FaceHash> front;
   const Index first_new = Index(mesh.nodes.size());
   for (const Quad& q : fr.faces) {
     std::array<Index, 4> k = q;
