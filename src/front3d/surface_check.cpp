@@ -165,15 +165,18 @@ std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<
           candidates.emplace_back(std::min(list[a], list[b]), std::max(list[a], list[b]));
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  // Triangles (0,1,2) and (0,2,3) of each quad. Quads sharing nodes are tested only on the
+  // triangle pairs that share no node (this still sees a quad folded onto its neighbour).
+  static constexpr int kTri[2][3] = {{0, 1, 2}, {0, 2, 3}};
   for (const auto& [f, g] : candidates) {
-    bool shared = false;
-    for (Index u : quads[f])
-      for (Index v : quads[g]) shared = shared || u == v;
-    if (shared) continue;
     const auto tf = quad_triangles(nodes, quads[f]), tg = quad_triangles(nodes, quads[g]);
-    for (const auto& s : tf)
-      for (const auto& t : tg)
-        if (triangles_intersect(s, t, eps)) return std::make_pair(f, g);
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        bool shared = false;
+        for (int i : kTri[a])
+          for (int j : kTri[b]) shared = shared || quads[f][i] == quads[g][j];
+        if (!shared && triangles_intersect(tf[a], tg[b], eps)) return std::make_pair(f, g);
+      }
   }
   return std::nullopt;
 }

@@ -16,8 +16,9 @@ namespace ila::front3d {
 /// (distances; touching counts as intersecting). Coplanar triangles are tested in 2-D.
 bool triangles_intersect(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, double eps);
 
-/// The first pair (i < j, in index order) of quads that share no node and whose triangles
-/// (0,1,2) and (0,2,3) intersect, or nothing. Quads sharing a node are not tested.
+/// The first pair (i < j, in index order) of quads whose triangles (0,1,2), (0,2,3) intersect,
+/// or nothing. Triangle pairs that share a node are not tested (so quads meeting at a vertex or
+/// an edge are tested only on their triangles away from it).
 std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<Vec3>& nodes,
                                                               const std::vector<Quad>& quads);
 

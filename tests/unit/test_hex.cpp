@@ -436,3 +436,12 @@ TEST(HexMesh, TwistedPrisms) {
   EXPECT_EQ(r.mesh.hexes.size(), 16u);
   EXPECT_NE(input_error(twisted(170)).find("intersects itself"), std::string::npos);
 }
+
+TEST(HexValidation, QuadFoldedOntoItsNeighbour) {
+  // Two quads sharing edge a-b, the second folded back through the first: found through the
+  // triangles that do not touch the shared edge.
+  const std::vector<Vec3> x = {{0, 0, 0},      {1, 0, 0},     {1, 1, 0},  {0, 1, 0},
+                               {0, 0.6, -0.1}, {1, 0.6, 0.1}, {0, -1, 0}, {1, -1, 0}};
+  EXPECT_TRUE(front3d::find_self_intersection(x, {{0, 1, 2, 3}, {1, 0, 4, 5}}));
+  EXPECT_FALSE(front3d::find_self_intersection(x, {{0, 1, 2, 3}, {1, 0, 6, 7}}));  // flat, fine
+}
