@@ -361,6 +361,26 @@ TEST(HexMesh, TwoShellSpheres) {
   EXPECT_GT(q.scaled_jacobian.min, 0.3);
 }
 
+TEST(HexMesh, NestedHollowBodies) {
+  // A hollow ball (radii 4 and 3) around another hollow ball (radii 2 and 1): two bodies, each
+  // an outer shell with its cavity, found by nesting parity.
+  auto sphere = [](double radius, bool inward) {
+    Mesh m = box(3);
+    for (Vec3& p : m.nodes) {
+      const Vec3 d = p - Vec3{1.5, 1.5, 1.5};
+      p = (radius / norm(d)) * d;
+    }
+    if (inward)
+      for (Quad& q : m.quads) std::swap(q[1], q[3]);
+    return m;
+  };
+  const Mesh m =
+      merge(merge(sphere(4, false), sphere(3, true)), merge(sphere(2, false), sphere(1, true)));
+  const HexResult r = mesh_hex(m, unit_fields(0.5), {});
+  EXPECT_NE(r.stats.strategy.find("2 bodies"), std::string::npos) << r.stats.strategy;
+  EXPECT_TRUE(check_mesh(r.mesh).valid);
+}
+
 TEST(HexMesh, SmoothingRepairsAPerturbedInteriorNode) {
   HexResult r = mesh_hex(extrude_surface(grid2d(3, 3), 3, 3), unit_fields(1), {});
   const Index first_free = Index(extrude_surface(grid2d(3, 3), 3, 3).nodes.size());
