@@ -9,6 +9,7 @@
 #include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
+#include "geometry/triangulate.hpp"
 
 namespace ila::front2d {
 namespace {
@@ -22,11 +23,10 @@ Vec2 corner(const std::vector<Vec2>& loop, const Fill& f, int k) {
 /// convex, so that optimisers can climb out of tangles); -2 when the quads do not tile the loop
 /// (their signed areas must add up to the loop's: a topological check that catches pinched
 /// loops and missed parts, whatever the geometry).
-double worst(const std::vector<Vec2>& loop, const Fill& f) {
-  double w = 1, area = 0, loop_area = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    loop_area += cross(loop[i], loop[(i + 1) % loop.size()]);
-  loop_area *= 0.5;
+/// `loop_area` is the area the fill must cover (loop vertices concatenated for a region with
+/// holes: its outer area minus the holes').
+double worst(const std::vector<Vec2>& loop, const Fill& f, double loop_area) {
+  double w = 1, area = 0;
   for (const auto& q : f.quads) {
     const std::array<Vec2, 4> p = {corner(loop, f, q[0]), corner(loop, f, q[1]),
                                    corner(loop, f, q[2]), corner(loop, f, q[3])};
@@ -40,6 +40,16 @@ double worst(const std::vector<Vec2>& loop, const Fill& f) {
   return w;
 }
 
+double loop_area(const std::vector<Vec2>& loop) {
+  double a = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) a += cross(loop[i], loop[(i + 1) % loop.size()]);
+  return 0.5 * a;
+}
+
+double worst(const std::vector<Vec2>& loop, const Fill& f) {
+  return worst(loop, f, loop_area(loop));
+}
+
 /// True when the loop visits no position twice (a pinched loop is two regions, not one).
 bool simple_vertices(const std::vector<Vec2>& loop) {
   std::vector<Vec2> s = loop;
@@ -49,7 +59,7 @@ bool simple_vertices(const std::vector<Vec2>& loop) {
 
 /// Laplacian smoothing of a fill's new nodes (each to the mean of its quad neighbours), a move
 /// kept only when the fill's worst quad does not get worse; sets min_sj.
-void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
+void smooth_fill(const std::vector<Vec2>& loop, Fill& f, double area) {
   const int n = int(loop.size());
   // Laplacian smoothing of the new nodes (each to the mean of its quad neighbours), a move kept
   // only when the fill's worst quad does not get worse.
@@ -60,14 +70,14 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
         nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
         nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
       }
-  double w = worst(loop, f);
+  double w = worst(loop, f, area);
   for (int it = 0; it < 20; ++it)
     for (std::size_t k = 0; k < f.new_points.size(); ++k) {
       Vec2 s{0, 0};
       for (int j : nb[k]) s = s + corner(loop, f, j);
       const Vec2 old = f.new_points[k];
       f.new_points[k] = (1.0 / double(nb[k].size())) * s;
-      const double w2 = worst(loop, f);
+      const double w2 = worst(loop, f, area);
       if (w2 >= w || w < 0)
         w = w2;
       else
@@ -111,9 +121,13 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
       });
       if (best && best->score - 10.0 > before + 1e-12) f.new_points[k] = best->point;
     }
-    w = worst(loop, f);
+    w = worst(loop, f, area);
   }
   f.min_sj = w;
+}
+
+void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
+  smooth_fill(loop, f, loop_area(loop));
 }
 
 }  // namespace
@@ -268,6 +282,90 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
       f.quads.push_back({c, mca, g, mbc});
     }
     smooth_fill(loop, f);
+    if (f.min_sj > 0 && (!best || f.min_sj > best->min_sj)) best = std::move(f);
+  }
+  return best;
+}
+
+std::optional<Fill> fill_even_region(const std::vector<std::vector<Vec2>>& loops) {
+  if (loops.empty()) return std::nullopt;
+  if (loops.size() == 1) return fill_even_loop(loops[0]);
+  // Concatenated vertices (the fill's corner ids) and where each loop starts.
+  std::vector<Vec2> all;
+  std::vector<int> start;
+  double area = 0;
+  for (const auto& l : loops) {
+    if (l.size() < 4 || l.size() % 2) return std::nullopt;
+    start.push_back(int(all.size()));
+    all.insert(all.end(), l.begin(), l.end());
+    area += loop_area(l);
+  }
+  if (!simple_vertices(all) || area <= 0) return std::nullopt;
+  const int n = int(all.size());
+  std::optional<Fill> best;
+  // Variants: every loop keeps its even vertices, or its odd ones, or the choice that skips the
+  // flattest vertices (a skipped vertex becomes the midpoint of a side, so it should lie near
+  // the straight line between its neighbours).
+  auto bend_offset = [&](const std::vector<Vec2>& l) {
+    const std::size_t m = l.size();
+    double w[2] = {0, 0};
+    for (std::size_t i = 0; i < m; ++i) {
+      const Vec2 p = l[(i + m - 1) % m], q = l[(i + 1) % m];
+      w[(i + 1) % 2] = std::max(w[(i + 1) % 2], norm(l[i] - 0.5 * (p + q)) / norm(q - p));
+    }
+    return w[1] < w[0] ? 1 : 0;
+  };
+  for (int variant = 0; variant < 3; ++variant) {
+    std::vector<std::vector<int>> super(loops.size());  // global ids of kept vertices
+    std::vector<Vec2> outer;
+    std::vector<std::vector<Vec2>> holes;
+    std::vector<int> flat;  // triangulation index -> global id
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const int off = variant < 2 ? variant : bend_offset(loops[l]);
+      for (int i = off; i < int(loops[l].size()); i += 2) super[l].push_back(start[l] + i);
+      std::vector<Vec2> pts;
+      for (int g : super[l]) pts.push_back(all[std::size_t(g)]), flat.push_back(g);
+      if (l == 0)
+        outer = std::move(pts);
+      else
+        holes.push_back(std::move(pts));
+    }
+    auto tris = geom::triangulate(outer, holes);
+    if (!tris) continue;
+    // The skipped vertex between consecutive kept vertices a, b of one loop, or -1.
+    std::map<std::pair<int, int>, int> side;
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const int m = int(loops[l].size());
+      for (std::size_t i = 0; i < super[l].size(); ++i) {
+        const int a = super[l][i], b = super[l][(i + 1) % super[l].size()];
+        side[{a, b}] = start[l] + (a - start[l] + 1) % m;
+      }
+    }
+    Fill f;
+    std::map<std::pair<int, int>, int> mid;  // diagonal -> new midpoint corner id
+    auto midpoint = [&](int a, int b) {
+      if (auto it = side.find({a, b}); it != side.end()) return it->second;
+      if (auto it = side.find({b, a}); it != side.end()) return it->second;
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      f.new_points.push_back(0.5 * (all[std::size_t(a)] + all[std::size_t(b)]));
+      const int id = n + int(f.new_points.size()) - 1;
+      mid[key] = id;
+      return id;
+    };
+    for (const auto& t : *tris) {
+      const int a = flat[std::size_t(t[0])], b = flat[std::size_t(t[1])],
+                c = flat[std::size_t(t[2])];
+      const int mab = midpoint(a, b), mbc = midpoint(b, c), mca = midpoint(c, a);
+      f.new_points.push_back((1.0 / 3) *
+                             (all[std::size_t(a)] + all[std::size_t(b)] + all[std::size_t(c)]));
+      const int g = n + int(f.new_points.size()) - 1;
+      f.quads.push_back({a, mab, g, mca});
+      f.quads.push_back({b, mbc, g, mab});
+      f.quads.push_back({c, mca, g, mbc});
+    }
+    smooth_fill(all, f, area);
     if (f.min_sj > 0 && (!best || f.min_sj > best->min_sj)) best = std::move(f);
   }
   return best;

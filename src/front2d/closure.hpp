@@ -26,4 +26,10 @@ std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop);
 /// then smoothed. Empty when neither choice of "every other vertex" gives valid quads.
 std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop);
 
+/// fill_even_loop for a region with holes: loops[0] the outer loop (counter-clockwise), the rest
+/// its holes (clockwise), every loop even. Corner ids index the loops' vertices concatenated in
+/// order. The kept vertices are triangulated with hole bridges (geom::triangulate). Empty when
+/// no variant gives valid quads.
+std::optional<Fill> fill_even_region(const std::vector<std::vector<Vec2>>& loops);
+
 }  // namespace ila::front2d

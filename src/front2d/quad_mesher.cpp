@@ -481,7 +481,9 @@ class QuadMesher {
     if (fill_loops(0.2)) return;
     const std::size_t limit =
         opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations) : 40 + estimate_ / 200;
-    if (stats_.regenerations >= limit && fill_loops(0.0)) return;  // last resort: any valid fill
+    // Last resort: any valid fill, of a loop or of a loop with the hole loops inside it.
+    if (stats_.regenerations >= limit && (fill_loops(0.0) || fill_regions(0.0) || grow_fills()))
+      return;
     if (stats_.regenerations >= limit)
       fail(domain_.source + ": front stuck near " + where(c) + " with " +
            std::to_string(front_->size()) + " segments left after " +
@@ -531,6 +533,148 @@ class QuadMesher {
     return any;
   }
 
+  /// Fill every region (a counter-clockwise loop and the clockwise loops directly inside it) of
+  /// at most 512 segments with fill_even_region when its worst quad beats `min_sj`.
+  bool fill_regions(double min_sj) {
+    const auto loops = front_loops();
+    std::vector<std::vector<Vec2>> pts;
+    std::vector<double> area;
+    for (const auto& fv : loops) {
+      pts.push_back(positions(fv));
+      area.push_back(signed_area(pts.back()));
+    }
+    auto inside = [&](std::size_t r, Vec2 q) {
+      const auto& p = pts[r];
+      bool in = false;
+      for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+        if ((p[i].y > q.y) != (p[j].y > q.y) &&
+            q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+          in = !in;
+      return in;
+    };
+    // Each hole goes to the smallest positive loop around one of its vertices that is not on it.
+    std::vector<std::vector<std::size_t>> holes(loops.size());
+    for (std::size_t h = 0; h < loops.size(); ++h) {
+      if (area[h] >= 0) continue;
+      std::size_t best = loops.size();
+      for (std::size_t r = 0; r < loops.size(); ++r) {
+        if (area[r] <= 0) continue;
+        for (const Vec2& q : pts[h]) {
+          if (std::find(pts[r].begin(), pts[r].end(), q) != pts[r].end()) continue;
+          if (inside(r, q) && (best == loops.size() || area[r] < area[best])) best = r;
+          break;
+        }
+      }
+      if (best < loops.size()) holes[best].push_back(h);
+    }
+    bool any = false;
+    for (std::size_t r = 0; r < loops.size(); ++r) {
+      if (area[r] <= 0 || holes[r].empty()) continue;
+      std::vector<std::vector<Vec2>> region = {pts[r]};
+      std::vector<Index> fv = loops[r];
+      std::size_t segs = fv.size();
+      for (std::size_t h : holes[r]) {
+        region.push_back(pts[h]);
+        fv.insert(fv.end(), loops[h].begin(), loops[h].end());
+        segs += loops[h].size();
+      }
+      if (segs > 512) continue;
+      auto fill = front2d::fill_even_region(region);
+      if (!fill || fill->min_sj <= min_sj) continue;
+      apply_fill(fv, *fill, "closure-region");
+      any = true;
+    }
+    if (any) requeue_all();
+    return any;
+  }
+
+  /// Last resort for small loops that no fill can close (slivers, darts): merge each with the
+  /// rings of quads around it and fill the larger, rounder loop instead (a regeneration whose
+  /// refill is a closure, not the front). True when any loop was closed.
+  bool grow_fills() {
+    std::vector<std::vector<Index>> small;  // node ids of the small loops
+    for (const auto& fv : front_loops()) {
+      if (fv.size() > 64) continue;
+      small.emplace_back();
+      for (Index g : fv) small.back().push_back((*front_)[g].node);
+    }
+    // An odd loop is half of a pinched one (two loops through one node): no quads fill it alone,
+    // so it grows together with the nearest other odd loop.
+    auto centre = [&](const std::vector<Index>& l) {
+      Vec2 c{0, 0};
+      for (Index n : l) c = c + (1.0 / double(l.size())) * nodes_[std::size_t(n)];
+      return c;
+    };
+    for (std::size_t i = 0; i < small.size(); ++i) {
+      if (small[i].size() % 2 == 0) continue;
+      std::size_t best = small.size();
+      for (std::size_t j = 0; j < small.size(); ++j)
+        if (j != i && small[j].size() % 2 &&
+            (best == small.size() || norm(centre(small[j]) - centre(small[i])) <
+                                         norm(centre(small[best]) - centre(small[i]))))
+          best = j;
+      if (best == small.size()) continue;
+      small[i].insert(small[i].end(), small[best].begin(), small[best].end());
+      small.erase(small.begin() + std::ptrdiff_t(best));
+      if (best < i) --i;
+    }
+    bool any = false;
+    for (const auto& loop : small) {
+      std::vector<char> in(nodes_.size(), 0);
+      for (Index n : loop) in[std::size_t(n)] = 1;
+      for (int rings = 1; rings <= 5; ++rings) {
+        // Grow the node set by one ring of quads.
+        std::vector<char> grown = in;
+        std::vector<char> drop(quads_.size(), 0);
+        for (std::size_t q = 0; q < quads_.size(); ++q)
+          for (Index n : quads_[q])
+            if (in[std::size_t(n)]) drop[q] = 1;
+        for (std::size_t q = 0; q < quads_.size(); ++q)
+          if (drop[q])
+            for (Index n : quads_[q]) grown[std::size_t(n)] = 1;
+        in = grown;
+        std::vector<Quad> keep, saved = quads_;
+        for (std::size_t q = 0; q < quads_.size(); ++q)
+          if (!drop[q]) keep.push_back(quads_[q]);
+        quads_ = std::move(keep);
+        rebuild_adjacency();
+        rebuild_front();
+        // The removal may pinch the region into several loops: each must be fillable.
+        std::vector<std::vector<Index>> mine;
+        std::vector<front2d::Fill> fills;
+        bool ok = true;
+        for (const auto& fv : front_loops()) {
+          bool touches = false;
+          for (Index g : fv) touches |= in[std::size_t((*front_)[g].node)] != 0;
+          if (!touches) continue;
+          std::optional<front2d::Fill> fill;
+          if (fv.size() <= 256 && loop_is_empty(fv)) fill = front2d::fill_even_loop(positions(fv));
+          if (!fill || fill->min_sj <= 0) {
+            ok = false;
+            break;
+          }
+          mine.push_back(fv);
+          fills.push_back(std::move(*fill));
+        }
+        const bool done = ok && !mine.empty();
+        if (done) {
+          stats_.removed += saved.size() - quads_.size();
+          for (std::size_t k = 0; k < mine.size(); ++k)
+            apply_fill(mine[k], fills[k], "closure-grown");
+        }
+        if (done) {
+          any = true;
+          break;
+        }
+        quads_ = std::move(saved);
+        rebuild_adjacency();
+        rebuild_front();
+      }
+    }
+    if (any) requeue_all();
+    return any;
+  }
+
   void rebuild_front() {
     auto loops = front2d::unmeshed_loops(nodes_, boundary_, quads_);
     front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
@@ -542,6 +686,15 @@ class QuadMesher {
 
   /// Report the state (on_failure) and throw.
   [[noreturn]] void fail(const std::string& message) {
+    if (const char* dbg = std::getenv("ILA_DEBUG_FRONT"); dbg && !leftover_ok_) {
+      if (FILE* fp = std::fopen(dbg, "w")) {
+        for (const auto& fv : front_loops()) {
+          for (const Vec2& p : positions(fv)) std::fprintf(fp, "%.17g %.17g\n", p.x, p.y);
+          std::fprintf(fp, "\n");
+        }
+        std::fclose(fp);
+      }
+    }
     if (leftover_ok_) throw Stuck{};
     if (opt_.on_failure) {
       Mesh partial;
@@ -680,6 +833,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       o = QuadMesher(domain, fields, first).run();
     } catch (const MeshingError& e) {
       if (!options.fallback) throw;
+      if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
       // Last resort: ILA at twice the size on every other boundary vertex, leftovers
       // triangulated, everything split (see subdivide_coarse).
       aligned = front2d::align_for_coarsening(domain);

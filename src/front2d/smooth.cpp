@@ -91,12 +91,20 @@ std::size_t untangle_quads(Mesh& mesh, int passes) {
     for (std::size_t v = 0; v < n; ++v) {
       if (!want[v] || fixed[v] || around[v].empty()) continue;
       // Sum of the clipped scaled Jacobians around the node: rewards fixing any of several bad
-      // quads, so node-by-node moves climb out of tangles (the worst alone is flat there).
+      // quads, so node-by-node moves climb out of tangles (the worst alone is flat there). A
+      // move may never lower the worst quad around the node, or untangling one place would
+      // tangle its neighbour (seen on httr-block).
       auto local = [&] {
         double sum = 0;
         for (Index q : around[v]) sum += std::min(sj(q), 0.5);
         return sum;
       };
+      auto worst = [&] {
+        double w = 1;
+        for (Index q : around[v]) w = std::min(w, sj(q));
+        return w;
+      };
+      const double worst_before = worst();
       double ext = 0;
       for (Index q : around[v])
         for (Index w : mesh.quads[std::size_t(q)])
@@ -108,9 +116,10 @@ std::size_t untangle_quads(Mesh& mesh, int passes) {
       go.grain = std::size_t(1) << 20;
       auto best = fuzzy::grid_search(frame, go, [&](Vec2 p) {
         mesh.nodes[v] = {p.x, p.y, old.z};
-        const double w = local();
+        const double w = local(), lo = worst();
         mesh.nodes[v] = old;
-        return 100.0 + w;  // > 0 everywhere: the argmax is the best sum
+        if (lo < worst_before) return 1e-3;  // below every allowed point
+        return 100.0 + w;                    // > 0 everywhere: the argmax is the best sum
       });
       if (best && best->score - 100.0 > before + 1e-12) {
         mesh.nodes[v] = {best->point.x, best->point.y, old.z};

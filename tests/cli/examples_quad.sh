@@ -15,7 +15,7 @@ set -uo pipefail
 PY=${PYTHON:-/usr/bin/python3}  # Debian's python has numpy and meshio (pyenv's may not)
 src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
 ex=$src/examples
-polys=$src/../shared/data/polygons
+polys=${ILA_SHARED:-$src/../shared}/data/polygons
 mkdir -p "$ILA_TMP"
 
 # name | geometry | fields file ("-" = none) | extra arguments | expected area ("poly" = shoelace
