@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "domains.hpp"
@@ -176,6 +177,28 @@ TEST(Closure, EvenLoopFillTilesAnLShape) {
   const auto f = front2d::fill_even_loop(loop);
   ASSERT_TRUE(f);
   EXPECT_GT(f->min_sj, 0.0);
+}
+
+TEST(Closure, RegionFillTilesASquareRing) {
+  // A 4 x 4 square with a 2 x 2 square hole, sides split in two: 16 + 8 segments.
+  const auto outer = ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  auto hole = ring({{1, 1}, {3, 1}, {3, 3}, {1, 3}});
+  std::reverse(hole.begin(), hole.end());  // holes run clockwise
+  const auto f = front2d::fill_even_region({outer, hole});
+  ASSERT_TRUE(f);
+  EXPECT_GT(f->min_sj, 0.0);
+  double area = 0;
+  auto at = [&](int k) {
+    const int n = int(outer.size() + hole.size());
+    if (k < int(outer.size())) return outer[std::size_t(k)];
+    if (k < n) return hole[std::size_t(k) - outer.size()];
+    return f->new_points[std::size_t(k - n)];
+  };
+  for (const auto& q : f->quads) area += 0.5 * cross(at(q[2]) - at(q[0]), at(q[3]) - at(q[1]));
+  EXPECT_NEAR(area, 12.0, 1e-12);
+  // An odd hole loop cannot be coarsened: no fill.
+  hole.pop_back();
+  EXPECT_FALSE(front2d::fill_even_region({outer, hole}));
 }
 
 TEST(Closure, WindowFrameFillsADart) {
