@@ -22,8 +22,10 @@ inline double dot(Vec2 a, Vec2 b) {
 inline double cross(Vec2 a, Vec2 b) {
   return a.x * b.y - a.y * b.x;
 }
+/// Euclidean length. sqrt rather than std::hypot: hypot guards against overflow that mesh
+/// coordinates never reach, and cost a fifth of a meshing run (perf, docs/benchmarks.md).
 inline double norm(Vec2 a) {
-  return std::hypot(a.x, a.y);
+  return std::sqrt(a.x * a.x + a.y * a.y);
 }
 /// a rotated by +90 degrees.
 inline Vec2 perp(Vec2 a) {

@@ -18,9 +18,20 @@ bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e) {
   for (int i = 0; i < 4; ++i)
     if (geom::orient2d(q[i], q[(i + 1) % 4], q[(i + 2) % 4]) <= 0) return false;  // not convex
   if (fuzzy::quad_scaled_jacobian(q) < kMinScaledJacobian) return false;
+  // Bounding box of the element: a front segment whose box misses it can neither cross the new
+  // edges nor lie inside (exact predicates are only needed for the few that overlap).
+  Vec2 lo = q[0], hi = q[0];
+  for (const Vec2& p : q) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
   for (Index s : li.nearby) {
-    if (!front[s].alive || is_consumed(s, e.consumed)) continue;
+    if (!front[s].alive) continue;
     const Vec2 a = front.pos(s), b = front.pos(front[s].next);
+    if (std::max(a.x, b.x) < lo.x || std::min(a.x, b.x) > hi.x || std::max(a.y, b.y) < lo.y ||
+        std::min(a.y, b.y) > hi.y)
+      continue;
+    if (is_consumed(s, e.consumed)) continue;
     for (int i = 0; i < 4; ++i) {
       if (!(e.new_edges >> i & 1u)) continue;
       if (geom::segments_conflict(q[i], q[(i + 1) % 4], a, b)) return false;
@@ -38,8 +49,13 @@ double clearance(const Front& front, const LocalInfo& li, Vec2 p,
                  const std::array<Index, 4>& consumed) {
   double d2 = INFINITY;
   for (Index s : li.nearby) {
-    if (!front[s].alive || is_consumed(s, consumed)) continue;
-    d2 = std::min(d2, geom::dist2_point_segment(p, front.pos(s), front.pos(front[s].next)));
+    if (!front[s].alive) continue;
+    const Vec2 a = front.pos(s), b = front.pos(front[s].next);
+    // The distance to the segment's bounding box is a lower bound: skip when it cannot win.
+    const double dx = std::max({std::min(a.x, b.x) - p.x, p.x - std::max(a.x, b.x), 0.0});
+    const double dy = std::max({std::min(a.y, b.y) - p.y, p.y - std::max(a.y, b.y), 0.0});
+    if (dx * dx + dy * dy >= d2 || is_consumed(s, consumed)) continue;
+    d2 = std::min(d2, geom::dist2_point_segment(p, a, b));
   }
   return std::sqrt(d2);
 }
