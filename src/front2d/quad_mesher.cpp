@@ -69,6 +69,8 @@ double mean_segment(const Domain2D& d) {
 
 /// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse).
 constexpr double kCollapseAngle = 35.0 * M_PI / 180.0;
+/// Regenerations at one place (stalls within 4 sizes) before it counts as hopeless.
+constexpr int kAttemptsPerPlace = 12;
 
 /// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
 class QuadMesher {
@@ -481,18 +483,21 @@ class QuadMesher {
     if (fill_loops(0.2)) return;
     const std::size_t limit =
         opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations) : 40 + estimate_ / 200;
-    // Last resort: any valid fill, of a loop or of a loop with the hole loops inside it.
-    if (stats_.regenerations >= limit && (fill_loops(0.0) || fill_regions(0.0) || grow_fills()))
-      return;
-    if (stats_.regenerations >= limit)
-      fail(domain_.source + ": front stuck near " + where(c) + " with " +
-           std::to_string(front_->size()) + " segments left after " +
-           std::to_string(stats_.regenerations) + " regenerations");
-    ++stats_.regenerations;
     // Attempts are counted by distance to earlier stalls (not by grid cell, which would make the
     // result depend on the orientation of the input).
     int attempt = 1;
     for (const Vec2& q : stalls_) attempt += norm(q - c) < 4 * h(c);
+    // A place regenerated this often will not come right by regenerating it again: go to the
+    // last resorts now rather than after the global limit (which grows with the mesh and made
+    // big runs spend most of their time regenerating hopeless places).
+    const bool hopeless = stats_.regenerations >= limit || attempt > kAttemptsPerPlace;
+    // Last resort: any valid fill, of a loop or of a loop with the hole loops inside it.
+    if (hopeless && (fill_loops(0.0) || fill_regions(0.0) || grow_fills())) return;
+    if (hopeless)
+      fail(domain_.source + ": front stuck near " + where(c) + " with " +
+           std::to_string(front_->size()) + " segments left after " +
+           std::to_string(stats_.regenerations) + " regenerations");
+    ++stats_.regenerations;
     stalls_.push_back(c);
     const double radius = (1.0 + std::min(attempt, 4)) * h(c);
     std::vector<Quad> keep;
