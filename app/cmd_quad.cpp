@@ -37,6 +37,7 @@ struct QuadArgs {
   std::string dump;                       ///< --dump-on-failure DIR
   std::size_t max_elements = 20'000'000;  ///< --max-elements N
   bool validate = false;                  ///< --validate: run validators between steps
+  bool no_cleanup = false;                ///< --no-cleanup: skip the topological cleanup
 };
 
 std::string read_text(const std::string& path) {
@@ -171,6 +172,8 @@ Command add_quad(CLI::App& root, const Common& common) {
   c.sub->add_option("--trace", a->trace, "Write every step (JSON lines) for replay/animation");
   c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
   c.sub->add_option("--max-elements", a->max_elements, "Refuse runs estimated above this");
+  c.sub->add_flag("--no-cleanup", a->no_cleanup,
+                  "Skip the topological cleanup (doublets, collapses, edge swaps)");
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
   c.run = [a, &common]() -> int {
     const auto t0 = std::chrono::steady_clock::now();
@@ -191,6 +194,7 @@ Command add_quad(CLI::App& root, const Common& common) {
     QuadOptions opt;
     opt.threads = common.threads;
     opt.validate = a->validate;
+    opt.cleanup = !a->no_cleanup;
     opt.max_elements = a->max_elements;
     std::string trace_text;
     if (!a->trace.empty())
@@ -255,6 +259,11 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"regenerations", st.regenerations},
           {"subdivision_closure", st.subdivision_closure},
           {"removed_by_regeneration", st.removed},
+          {"cleanup",
+           {{"enabled", !a->no_cleanup},
+            {"doublets", st.cleanup_doublets},
+            {"collapses", st.cleanup_collapses},
+            {"swaps", st.cleanup_swaps}}},
           {"quality", quality_json(raw)}};
       if (smoothed) {
         j["quality_smoothed"] = quality_json(*smoothed);
@@ -272,6 +281,9 @@ Command add_quad(CLI::App& root, const Common& common) {
           st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams, st.collapses,
           st.closures, st.regenerations,
           st.subdivision_closure ? ", finished by the subdivision closure" : "");
+      if (!a->no_cleanup)
+        std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps\n", st.cleanup_doublets,
+                    st.cleanup_collapses, st.cleanup_swaps);
       auto line = [](const char* what, const QualityReport& r) {
         std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",
                     what, r.scaled_jacobian.min, r.scaled_jacobian.mean, 100 * r.irregular_fraction,

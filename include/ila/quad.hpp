@@ -35,6 +35,7 @@ struct QuadOptions {
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes after meshing (0 = off)
   int max_regenerations = -1;  ///< regeneration events allowed (-1 = automatic, by size)
   bool fallback = true;        ///< finish stuck runs with the subdivision closure (last resort)
+  bool cleanup = true;         ///< topological cleanup after meshing (doublets, collapses, swaps)
   bool validate = false;       ///< run front/mesh validators between steps (debug)
   std::size_t max_elements = 20'000'000;          ///< refuse beyond this estimated element count
   std::function<void(const TraceStep&)> trace;    ///< called after every step when set
@@ -49,12 +50,15 @@ struct QuadStats {
   std::size_t steps = 0;                  ///< generation steps
   std::size_t pattern[4] = {0, 0, 0, 0};  ///< quads made by patterns 0..3
   std::size_t collapses = 0;              ///< sharp front notches sewn shut (our rule below 45 deg)
-  std::size_t seams = 0;             ///< steps that joined the front to a non-adjacent front node
-  std::size_t closures = 0;          ///< loops closed by templates (4, 6 segments, fallback)
-  std::size_t regenerations = 0;     ///< regeneration events (hypothesis 5)
-  std::size_t removed = 0;           ///< quads removed by regeneration
-  std::size_t smoothed_nodes = 0;    ///< node moves accepted by smoothing
-  bool subdivision_closure = false;  ///< the run finished by the last resort (coarse ILA + split)
+  std::size_t seams = 0;              ///< steps that joined the front to a non-adjacent front node
+  std::size_t closures = 0;           ///< loops closed by templates (4, 6 segments, fallback)
+  std::size_t regenerations = 0;      ///< regeneration events (hypothesis 5)
+  std::size_t removed = 0;            ///< quads removed by regeneration
+  std::size_t smoothed_nodes = 0;     ///< node moves accepted by smoothing
+  std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
+  std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
+  std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
+  bool subdivision_closure = false;   ///< the run finished by the last resort (coarse ILA + split)
 };
 
 /// Result of a run: the mesh (planar, counter-clockwise quads, boundary segments tagged by curve)
@@ -67,6 +71,24 @@ struct QuadResult {
 /// Mesh `domain` with all quads following `fields`. Throws InputError for an invalid domain (odd
 /// segment count, ...) and MeshingError (with place and reason) when it cannot finish.
 QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options);
+
+/// What cleanup_quads did.
+struct CleanupStats {
+  std::size_t doublets = 0;          ///< interior nodes in two quads removed (quads merged)
+  std::size_t collapses = 0;         ///< quads with two opposite valence-3 nodes collapsed
+  std::size_t swaps = 0;             ///< shared edges rotated to another diagonal of the hexagon
+  std::size_t deviation_before = 0;  ///< sum of |valence - ideal| before
+  std::size_t deviation_after = 0;   ///< and after
+};
+
+/// Topological cleanup of a planar quad mesh (counter-clockwise quads, boundary in segs):
+/// removes doublets, collapses valence-3-3 diamonds and swaps edges while that lowers the valence
+/// deviation sum (ideal 4 inside, boundary angle / 90 degrees on the boundary) and does not lower
+/// the minimum scaled Jacobian of the quads changed. The nodes of a changed patch that are not on
+/// the boundary are re-placed (grid search maximising the patch's worst scaled Jacobian) as part
+/// of the operation. Boundary nodes never move; segments and tags are kept; unused nodes are
+/// removed (node ids are renumbered, boundary order kept). Deterministic.
+CleanupStats cleanup_quads(Mesh& mesh, int max_passes = 8);
 
 /// Quality-guarded Laplacian smoothing of the interior nodes of a planar quad mesh: a move is
 /// kept only when the minimum scaled Jacobian of the quads around the node does not drop.

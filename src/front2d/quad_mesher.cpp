@@ -732,6 +732,12 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
                          ": the subdivision closure left an inverted quad that smoothing cannot "
                          "untangle (a boundary bend sharper than its segments can follow)");
   }
+  if (options.cleanup) {
+    const CleanupStats cs = cleanup_quads(r.mesh);
+    r.stats.cleanup_doublets = cs.doublets;
+    r.stats.cleanup_collapses = cs.collapses;
+    r.stats.cleanup_swaps = cs.swaps;
+  }
   if (options.smooth_iterations > 0)
     r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
   return r;

@@ -1,8 +1,13 @@
 // Optional quality-guarded smoothing (issue part 10): the paper never smooths; we offer it, off by
-// default, and never let it lower the minimum scaled Jacobian around a node.
+// default, and never let it lower the minimum scaled Jacobian around a node. Each pass is a
+// guarded area-weighted Laplacian, then a grid-search optimisation of the nodes next to poor quads
+// (maximise the worst scaled Jacobian of the incident quads).
 #include <algorithm>
+#include <map>
+#include <utility>
 #include <vector>
 
+#include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "ila/quad.hpp"
 
@@ -12,10 +17,20 @@ std::size_t smooth_quads(Mesh& mesh, int iterations) {
   const std::size_t n = mesh.nodes.size();
   std::vector<char> fixed(n, 0);
   for (const Seg& s : mesh.segs) fixed[std::size_t(s[0])] = fixed[std::size_t(s[1])] = 1;
-  // Nodes on free quad edges (a boundary not listed in segs) stay fixed too.
   std::vector<std::vector<Index>> around(n);  // quads around each node
   for (std::size_t q = 0; q < mesh.quads.size(); ++q)
     for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
+  // Nodes on free quad edges (a boundary not listed in segs) stay fixed too.
+  {
+    std::map<std::pair<Index, Index>, int> edges;
+    for (const Quad& q : mesh.quads)
+      for (int i = 0; i < 4; ++i) {
+        const Index a = q[i], b = q[(i + 1) % 4];
+        ++edges[{std::min(a, b), std::max(a, b)}];
+      }
+    for (const auto& [e, c] : edges)
+      if (c == 1) fixed[std::size_t(e.first)] = fixed[std::size_t(e.second)] = 1;
+  }
   auto corners = [&](Index q) {
     const Quad& Q = mesh.quads[std::size_t(q)];
     std::array<Vec2, 4> p;
@@ -27,12 +42,18 @@ std::size_t smooth_quads(Mesh& mesh, int iterations) {
     for (Index q : around[v]) w = std::min(w, fuzzy::quad_scaled_jacobian(corners(q)));
     return w;
   };
+  auto mean = [&](std::size_t v) {
+    double m = 0;
+    for (Index q : around[v]) m += fuzzy::quad_scaled_jacobian(corners(q));
+    return m / double(around[v].size());
+  };
   std::size_t moves = 0;
-  for (int it = 0; it < iterations; ++it)
+  for (int it = 0; it < iterations; ++it) {
+    // 1. Guarded Laplacian: area-weighted mean of the centroids of the surrounding quads (does
+    // not pull nodes across concave neighbourhoods as edge averaging can). Kept when neither the
+    // worst quad around the node gets worse.
     for (std::size_t v = 0; v < n; ++v) {
       if (fixed[v] || around[v].empty()) continue;
-      // Area-weighted mean of the centroids of the surrounding quads (a Laplacian on quads that
-      // does not pull nodes across concave neighbourhoods as edge averaging can).
       Vec2 c{0, 0};
       double wsum = 0;
       for (Index q : around[v]) {
@@ -50,6 +71,40 @@ std::size_t smooth_quads(Mesh& mesh, int iterations) {
       else
         ++moves;
     }
+    // 2. Optimisation of the nodes next to a poor quad: the point of a local grid (the fuzzy
+    // placement's grid search) that maximises the worst scaled Jacobian around the node (the
+    // mean breaks ties). Monotone: the worst around the node never drops.
+    for (std::size_t v = 0; v < n; ++v) {
+      if (fixed[v] || around[v].empty()) continue;
+      const double w0 = worst(v);
+      if (w0 >= 0.95) continue;
+      const Vec3 old = mesh.nodes[v];
+      double ext = 0;
+      for (Index q : around[v])
+        for (Index u : mesh.quads[std::size_t(q)])
+          ext = std::max(ext, norm(mesh.nodes[std::size_t(u)] - old));
+      ext *= 0.35;
+      auto score = [&](Vec2 p) {
+        mesh.nodes[v] = {p.x, p.y, old.z};
+        return 3.0 + worst(v) + 1e-3 * mean(v);
+      };
+      const double s0 = score(xy(old));
+      fuzzy::LocalFrame frame{xy(old), {ext, 0}, {0, ext}};
+      fuzzy::GridOptions go;
+      go.points = 7;
+      go.refinements = 3;
+      go.grain = std::size_t(1) << 30;  // serial: the same for any thread count
+      auto best = fuzzy::grid_search(frame, go, score);
+      mesh.nodes[v] = old;
+      if (best && best->score > s0 + 1e-12) {
+        mesh.nodes[v] = {best->point.x, best->point.y, old.z};
+        if (worst(v) < w0)
+          mesh.nodes[v] = old;
+        else
+          ++moves;
+      }
+    }
+  }
   return moves;
 }
 

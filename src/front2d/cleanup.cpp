@@ -1,0 +1,407 @@
+// Topological cleanup after the front (docs/algorithm.md "Cleanup"). Three local operations, each
+// tried on a copy-on-write patch (undo log) and kept only when
+//   - it lowers the valence deviation sum (Σ |valence - ideal|; ideal 4 inside, boundary angle /
+//     90 degrees on the boundary), doublets excepted: they are always removed when valid;
+//   - the quads around the patch's nodes keep a minimum scaled Jacobian at least as high as before
+//     (after the patch's free nodes are re-placed by a grid search on their worst quad).
+// Boundary nodes never move or vanish, so segments and tags survive unchanged.
+#include "front2d/cleanup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <vector>
+
+#include "fuzzy/grid_search.hpp"
+#include "fuzzy/quad_shape.hpp"
+
+namespace ila {
+namespace front2d {
+
+int ideal_valence(double boundary_angle_rad) {
+  return std::max(1, int(std::lround(boundary_angle_rad / (0.5 * M_PI))));
+}
+
+}  // namespace front2d
+
+namespace {
+
+/// Interior angle at `at` of a counter-clockwise polygon ... prev -> at -> next ...
+double corner_angle(Vec2 prev, Vec2 at, Vec2 next) {
+  const Vec2 u = next - at, w = prev - at;
+  double a = std::atan2(cross(u, w), dot(u, w));
+  if (a < 0) a += 2 * M_PI;
+  return a;
+}
+
+class Cleaner {
+ public:
+  explicit Cleaner(Mesh& m) : m_(m) {
+    const std::size_t n = m.nodes.size();
+    alive_.assign(m.quads.size(), 1);
+    around_.assign(n, {});
+    for (std::size_t q = 0; q < m.quads.size(); ++q) attach(Index(q));
+    fixed_.assign(n, 0);
+    for (const Seg& s : m.segs) fixed_[std::size_t(s[0])] = fixed_[std::size_t(s[1])] = 1;
+    // Free quad edges not listed as segments are boundary too.
+    std::map<std::pair<Index, Index>, int> edges;
+    for (const Quad& q : m.quads)
+      for (int i = 0; i < 4; ++i) {
+        const Index a = q[i], b = q[(i + 1) % 4];
+        ++edges[{std::min(a, b), std::max(a, b)}];
+      }
+    for (const auto& [e, c] : edges)
+      if (c == 1) fixed_[std::size_t(e.first)] = fixed_[std::size_t(e.second)] = 1;
+    ideal_.assign(n, 4);
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!fixed_[v] || around_[v].empty()) continue;
+      double angle = 0;
+      for (Index q : around_[v]) {
+        const Quad& Q = m.quads[std::size_t(q)];
+        for (int i = 0; i < 4; ++i)
+          if (Q[i] == Index(v))
+            angle += corner_angle(P(Q[(i + 3) % 4]), P(Q[i]), P(Q[(i + 1) % 4]));
+      }
+      ideal_[v] = front2d::ideal_valence(angle);
+    }
+  }
+
+  std::size_t deviation() const {
+    std::size_t d = 0;
+    for (std::size_t v = 0; v < around_.size(); ++v)
+      if (!around_[v].empty()) d += std::size_t(std::abs(int(around_[v].size()) - ideal_[v]));
+    return d;
+  }
+
+  CleanupStats run(int max_passes) {
+    CleanupStats st;
+    st.deviation_before = deviation();
+    for (int pass = 0; pass < max_passes; ++pass) {
+      std::size_t changed = 0;
+      for (std::size_t v = 0; v < around_.size(); ++v)
+        if (try_doublet(Index(v))) ++st.doublets, ++changed;
+      for (std::size_t q = 0; q < m_.quads.size(); ++q)
+        if (alive_[q] && try_collapse(Index(q))) ++st.collapses, ++changed;
+      for (std::size_t q = 0; q < m_.quads.size(); ++q)
+        for (int e = 0; e < 4 && alive_[q]; ++e)
+          if (try_swap(Index(q), e)) ++st.swaps, ++changed;
+      if (!changed) break;
+    }
+    st.deviation_after = deviation();
+    compact();
+    return st;
+  }
+
+ private:
+  struct Rec {
+    enum Kind { Set, Kill, Move } kind;
+    Index i;
+    Quad q;
+    Vec3 p;
+  };
+
+  Vec2 P(Index v) const { return xy(m_.nodes[std::size_t(v)]); }
+  int val(Index v) const { return int(around_[std::size_t(v)].size()); }
+  int dev(Index v, int valence) const { return std::abs(valence - ideal_[std::size_t(v)]); }
+  /// Smallest valence a node may be left with.
+  int least(Index v) const { return fixed_[std::size_t(v)] ? 1 : 3; }
+
+  double sj(Index q) const {
+    const Quad& Q = m_.quads[std::size_t(q)];
+    return fuzzy::quad_scaled_jacobian({P(Q[0]), P(Q[1]), P(Q[2]), P(Q[3])});
+  }
+
+  void attach(Index q) {
+    for (Index n : m_.quads[std::size_t(q)]) around_[std::size_t(n)].push_back(q);
+  }
+  void detach(Index q) {
+    for (Index n : m_.quads[std::size_t(q)]) {
+      auto& l = around_[std::size_t(n)];
+      l.erase(std::find(l.begin(), l.end(), q));
+    }
+  }
+  void set_quad(Index q, const Quad& nq) {
+    log_.push_back({Rec::Set, q, m_.quads[std::size_t(q)], {}});
+    detach(q);
+    m_.quads[std::size_t(q)] = nq;
+    attach(q);
+  }
+  void kill(Index q) {
+    log_.push_back({Rec::Kill, q, {}, {}});
+    detach(q);
+    alive_[std::size_t(q)] = 0;
+  }
+  void move(Index v, Vec2 p) {
+    log_.push_back({Rec::Move, v, {}, m_.nodes[std::size_t(v)]});
+    m_.nodes[std::size_t(v)] = lift(p, m_.nodes[std::size_t(v)].z);
+  }
+  void undo(std::size_t mark) {
+    while (log_.size() > mark) {
+      const Rec r = log_.back();
+      log_.pop_back();
+      switch (r.kind) {
+        case Rec::Set:
+          detach(r.i);
+          m_.quads[std::size_t(r.i)] = r.q;
+          attach(r.i);
+          break;
+        case Rec::Kill:
+          alive_[std::size_t(r.i)] = 1;
+          attach(r.i);
+          break;
+        case Rec::Move:
+          m_.nodes[std::size_t(r.i)] = r.p;
+          break;
+      }
+    }
+  }
+  /// Keep the changes since the last mark.
+  void commit() { log_.clear(); }
+
+  double worst(Index v) const {
+    double w = 1;
+    for (Index q : around_[std::size_t(v)]) w = std::min(w, sj(q));
+    return w;
+  }
+  /// Minimum scaled Jacobian of the quads around `nodes`.
+  double patch_min(const std::vector<Index>& nodes) const {
+    double w = 1;
+    for (Index v : nodes) w = std::min(w, worst(v));
+    return w;
+  }
+  /// Nodes adjacent to v by a quad edge.
+  std::vector<Index> neighbours(Index v) const {
+    std::vector<Index> out;
+    for (Index q : around_[std::size_t(v)]) {
+      const Quad& Q = m_.quads[std::size_t(q)];
+      for (int i = 0; i < 4; ++i)
+        if (Q[i] == v) {
+          out.push_back(Q[(i + 1) % 4]);
+          out.push_back(Q[(i + 3) % 4]);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  /// Some live quad holds both a and b.
+  bool share_quad(Index a, Index b) const {
+    for (Index q : around_[std::size_t(a)]) {
+      const Quad& Q = m_.quads[std::size_t(q)];
+      if (std::find(Q.begin(), Q.end(), b) != Q.end()) return true;
+    }
+    return false;
+  }
+
+  /// Re-place the free nodes of a changed patch: each goes to the grid point maximising the worst
+  /// scaled Jacobian around it (then the mean, to break ties), two Gauss-Seidel sweeps.
+  void relocate(const std::vector<Index>& nodes) {
+    for (int sweep = 0; sweep < 2; ++sweep)
+      for (Index v : nodes) {
+        if (fixed_[std::size_t(v)] || around_[std::size_t(v)].empty()) continue;
+        const Vec2 old = P(v);
+        double ext = 0;
+        for (Index q : around_[std::size_t(v)])
+          for (Index w : m_.quads[std::size_t(q)]) ext = std::max(ext, norm(P(w) - old));
+        ext *= 0.5;
+        auto score = [&](Vec2 p) {
+          m_.nodes[std::size_t(v)].x = p.x;
+          m_.nodes[std::size_t(v)].y = p.y;
+          double w = 1, mean = 0;
+          for (Index q : around_[std::size_t(v)]) {
+            const double s = sj(q);
+            w = std::min(w, s);
+            mean += s;
+          }
+          return 3.0 + w + 1e-3 * mean / double(around_[std::size_t(v)].size());
+        };
+        const double before = score(old);
+        fuzzy::LocalFrame frame{old, {ext, 0}, {0, ext}};
+        fuzzy::GridOptions go;
+        go.points = 9;
+        go.refinements = 3;
+        go.grain = std::size_t(1) << 30;  // serial: cheap, and the same for any thread count
+        auto best = fuzzy::grid_search(frame, go, score);
+        m_.nodes[std::size_t(v)].x = old.x;
+        m_.nodes[std::size_t(v)].y = old.y;
+        if (best && best->score > before + 1e-12) move(v, best->point);
+      }
+  }
+
+  /// Keep the operation when the patch stays valid and its worst quad does not get worse.
+  bool settle(std::size_t mark, const std::vector<Index>& nodes, double before) {
+    std::vector<Index> live;
+    for (Index v : nodes)
+      if (!around_[std::size_t(v)].empty()) live.push_back(v);
+    relocate(live);
+    const double after = patch_min(live);
+    if (after > 0 && after >= before - 1e-12) {
+      commit();
+      return true;
+    }
+    undo(mark);
+    return false;
+  }
+
+  /// An interior node in exactly two quads (v,a,b,c) and (v,c,d,a): merge them into (a,b,c,d).
+  bool try_doublet(Index v) {
+    if (fixed_[std::size_t(v)] || val(v) != 2) return false;
+    const Index q1 = around_[std::size_t(v)][0], q2 = around_[std::size_t(v)][1];
+    auto from = [&](Index q) {
+      Quad Q = m_.quads[std::size_t(q)];
+      while (Q[0] != v) std::rotate(Q.begin(), Q.begin() + 1, Q.end());
+      return Q;
+    };
+    const Quad A = from(q1), B = from(q2);
+    if (B[1] != A[3] || B[3] != A[1] || A[2] == B[2]) return false;
+    const Index a = A[1], b = A[2], c = A[3], d = B[2];
+    const double before = patch_min({v, a, b, c, d});
+    const std::size_t mark = log_.size();
+    kill(q2);
+    set_quad(q1, {a, b, c, d});
+    // The two angles at v sum to 360 degrees, so one doublet quad is never better than flat
+    // (scaled Jacobian <= 0): any valid merge raises the patch minimum.
+    return settle(mark, {a, c, b, d}, before);
+  }
+
+  /// Quad (x,p,y,r) with x and y inside: merge x and y (valence vx + vy - 2), removing the quad.
+  bool try_collapse(Index q) {
+    const Quad Q = m_.quads[std::size_t(q)];
+    for (int i = 0; i < 2; ++i) {
+      const Index x = Q[i], p = Q[i + 1], y = Q[i + 2], r = Q[(i + 3) % 4];
+      if (fixed_[std::size_t(x)] || fixed_[std::size_t(y)]) continue;
+      const int vx = val(x), vy = val(y), vp = val(p), vr = val(r);
+      if (vp - 1 < least(p) || vr - 1 < least(r)) continue;
+      const int delta = dev(x, vx + vy - 2) - dev(x, vx) - dev(y, vy) + dev(p, vp - 1) -
+                        dev(p, vp) + dev(r, vr - 1) - dev(r, vr);
+      if (delta >= 0) continue;
+      // x and y may only meet through this quad, and share no neighbour but p and r (else two
+      // edges would become one and the mesh would stop being a surface).
+      int common = 0;
+      for (Index qq : around_[std::size_t(x)]) {
+        const Quad& R = m_.quads[std::size_t(qq)];
+        common += std::find(R.begin(), R.end(), y) != R.end();
+      }
+      if (common != 1) continue;
+      const auto nx = neighbours(x), ny = neighbours(y);
+      bool clash = false;
+      for (Index w : nx)
+        if (w != p && w != r && std::binary_search(ny.begin(), ny.end(), w)) clash = true;
+      if (clash) continue;
+      const double before = patch_min({x, y, p, r});
+      const std::size_t mark = log_.size();
+      const Vec2 mid = 0.5 * (P(x) + P(y));
+      kill(q);
+      const std::vector<Index> qy = around_[std::size_t(y)];
+      for (Index qq : qy) {
+        Quad R = m_.quads[std::size_t(qq)];
+        for (Index& n : R)
+          if (n == y) n = x;
+        set_quad(qq, R);
+      }
+      move(x, mid);
+      std::vector<Index> patch{x, p, r};
+      for (Index w : neighbours(x)) patch.push_back(w);
+      if (settle(mark, patch, before)) return true;
+    }
+    return false;
+  }
+
+  /// Rotate edge e of quad q: the two quads sharing it form a hexagon h0..h5 (the edge is h0-h3);
+  /// re-split it along h1-h4 or h2-h5 when that lowers the valence deviation.
+  bool try_swap(Index q, int e) {
+    const Quad Q1 = m_.quads[std::size_t(q)];
+    const Index u = Q1[e], w = Q1[(e + 1) % 4];
+    Index q2 = kNone;
+    for (Index r : around_[std::size_t(u)]) {
+      if (r == q) continue;
+      const Quad& R = m_.quads[std::size_t(r)];
+      for (int i = 0; i < 4; ++i)
+        if (R[i] == w && R[(i + 1) % 4] == u) q2 = r;
+    }
+    if (q2 == kNone || q2 < q) return false;  // boundary edge, or seen from the other quad
+    const Index a = Q1[(e + 2) % 4], b = Q1[(e + 3) % 4];
+    Quad R = m_.quads[std::size_t(q2)];
+    while (R[0] != w) std::rotate(R.begin(), R.begin() + 1, R.end());
+    const Index c = R[2], d = R[3];
+    const std::array<Index, 6> h{w, a, b, u, c, d};
+    for (int i = 0; i < 6; ++i)
+      for (int j = i + 1; j < 6; ++j)
+        if (h[std::size_t(i)] == h[std::size_t(j)]) return false;
+    if (val(u) - 1 < least(u) || val(w) - 1 < least(w)) return false;
+    const int lose = dev(u, val(u) - 1) - dev(u, val(u)) + dev(w, val(w) - 1) - dev(w, val(w));
+    struct Option {
+      int k;
+      int delta;
+    };
+    std::vector<Option> options;
+    for (int k : {1, 2}) {
+      const Index s = h[std::size_t(k)], t = h[std::size_t(k + 3)];
+      if (share_quad(s, t)) continue;
+      const int delta =
+          lose + dev(s, val(s) + 1) - dev(s, val(s)) + dev(t, val(t) + 1) - dev(t, val(t));
+      if (delta < 0) options.push_back({k, delta});
+    }
+    std::stable_sort(options.begin(), options.end(),
+                     [](const Option& x, const Option& y) { return x.delta < y.delta; });
+    for (const Option& o : options) {
+      const auto H = [&](int i) { return h[std::size_t((i + o.k) % 6)]; };
+      const double before = patch_min({h[0], h[1], h[2], h[3], h[4], h[5]});
+      const std::size_t mark = log_.size();
+      set_quad(q, {H(0), H(1), H(2), H(3)});
+      set_quad(q2, {H(3), H(4), H(5), H(0)});
+      if (settle(mark, {h[0], h[1], h[2], h[3], h[4], h[5]}, before)) return true;
+    }
+    return false;
+  }
+
+  /// Drop dead quads and unused nodes (kept nodes keep their order).
+  void compact() {
+    std::vector<char> used(m_.nodes.size(), 0);
+    for (const Seg& s : m_.segs) used[std::size_t(s[0])] = used[std::size_t(s[1])] = 1;
+    std::vector<Quad> quads;
+    std::vector<int> tags;
+    for (std::size_t q = 0; q < m_.quads.size(); ++q) {
+      if (!alive_[q]) continue;
+      quads.push_back(m_.quads[q]);
+      tags.push_back(q < m_.quad_tags.size() ? m_.quad_tags[q] : 0);
+      for (Index n : m_.quads[q]) used[std::size_t(n)] = 1;
+    }
+    std::vector<Index> map(m_.nodes.size(), kNone);
+    std::vector<Vec3> nodes;
+    for (std::size_t v = 0; v < m_.nodes.size(); ++v)
+      if (used[v]) {
+        map[v] = Index(nodes.size());
+        nodes.push_back(m_.nodes[v]);
+      }
+    for (Quad& q : quads)
+      for (Index& n : q) n = map[std::size_t(n)];
+    for (Seg& s : m_.segs)
+      for (Index& n : s) n = map[std::size_t(n)];
+    m_.nodes = std::move(nodes);
+    m_.quads = std::move(quads);
+    m_.quad_tags = std::move(tags);
+  }
+
+  Mesh& m_;
+  std::vector<char> alive_;                 ///< per quad
+  std::vector<std::vector<Index>> around_;  ///< live quads around each node
+  std::vector<char> fixed_;                 ///< boundary node: never moves, never goes
+  std::vector<int> ideal_;                  ///< ideal valence per node
+  std::vector<Rec> log_;                    ///< undo log of the operation being tried
+};
+
+}  // namespace
+
+std::size_t front2d::valence_deviation(const Mesh& mesh) {
+  Mesh copy = mesh;
+  return Cleaner(copy).deviation();
+}
+
+CleanupStats cleanup_quads(Mesh& mesh, int max_passes) {
+  if (mesh.quads.empty()) return {};
+  return Cleaner(mesh).run(max_passes);
+}
+
+}  // namespace ila

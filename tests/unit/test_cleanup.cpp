@@ -1,0 +1,191 @@
+// Unit tests of the topological cleanup (src/front2d/cleanup.cpp): each operation on a hand-made
+// mesh where it must apply (a doublet, a swapped edge, a diamond), validity and boundary kept.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "domains.hpp"
+#include "front2d/cleanup.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "ila/fields.hpp"
+#include "ila/quad.hpp"
+#include "ila/quality.hpp"
+
+using namespace ila;
+
+namespace {
+
+/// n x n unit quads on [0, n]^2, counter-clockwise; boundary segments tagged 1..4 by side.
+Mesh grid(int n) {
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.add_node({double(i), double(j), 0});
+  auto id = [n](int i, int j) { return Index(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      m.quad_tags.push_back(1);
+    }
+  for (int i = 0; i < n; ++i) {
+    m.segs.push_back({id(i, 0), id(i + 1, 0)});
+    m.seg_tags.push_back(1);
+    m.segs.push_back({id(n, i), id(n, i + 1)});
+    m.seg_tags.push_back(2);
+    m.segs.push_back({id(n - i, n), id(n - i - 1, n)});
+    m.seg_tags.push_back(3);
+    m.segs.push_back({id(0, n - i), id(0, n - i - 1)});
+    m.seg_tags.push_back(4);
+  }
+  return m;
+}
+
+double min_sj(const Mesh& m) {
+  double w = 1;
+  for (const Quad& q : m.quads)
+    w = std::min(w, fuzzy::quad_scaled_jacobian(
+                        {xy(m.nodes[std::size_t(q[0])]), xy(m.nodes[std::size_t(q[1])]),
+                         xy(m.nodes[std::size_t(q[2])]), xy(m.nodes[std::size_t(q[3])])}));
+  return w;
+}
+
+/// Boundary segments as coordinate pairs with their tags (ids may be renumbered).
+std::vector<std::pair<std::array<double, 4>, int>> boundary(const Mesh& m) {
+  std::vector<std::pair<std::array<double, 4>, int>> b;
+  for (std::size_t i = 0; i < m.segs.size(); ++i) {
+    const Vec3 p = m.nodes[std::size_t(m.segs[i][0])], q = m.nodes[std::size_t(m.segs[i][1])];
+    b.push_back({{p.x, p.y, q.x, q.y}, m.seg_tags[i]});
+  }
+  return b;
+}
+
+void expect_valid(const Mesh& m, std::size_t quads) {
+  const QualityReport r = check_mesh(m);
+  EXPECT_TRUE(r.valid) << (r.problems.empty() ? "" : r.problems.front());
+  EXPECT_EQ(m.quads.size(), quads);
+  EXPECT_EQ(m.quad_tags.size(), m.quads.size());
+  EXPECT_NEAR(r.measure, 16.0, 1e-9);
+}
+
+}  // namespace
+
+TEST(Cleanup, IdealValenceFromTheBoundaryAngle) {
+  EXPECT_EQ(front2d::ideal_valence(M_PI / 2), 1);
+  EXPECT_EQ(front2d::ideal_valence(M_PI), 2);
+  EXPECT_EQ(front2d::ideal_valence(1.5 * M_PI), 3);
+  EXPECT_EQ(front2d::ideal_valence(0.3), 1);
+}
+
+TEST(Cleanup, StructuredGridIsLeftAlone) {
+  Mesh m = grid(4);
+  const Mesh before = m;
+  const CleanupStats s = cleanup_quads(m);
+  EXPECT_EQ(s.doublets + s.collapses + s.swaps, 0u);
+  EXPECT_EQ(s.deviation_before, 0u);
+  EXPECT_EQ(m.quads, before.quads);
+  EXPECT_EQ(m.nodes.size(), before.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    EXPECT_EQ(m.nodes[i].x, before.nodes[i].x);
+    EXPECT_EQ(m.nodes[i].y, before.nodes[i].y);
+  }
+}
+
+TEST(Cleanup, RemovesADoublet) {
+  // Quad (1,1)-(2,2) of a 4 x 4 grid split through a node v inside it into two quads sharing
+  // two edges: v has valence 2, one of its quads is inverted.
+  Mesh m = grid(4);
+  const auto b0 = boundary(m);
+  const Index v = m.add_node({1.6, 1.4, 0});
+  const Index p = 6, q = 7, r = 12, s = 11;  // (1,1), (2,1), (2,2), (1,2)
+  std::size_t k = 0;
+  while (m.quads[k] != Quad{p, q, r, s}) ++k;
+  m.quads[k] = {v, p, q, r};
+  m.quads.push_back({v, r, s, p});
+  m.quad_tags.push_back(1);
+  ASSERT_LE(min_sj(m), 0.0);
+  ASSERT_EQ(irregular_vertices(m).size(), 3u);  // v (2), p and r (5)
+  const CleanupStats st = cleanup_quads(m);
+  EXPECT_EQ(st.doublets, 1u);
+  EXPECT_LT(st.deviation_after, st.deviation_before);
+  expect_valid(m, 16);
+  EXPECT_GT(min_sj(m), 0.99);
+  EXPECT_TRUE(irregular_vertices(m).empty());
+  EXPECT_EQ(boundary(m), b0);
+  EXPECT_EQ(m.nodes.size(), 25u);  // v removed
+}
+
+TEST(Cleanup, SwapRestoresARotatedEdge) {
+  // Two side-by-side quads of a 4 x 4 grid re-split along the other diagonal of their hexagon:
+  // the old edge ends get valence 3, the new diagonal's ends valence 5. Nudged to be valid.
+  Mesh m = grid(4);
+  const auto b0 = boundary(m);
+  // Left quad (1,1)-(2,2), right quad (2,1)-(3,2); hexagon w=(2,2) a=(1,2) b=(1,1) u=(2,1)
+  // c=(3,1) d=(3,2); new split along a-c.
+  const Index w = 12, a = 11, b = 6, u = 7, c = 8, d = 13;
+  for (Quad& q : m.quads) {
+    if (q == Quad{6, 7, 12, 11}) q = {a, b, u, c};
+    if (q == Quad{7, 8, 13, 12}) q = {c, d, w, a};
+  }
+  m.nodes[std::size_t(u)].y -= 0.2;
+  m.nodes[std::size_t(w)].y += 0.2;
+  const double sj0 = min_sj(m);
+  ASSERT_GT(sj0, 0.0);
+  ASSERT_EQ(irregular_vertices(m).size(), 4u);
+  const CleanupStats st = cleanup_quads(m);
+  EXPECT_GE(st.swaps, 1u);
+  EXPECT_EQ(st.deviation_after, 0u);
+  EXPECT_TRUE(irregular_vertices(m).empty());
+  expect_valid(m, 16);
+  EXPECT_GE(min_sj(m), sj0);
+  EXPECT_EQ(boundary(m), b0);
+}
+
+TEST(Cleanup, CollapsesADiamond) {
+  // Node (2,2) of a 4 x 4 grid split into x (west) and y (east) with a diamond quad (x,S,y,N)
+  // between them: x, y valence 3, N, S valence 5. The collapse merges x and y again.
+  Mesh m = grid(4);
+  const auto b0 = boundary(m);
+  const Index v = 12, N = 17, S = 7;
+  const Index x = v, y = m.add_node({2.25, 2, 0});
+  m.nodes[std::size_t(x)].x = 1.75;
+  for (Quad& q : m.quads) {
+    bool east = false;
+    for (Index n : q) east |= m.nodes[std::size_t(n)].x > 2.5;
+    if (east)
+      for (Index& n : q)
+        if (n == v) n = y;
+  }
+  m.quads.push_back({x, S, y, N});
+  m.quad_tags.push_back(1);
+  const double sj0 = min_sj(m);
+  ASSERT_GT(sj0, 0.0);
+  ASSERT_EQ(irregular_vertices(m).size(), 4u);
+  const CleanupStats st = cleanup_quads(m);
+  EXPECT_EQ(st.collapses, 1u);
+  EXPECT_EQ(st.deviation_after, 0u);
+  EXPECT_TRUE(irregular_vertices(m).empty());
+  expect_valid(m, 16);
+  EXPECT_GE(min_sj(m), sj0);
+  EXPECT_GT(min_sj(m), 0.99);
+  EXPECT_EQ(boundary(m), b0);
+}
+
+TEST(Cleanup, NeverLowersTheMinimumOnAMeshedPlate) {
+  // The mesher's own output (cleanup off), then the cleanup: valid, boundary kept, deviation and
+  // worst quad not worse.
+  const Domain2D d = shapes::plate_with_hole(10, 2, 0.5);
+  const Fields f = Fields::constant(0.5, bounding_box(d), 2);
+  QuadOptions opt;
+  opt.cleanup = false;
+  Mesh m = mesh_quad(d, f, opt).mesh;
+  const double sj0 = min_sj(m);
+  const auto b0 = boundary(m);
+  const std::size_t dev0 = front2d::valence_deviation(m);
+  const CleanupStats st = cleanup_quads(m);
+  EXPECT_EQ(st.deviation_before, dev0);
+  EXPECT_LE(st.deviation_after, dev0);
+  EXPECT_EQ(front2d::valence_deviation(m), st.deviation_after);
+  EXPECT_GE(min_sj(m), sj0);
+  EXPECT_TRUE(check_mesh(m).valid);
+  EXPECT_EQ(boundary(m), b0);
+}
