@@ -170,6 +170,18 @@ class Cleaner {
     for (Index v : nodes) w = std::min(w, worst(v));
     return w;
   }
+  /// `nodes` (first, in order) and, with a ring, their edge neighbours (each once).
+  std::vector<Index> expand(const std::vector<Index>& nodes) const {
+    std::vector<Index> out;
+    auto add = [&](Index v) {
+      if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+    };
+    for (Index v : nodes) add(v);
+    if (ring_)
+      for (Index v : nodes)
+        for (Index w : neighbours(v)) add(w);
+    return out;
+  }
   /// Nodes adjacent to v by a quad edge.
   std::vector<Index> neighbours(Index v) const {
     std::vector<Index> out;
@@ -201,10 +213,13 @@ class Cleaner {
       for (Index v : nodes) {
         if (fixed_[std::size_t(v)] || around_[std::size_t(v)].empty()) continue;
         const Vec2 old = P(v);
-        double ext = 0;
+        // Frame from the farthest node of the patch (not the axes), so that a rotated mesh is
+        // searched on the rotated grid, exactly.
+        Vec2 far{0, 0};
         for (Index q : around_[std::size_t(v)])
-          for (Index w : m_.quads[std::size_t(q)]) ext = std::max(ext, norm(P(w) - old));
-        ext *= 0.5;
+          for (Index w : m_.quads[std::size_t(q)])
+            if (norm(P(w) - old) > norm(far)) far = P(w) - old;
+        const Vec2 e1 = 0.5 * far;
         auto score = [&](Vec2 p) {
           m_.nodes[std::size_t(v)].x = p.x;
           m_.nodes[std::size_t(v)].y = p.y;
@@ -217,7 +232,7 @@ class Cleaner {
           return 3.0 + w + 1e-3 * mean / double(around_[std::size_t(v)].size());
         };
         const double before = score(old);
-        fuzzy::LocalFrame frame{old, {ext, 0}, {0, ext}};
+        fuzzy::LocalFrame frame{old, e1, perp(e1)};
         fuzzy::GridOptions go;
         go.points = 9;
         go.refinements = 3;
@@ -232,7 +247,7 @@ class Cleaner {
   /// Keep the operation when the patch stays valid and its worst quad does not get worse.
   bool settle(std::size_t mark, const std::vector<Index>& nodes, double before) {
     std::vector<Index> live;
-    for (Index v : nodes)
+    for (Index v : expand(nodes))
       if (!around_[std::size_t(v)].empty()) live.push_back(v);
     relocate(live);
     const double after = patch_min(live);
@@ -256,7 +271,7 @@ class Cleaner {
     const Quad A = from(q1), B = from(q2);
     if (B[1] != A[3] || B[3] != A[1] || A[2] == B[2]) return false;
     const Index a = A[1], b = A[2], c = A[3], d = B[2];
-    const double before = patch_min({v, a, b, c, d});
+    const double before = patch_min(expand({v, a, b, c, d}));
     const std::size_t mark = log_.size();
     kill(q2);
     set_quad(q1, {a, b, c, d});
@@ -289,7 +304,7 @@ class Cleaner {
       for (Index w : nx)
         if (w != p && w != r && std::binary_search(ny.begin(), ny.end(), w)) clash = true;
       if (clash) continue;
-      const double before = patch_min({x, y, p, r});
+      const double before = patch_min(expand({x, y, p, r}));
       const std::size_t mark = log_.size();
       const Vec2 mid = 0.5 * (P(x) + P(y));
       kill(q);
@@ -301,16 +316,25 @@ class Cleaner {
         set_quad(qq, R);
       }
       move(x, mid);
-      std::vector<Index> patch{x, p, r};
-      for (Index w : neighbours(x)) patch.push_back(w);
-      if (settle(mark, patch, before)) return true;
+      if (settle(mark, {x, p, r}, before)) return true;
     }
     return false;
   }
 
-  /// Rotate edge e of quad q: the two quads sharing it form a hexagon h0..h5 (the edge is h0-h3);
-  /// re-split it along h1-h4 or h2-h5 when that lowers the valence deviation.
-  bool try_swap(Index q, int e) {
+  /// A possible swap: quads q, q2 sharing an edge, their hexagon h (the edge is h0-h3), and the
+  /// re-splits along h[k]-h[k+3] (k = 1, 2) with their change of the valence deviation.
+  struct SwapPlan {
+    Index q = kNone, q2 = kNone;
+    std::array<Index, 6> h{};
+    int k[2] = {0, 0};
+    int delta[2] = {0, 0};
+    int count = 0;  ///< options (sorted by delta)
+  };
+
+  /// The swap plan of edge e of quad q (count 0 when there is none; each edge is planned from
+  /// its lower quad only when `once`).
+  SwapPlan plan_swap(Index q, int e, bool once) const {
+    SwapPlan sp;
     const Quad Q1 = m_.quads[std::size_t(q)];
     const Index u = Q1[e], w = Q1[(e + 1) % 4];
     Index q2 = kNone;
@@ -320,7 +344,7 @@ class Cleaner {
       for (int i = 0; i < 4; ++i)
         if (R[i] == w && R[(i + 1) % 4] == u) q2 = r;
     }
-    if (q2 == kNone || q2 < q) return false;  // boundary edge, or seen from the other quad
+    if (q2 == kNone || (once && q2 < q)) return sp;  // boundary edge, or seen from the other quad
     const Index a = Q1[(e + 2) % 4], b = Q1[(e + 3) % 4];
     Quad R = m_.quads[std::size_t(q2)];
     while (R[0] != w) std::rotate(R.begin(), R.begin() + 1, R.end());
@@ -328,30 +352,79 @@ class Cleaner {
     const std::array<Index, 6> h{w, a, b, u, c, d};
     for (int i = 0; i < 6; ++i)
       for (int j = i + 1; j < 6; ++j)
-        if (h[std::size_t(i)] == h[std::size_t(j)]) return false;
-    if (val(u) - 1 < least(u) || val(w) - 1 < least(w)) return false;
+        if (h[std::size_t(i)] == h[std::size_t(j)]) return sp;
+    if (val(u) - 1 < least(u) || val(w) - 1 < least(w)) return sp;
     const int lose = dev(u, val(u) - 1) - dev(u, val(u)) + dev(w, val(w) - 1) - dev(w, val(w));
-    struct Option {
-      int k;
-      int delta;
-    };
-    std::vector<Option> options;
+    sp.q = q;
+    sp.q2 = q2;
+    sp.h = h;
     for (int k : {1, 2}) {
       const Index s = h[std::size_t(k)], t = h[std::size_t(k + 3)];
       if (share_quad(s, t)) continue;
-      const int delta =
+      sp.k[sp.count] = k;
+      sp.delta[sp.count] =
           lose + dev(s, val(s) + 1) - dev(s, val(s)) + dev(t, val(t) + 1) - dev(t, val(t));
-      if (delta < 0) options.push_back({k, delta});
+      ++sp.count;
     }
-    std::stable_sort(options.begin(), options.end(),
-                     [](const Option& x, const Option& y) { return x.delta < y.delta; });
-    for (const Option& o : options) {
-      const auto H = [&](int i) { return h[std::size_t((i + o.k) % 6)]; };
-      const double before = patch_min({h[0], h[1], h[2], h[3], h[4], h[5]});
+    if (sp.count == 2 && sp.delta[1] < sp.delta[0]) {
+      std::swap(sp.k[0], sp.k[1]);
+      std::swap(sp.delta[0], sp.delta[1]);
+    }
+    return sp;
+  }
+
+  void apply_swap(const SwapPlan& sp, int option) {
+    const int k = sp.k[option];
+    const auto H = [&](int i) { return sp.h[std::size_t((i + k) % 6)]; };
+    set_quad(sp.q, {H(0), H(1), H(2), H(3)});
+    set_quad(sp.q2, {H(3), H(4), H(5), H(0)});
+  }
+
+  static std::vector<Index> nodes_of(const SwapPlan& sp) { return {sp.h.begin(), sp.h.end()}; }
+
+  /// Rotate edge e of quad q: the two quads sharing it form a hexagon h0..h5 (the edge is h0-h3);
+  /// re-split it along h1-h4 or h2-h5 when that lowers the valence deviation. A re-split that
+  /// leaves the deviation unchanged is tried with a second swap next to it that lowers it (moves
+  /// a valence-3/5 pair next to another defect and cancels both).
+  bool try_swap(Index q, int e) {
+    const SwapPlan sp = plan_swap(q, e, true);
+    for (int o = 0; o < sp.count; ++o) {
+      if (sp.delta[o] >= 0) continue;
+      const double before = patch_min(expand(nodes_of(sp)));
       const std::size_t mark = log_.size();
-      set_quad(q, {H(0), H(1), H(2), H(3)});
-      set_quad(q2, {H(3), H(4), H(5), H(0)});
-      if (settle(mark, {h[0], h[1], h[2], h[3], h[4], h[5]}, before)) return true;
+      apply_swap(sp, o);
+      if (settle(mark, nodes_of(sp), before)) return true;
+    }
+    if (!lookahead_) return false;
+    for (int o = 0; o < sp.count; ++o) {
+      if (sp.delta[o] != 0) continue;
+      const std::size_t mark = log_.size();
+      apply_swap(sp, o);
+      // The first second swap (in node, quad, edge order) that makes the pair a gain.
+      SwapPlan second;
+      int option = -1;
+      for (Index v : sp.h) {
+        const std::vector<Index> qs = around_[std::size_t(v)];
+        for (Index r : qs)
+          for (int e2 = 0; e2 < 4 && option < 0; ++e2) {
+            const SwapPlan t = plan_swap(r, e2, false);
+            for (int o2 = 0; o2 < t.count && option < 0; ++o2)
+              if (t.delta[o2] < 0) {
+                second = t;
+                option = o2;
+              }
+          }
+        if (option >= 0) break;
+      }
+      undo(mark);
+      if (option < 0) continue;
+      std::vector<Index> nodes = nodes_of(sp);
+      for (Index v : second.h)
+        if (std::find(nodes.begin(), nodes.end(), v) == nodes.end()) nodes.push_back(v);
+      const double before = patch_min(expand(nodes));
+      apply_swap(sp, o);
+      apply_swap(second, option);
+      if (settle(mark, nodes, before)) return true;
     }
     return false;
   }
@@ -390,6 +463,8 @@ class Cleaner {
   std::vector<char> fixed_;                 ///< boundary node: never moves, never goes
   std::vector<int> ideal_;                  ///< ideal valence per node
   std::vector<Rec> log_;                    ///< undo log of the operation being tried
+  bool ring_ = true;                        ///< re-place the patch's neighbours too
+  bool lookahead_ = true;                   ///< zero-gain swap followed by a gaining one
 };
 
 }  // namespace

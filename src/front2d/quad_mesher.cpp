@@ -17,6 +17,7 @@
 #include "front2d/front_update.hpp"
 #include "front2d/outcome.hpp"
 #include "front2d/rebuild.hpp"
+#include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
 #include "ila/error.hpp"
@@ -67,8 +68,11 @@ double mean_segment(const Domain2D& d) {
   return n ? total / double(n) : 1.0;
 }
 
-/// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse).
-constexpr double kCollapseAngle = 35.0 * M_PI / 180.0;
+/// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse) when
+/// the two sides' far ends are close (< 0.7 h). 55 degrees: measured on the examples (35 left
+/// sharp pattern-2 quads where fronts collide; 45-55 gave min scaled Jacobian 0.5 instead of 0.1
+/// on the plate with a hole, fewer irregular nodes everywhere).
+constexpr double kCollapseAngle = 55.0 * M_PI / 180.0;
 
 /// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
 class QuadMesher {
@@ -271,7 +275,8 @@ class QuadMesher {
     }
   }
 
-  /// Our rule for front angles under 45 deg that are not input corners (section 3.3 says nothing):
+  /// Our rule for front angles under kCollapseAngle that are not input corners (section 3.3 says
+  /// nothing):
   /// the two sides of the notch are sewn together. The neighbours p1 and n1 of the sharp vertex v
   /// become one node (at their midpoint, or at the one on the input boundary), the doubled edge
   /// leaves the front, and every quad around the merged node must stay valid.
@@ -296,53 +301,82 @@ class QuadMesher {
             (F[s].node == node || F[F[s].next].node == node) && F[s].next != p1 && F[s].next != n1)
           return false;
     }
-    const Vec2 target =
+    const Vec2 mid =
         fa || fb ? nodes_[std::size_t(a)] : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
-    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(target)) return false;
+    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(mid)) return false;
     // In a small loop, the sewing must shrink the loop, never turn it inside out.
     const double area_before = small_loop_area(f);
-    // Try it: move a to target, replace b by a in b's quads, check every quad around.
+    // Try it: replace b by a in b's quads, move a to a candidate place, check every quad around.
     const Vec2 old_a = nodes_[std::size_t(a)];
     std::vector<Index> qb = node_quads_[std::size_t(b)];
     std::vector<Quad> saved;
     for (Index q : qb) saved.push_back(quads_[std::size_t(q)]);
-    nodes_[std::size_t(a)] = target;
     for (Index q : qb)
       for (Index& n : quads_[std::size_t(q)])
         if (n == b) n = a;
-    bool ok = true;
-    for (const auto* list : {&node_quads_[std::size_t(a)], &qb})
-      for (Index q : *list) {
-        const Quad& Q = quads_[std::size_t(q)];
-        const std::array<Vec2, 4> p = {nodes_[std::size_t(Q[0])], nodes_[std::size_t(Q[1])],
-                                       nodes_[std::size_t(Q[2])], nodes_[std::size_t(Q[3])]};
-        ok = ok && fuzzy::quad_scaled_jacobian(p) > 0.15;
+    auto worst_at = [&](Vec2 p) {
+      nodes_[std::size_t(a)] = p;
+      double w = 1;
+      for (const auto* list : {&node_quads_[std::size_t(a)], &qb})
+        for (Index q : *list) {
+          const Quad& Q = quads_[std::size_t(q)];
+          w = std::min(w, fuzzy::quad_scaled_jacobian(
+                              {nodes_[std::size_t(Q[0])], nodes_[std::size_t(Q[1])],
+                               nodes_[std::size_t(Q[2])], nodes_[std::size_t(Q[3])]}));
+        }
+      return w;
+    };
+    // Candidates: the place near the midpoint that maximises the worst quad around the merged
+    // node (the fuzzy placement's grid search, section 3.5 (3a)), then the midpoint itself.
+    std::vector<Vec2> candidates;
+    if (!(fa || fb)) {
+      // Frame along a -> b (not the axes): a rotated input gets the rotated grid, exactly.
+      const Vec2 e1 = 0.3 * (nodes_[std::size_t(b)] - nodes_[std::size_t(a)]);
+      fuzzy::LocalFrame frame{mid, e1, perp(e1)};
+      fuzzy::GridOptions go;
+      go.points = 7;
+      go.refinements = 2;
+      go.grain = std::size_t(1) << 30;  // serial: the same for any thread count
+      const auto best = fuzzy::grid_search(frame, go, [&](Vec2 p) { return 2.0 + worst_at(p); });
+      if (best && best->point != mid) candidates.push_back(best->point);
+    }
+    candidates.push_back(mid);
+    bool ok = false;
+    Vec2 target = mid;
+    for (const Vec2 cand : candidates) {
+      target = cand;
+      ok = worst_at(target) > 0.15;
+      // The moved node's other front segments must not cross anything.
+      if (ok) {
+        const Index n2 = F[n1].next, p2 = F[p1].prev;
+        const Vec2 q2 = F.pos(n2), r2 = F.pos(p2);
+        near.clear();
+        F.query(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9), near);
+        for (Index s : near) {
+          if (!F[s].alive || s == p2 || s == p1 || s == f || s == n1) continue;
+          const Vec2 u = F.pos(s), w = F.pos(F[s].next);
+          if (geom::segments_conflict(target, q2, u, w) ||
+              geom::segments_conflict(r2, target, u, w))
+            ok = false;
+        }
       }
-    // The moved node's other front segments must not cross anything.
-    if (ok) {
-      const Index n2 = F[n1].next, p2 = F[p1].prev;
-      const Vec2 q2 = F.pos(n2), r2 = F.pos(p2);
-      near.clear();
-      F.query(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9), near);
-      for (Index s : near) {
-        if (!F[s].alive || s == p2 || s == p1 || s == f || s == n1) continue;
-        const Vec2 u = F.pos(s), w = F.pos(F[s].next);
-        if (geom::segments_conflict(target, q2, u, w) || geom::segments_conflict(r2, target, u, w))
+      if (ok && std::isfinite(area_before)) {
+        // The loop after sewing: p1 (at target) -> n2 -> ... -> p2 -> p1.
+        std::vector<Vec2> pts{target};
+        for (Index g = F[n1].next; g != p1; g = F[g].next)
+          pts.push_back(g == f ? target : F.pos(g));
+        const double after = signed_area(pts);
+        if ((after > 0) != (area_before > 0) || std::fabs(after) > std::fabs(area_before))
           ok = false;
       }
-    }
-    if (ok && std::isfinite(area_before)) {
-      // The loop after sewing: p1 (at target) -> n2 -> ... -> p2 -> p1.
-      std::vector<Vec2> pts{target};
-      for (Index g = F[n1].next; g != p1; g = F[g].next) pts.push_back(g == f ? target : F.pos(g));
-      const double after = signed_area(pts);
-      if ((after > 0) != (area_before > 0) || std::fabs(after) > std::fabs(area_before)) ok = false;
+      if (ok) break;
     }
     if (!ok) {
       nodes_[std::size_t(a)] = old_a;
       for (std::size_t i = 0; i < qb.size(); ++i) quads_[std::size_t(qb[i])] = saved[i];
       return false;
     }
+    nodes_[std::size_t(a)] = target;
     for (Index q : qb) node_quads_[std::size_t(a)].push_back(q);
     node_quads_[std::size_t(b)].clear();
     // Front: p2 -> p1 -> v -> n1 -> n2 becomes p2 -> p1(=a) -> n2.

@@ -79,17 +79,20 @@ std::size_t smooth_quads(Mesh& mesh, int iterations) {
       const double w0 = worst(v);
       if (w0 >= 0.95) continue;
       const Vec3 old = mesh.nodes[v];
-      double ext = 0;
+      // Frame from the farthest node around (not the axes): rotation-equivariant, exactly.
+      Vec2 far{0, 0};
       for (Index q : around[v])
-        for (Index u : mesh.quads[std::size_t(q)])
-          ext = std::max(ext, norm(mesh.nodes[std::size_t(u)] - old));
-      ext *= 0.35;
+        for (Index u : mesh.quads[std::size_t(q)]) {
+          const Vec2 d = xy(mesh.nodes[std::size_t(u)] - old);
+          if (norm(d) > norm(far)) far = d;
+        }
+      const Vec2 e1 = 0.35 * far;
       auto score = [&](Vec2 p) {
         mesh.nodes[v] = {p.x, p.y, old.z};
         return 3.0 + worst(v) + 1e-3 * mean(v);
       };
       const double s0 = score(xy(old));
-      fuzzy::LocalFrame frame{xy(old), {ext, 0}, {0, ext}};
+      fuzzy::LocalFrame frame{xy(old), e1, perp(e1)};
       fuzzy::GridOptions go;
       go.points = 7;
       go.refinements = 3;
