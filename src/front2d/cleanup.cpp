@@ -395,36 +395,54 @@ class Cleaner {
       apply_swap(sp, o);
       if (settle(mark, nodes_of(sp), before)) return true;
     }
-    if (!lookahead_) return false;
+    if (lookahead_ < 0) return false;
     for (int o = 0; o < sp.count; ++o) {
       if (sp.delta[o] != 0) continue;
       const std::size_t mark = log_.size();
+      std::vector<std::pair<SwapPlan, int>> seq{{sp, o}};
       apply_swap(sp, o);
-      // The first second swap (in node, quad, edge order) that makes the pair a gain.
-      SwapPlan second;
-      int option = -1;
-      for (Index v : sp.h) {
-        const std::vector<Index> qs = around_[std::size_t(v)];
-        for (Index r : qs)
-          for (int e2 = 0; e2 < 4 && option < 0; ++e2) {
-            const SwapPlan t = plan_swap(r, e2, false);
-            for (int o2 = 0; o2 < t.count && option < 0; ++o2)
-              if (t.delta[o2] < 0) {
-                second = t;
-                option = o2;
-              }
-          }
-        if (option >= 0) break;
-      }
+      const bool found = find_gain(nodes_of(sp), lookahead_, seq);
       undo(mark);
-      if (option < 0) continue;
-      std::vector<Index> nodes = nodes_of(sp);
-      for (Index v : second.h)
-        if (std::find(nodes.begin(), nodes.end(), v) == nodes.end()) nodes.push_back(v);
+      if (!found) continue;
+      std::vector<Index> nodes;
+      for (const auto& [t, to] : seq)
+        for (Index v : t.h)
+          if (std::find(nodes.begin(), nodes.end(), v) == nodes.end()) nodes.push_back(v);
       const double before = patch_min(expand(nodes));
-      apply_swap(sp, o);
-      apply_swap(second, option);
+      for (const auto& [t, to] : seq) apply_swap(t, to);
       if (settle(mark, nodes, before)) return true;
+    }
+    return false;
+  }
+
+  /// After zero-gain swaps (seq), look around `active` for a swap that lowers the deviation,
+  /// else (depth > 0) for another zero-gain swap to go on from. On success seq holds the whole
+  /// sequence; the mesh is always left as it was.
+  bool find_gain(const std::vector<Index>& active, int depth,
+                 std::vector<std::pair<SwapPlan, int>>& seq) {
+    std::vector<std::pair<SwapPlan, int>> zero;
+    for (Index v : active) {
+      const std::vector<Index> qs = around_[std::size_t(v)];
+      for (Index r : qs)
+        for (int e2 = 0; e2 < 4; ++e2) {
+          const SwapPlan t = plan_swap(r, e2, false);
+          for (int o2 = 0; o2 < t.count; ++o2) {
+            if (t.delta[o2] < 0) {
+              seq.push_back({t, o2});
+              return true;
+            }
+            if (t.delta[o2] == 0 && depth > 0) zero.push_back({t, o2});
+          }
+        }
+    }
+    for (const auto& [t, o2] : zero) {
+      const std::size_t mark = log_.size();
+      seq.push_back({t, o2});
+      apply_swap(t, o2);
+      const bool found = find_gain(nodes_of(t), depth - 1, seq);
+      undo(mark);
+      if (found) return true;
+      seq.pop_back();
     }
     return false;
   }
@@ -464,7 +482,7 @@ class Cleaner {
   std::vector<int> ideal_;                  ///< ideal valence per node
   std::vector<Rec> log_;                    ///< undo log of the operation being tried
   bool ring_ = true;                        ///< re-place the patch's neighbours too
-  bool lookahead_ = true;                   ///< zero-gain swap followed by a gaining one
+  int lookahead_ = 1;  ///< zero-gain swaps allowed before a gaining one (-1: no lookahead)
 };
 
 }  // namespace
