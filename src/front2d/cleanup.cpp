@@ -54,16 +54,11 @@ class Cleaner {
     for (const auto& [e, c] : edges)
       if (c == 1) fixed_[std::size_t(e.first)] = fixed_[std::size_t(e.second)] = 1;
     ideal_.assign(n, 4);
+    angle_.assign(n, 2 * M_PI);
     for (std::size_t v = 0; v < n; ++v) {
       if (!fixed_[v] || around_[v].empty()) continue;
-      double angle = 0;
-      for (Index q : around_[v]) {
-        const Quad& Q = m.quads[std::size_t(q)];
-        for (int i = 0; i < 4; ++i)
-          if (Q[i] == Index(v))
-            angle += corner_angle(P(Q[(i + 3) % 4]), P(Q[i]), P(Q[(i + 1) % 4]));
-      }
-      ideal_[v] = front2d::ideal_valence(angle);
+      angle_[v] = fan_angle(Index(v));
+      ideal_[v] = front2d::ideal_valence(angle_[v]);
     }
   }
 
@@ -159,6 +154,17 @@ class Cleaner {
   /// Keep the changes since the last mark.
   void commit() { log_.clear(); }
 
+  /// Sum of the corner angles at v of the quads around it.
+  double fan_angle(Index v) const {
+    double angle = 0;
+    for (Index q : around_[std::size_t(v)]) {
+      const Quad& Q = m_.quads[std::size_t(q)];
+      for (int i = 0; i < 4; ++i)
+        if (Q[i] == v) angle += corner_angle(P(Q[(i + 3) % 4]), P(Q[i]), P(Q[(i + 1) % 4]));
+    }
+    return angle;
+  }
+
   double worst(Index v) const {
     double w = 1;
     for (Index q : around_[std::size_t(v)]) w = std::min(w, sj(q));
@@ -251,7 +257,11 @@ class Cleaner {
       if (!around_[std::size_t(v)].empty()) live.push_back(v);
     relocate(live);
     const double after = patch_min(live);
-    if (after > 0 && after >= before - 1e-12) {
+    // Every fan closes: the corners at a node add up to 360 degrees inside, to the boundary angle
+    // on the boundary (positive quads alone would allow a fan that wraps around twice).
+    bool fans = true;
+    for (Index v : live) fans = fans && std::fabs(fan_angle(v) - angle_[std::size_t(v)]) < 1e-6;
+    if (fans && after > 0 && after >= before - 1e-12) {
       commit();
       return true;
     }
@@ -284,8 +294,11 @@ class Cleaner {
   bool try_collapse(Index q) {
     const Quad Q = m_.quads[std::size_t(q)];
     for (int i = 0; i < 2; ++i) {
-      const Index x = Q[i], p = Q[i + 1], y = Q[i + 2], r = Q[(i + 3) % 4];
-      if (fixed_[std::size_t(x)] || fixed_[std::size_t(y)]) continue;
+      Index x = Q[i], y = Q[i + 2];
+      const Index p = Q[i + 1], r = Q[(i + 3) % 4];
+      // A boundary node may absorb an inside one (and stays where it is); two may not merge.
+      if (fixed_[std::size_t(x)] && fixed_[std::size_t(y)]) continue;
+      if (fixed_[std::size_t(y)]) std::swap(x, y);
       const int vx = val(x), vy = val(y), vp = val(p), vr = val(r);
       if (vp - 1 < least(p) || vr - 1 < least(r)) continue;
       const int delta = dev(x, vx + vy - 2) - dev(x, vx) - dev(y, vy) + dev(p, vp - 1) -
@@ -306,7 +319,7 @@ class Cleaner {
       if (clash) continue;
       const double before = patch_min(expand({x, y, p, r}));
       const std::size_t mark = log_.size();
-      const Vec2 mid = 0.5 * (P(x) + P(y));
+      const Vec2 mid = fixed_[std::size_t(x)] ? P(x) : 0.5 * (P(x) + P(y));
       kill(q);
       const std::vector<Index> qy = around_[std::size_t(y)];
       for (Index qq : qy) {
@@ -315,7 +328,7 @@ class Cleaner {
           if (n == y) n = x;
         set_quad(qq, R);
       }
-      move(x, mid);
+      if (!fixed_[std::size_t(x)]) move(x, mid);
       if (settle(mark, {x, p, r}, before)) return true;
     }
     return false;
@@ -480,6 +493,7 @@ class Cleaner {
   std::vector<std::vector<Index>> around_;  ///< live quads around each node
   std::vector<char> fixed_;                 ///< boundary node: never moves, never goes
   std::vector<int> ideal_;                  ///< ideal valence per node
+  std::vector<double> angle_;               ///< angle of the node's fan (2 pi inside)
   std::vector<Rec> log_;                    ///< undo log of the operation being tried
   bool ring_ = true;                        ///< re-place the patch's neighbours too
   int lookahead_ = 1;  ///< zero-gain swaps allowed before a gaining one (-1: no lookahead)
