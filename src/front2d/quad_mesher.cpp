@@ -69,10 +69,13 @@ double mean_segment(const Domain2D& d) {
 }
 
 /// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse) when
-/// the two sides' far ends are close (< 0.7 h). 55 degrees: measured on the examples (35 left
-/// sharp pattern-2 quads where fronts collide; 45-55 gave min scaled Jacobian 0.5 instead of 0.1
-/// on the plate with a hole, fewer irregular nodes everywhere).
+/// the two sides' far ends are close (< kCollapseGap h). 55 degrees: measured on the examples (35
+/// left sharp pattern-2 quads where fronts collide; 45-55 gave min scaled Jacobian 0.5 instead of
+/// 0.1 on the plate with a hole, fewer irregular nodes everywhere).
 constexpr double kCollapseAngle = 55.0 * M_PI / 180.0;
+/// ... and only when the two nodes sewn together are closer than this many local sizes (0.7
+/// before; 0.9 measured better: mean scaled Jacobian +0.01 and minimum up on most examples).
+constexpr double kCollapseGap = 0.9;
 
 /// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
 class QuadMesher {
@@ -303,7 +306,7 @@ class QuadMesher {
     }
     const Vec2 mid =
         fa || fb ? nodes_[std::size_t(a)] : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
-    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(mid)) return false;
+    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > kCollapseGap * h(mid)) return false;
     // In a small loop, the sewing must shrink the loop, never turn it inside out.
     const double area_before = small_loop_area(f);
     // Try it: replace b by a in b's quads, move a to a candidate place, check every quad around.
