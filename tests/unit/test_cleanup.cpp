@@ -1,5 +1,6 @@
-// Unit tests of the topological cleanup (src/front2d/cleanup.cpp): each operation on a hand-made
-// mesh where it must apply (a doublet, a swapped edge, a diamond), validity and boundary kept.
+// Unit tests of the topological cleanup (src/front2d/cleanup.cpp) and the smoothing (smooth.cpp):
+// each cleanup operation on a hand-made mesh where it must apply (a doublet, a swapped edge, a
+// diamond), validity and boundary kept; smoothing never lowers the worst quad.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -188,4 +189,42 @@ TEST(Cleanup, NeverLowersTheMinimumOnAMeshedPlate) {
   EXPECT_GE(min_sj(m), sj0);
   EXPECT_TRUE(check_mesh(m).valid);
   EXPECT_EQ(boundary(m), b0);
+}
+
+TEST(Smooth, RaisesTheWorstQuadAndKeepsTheBoundary) {
+  // A 6 x 6 grid with its interior nodes shaken (deterministically): smoothing must not lower the
+  // minimum scaled Jacobian, must raise it here, and must not move a boundary node.
+  Mesh m = grid(6);
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    const double x = m.nodes[v].x, y = m.nodes[v].y;
+    if (x == 0 || y == 0 || x == 6 || y == 6) continue;
+    m.nodes[v].x += 0.3 * std::sin(3.0 * double(v));
+    m.nodes[v].y += 0.3 * std::cos(5.0 * double(v));
+  }
+  const Mesh before = m;
+  const double sj0 = min_sj(m);
+  ASSERT_GT(sj0, 0.0);
+  ASSERT_LT(sj0, 0.8);
+  EXPECT_GT(smooth_quads(m, 10), 0u);
+  EXPECT_GE(min_sj(m), sj0);
+  EXPECT_GT(min_sj(m), 0.95);
+  EXPECT_EQ(m.quads, before.quads);
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    const double x = before.nodes[v].x, y = before.nodes[v].y;
+    if (x == 0 || y == 0 || x == 6 || y == 6) {
+      EXPECT_EQ(m.nodes[v].x, x);
+      EXPECT_EQ(m.nodes[v].y, y);
+    }
+  }
+}
+
+TEST(Smooth, NeverLowersTheMinimumOnAMeshedPlate) {
+  const Domain2D d = shapes::plate_with_hole(10, 2, 0.5);
+  QuadOptions opt;
+  Mesh m = mesh_quad(d, Fields::constant(0.5, bounding_box(d), 2), opt).mesh;
+  const double sj0 = min_sj(m);
+  smooth_quads(m, 5);
+  EXPECT_GE(min_sj(m), sj0);
+  EXPECT_GT(min_sj(m), 0.75);
+  EXPECT_TRUE(check_mesh(m).valid);
 }
