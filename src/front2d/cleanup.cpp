@@ -496,7 +496,7 @@ class Cleaner {
   std::vector<double> angle_;               ///< angle of the node's fan (2 pi inside)
   std::vector<Rec> log_;                    ///< undo log of the operation being tried
   bool ring_ = true;                        ///< re-place the patch's neighbours too
-  int lookahead_ = 1;  ///< zero-gain swaps allowed before a gaining one (-1: no lookahead)
+  int lookahead_ = 2;  ///< zero-gain swaps before a gaining one (2: measured best for its cost)
 };
 
 }  // namespace
