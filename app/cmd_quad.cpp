@@ -263,7 +263,8 @@ Command add_quad(CLI::App& root, const Common& common) {
            {{"enabled", !a->no_cleanup},
             {"doublets", st.cleanup_doublets},
             {"collapses", st.cleanup_collapses},
-            {"swaps", st.cleanup_swaps}}},
+            {"swaps", st.cleanup_swaps},
+            {"splits", st.cleanup_splits}}},
           {"quality", quality_json(raw)}};
       if (smoothed) {
         j["quality_smoothed"] = quality_json(*smoothed);
@@ -282,8 +283,8 @@ Command add_quad(CLI::App& root, const Common& common) {
           st.closures, st.regenerations,
           st.subdivision_closure ? ", finished by the subdivision closure" : "");
       if (!a->no_cleanup)
-        std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps\n", st.cleanup_doublets,
-                    st.cleanup_collapses, st.cleanup_swaps);
+        std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps, %zu splits\n",
+                    st.cleanup_doublets, st.cleanup_collapses, st.cleanup_swaps, st.cleanup_splits);
       auto line = [](const char* what, const QualityReport& r) {
         std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",
                     what, r.scaled_jacobian.min, r.scaled_jacobian.mean, 100 * r.irregular_fraction,

@@ -58,6 +58,7 @@ struct QuadStats {
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
   std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
+  std::size_t cleanup_splits = 0;     ///< valence >= 5 nodes split by the cleanup
   bool subdivision_closure = false;   ///< the run finished by the last resort (coarse ILA + split)
 };
 
@@ -77,6 +78,7 @@ struct CleanupStats {
   std::size_t doublets = 0;          ///< interior nodes in two quads removed (quads merged)
   std::size_t collapses = 0;         ///< quads with two opposite valence-3 nodes collapsed
   std::size_t swaps = 0;             ///< shared edges rotated to another diagonal of the hexagon
+  std::size_t splits = 0;            ///< valence >= 5 nodes split in two with a new diamond
   std::size_t deviation_before = 0;  ///< sum of |valence - ideal| before
   std::size_t deviation_after = 0;   ///< and after
 };

@@ -78,6 +78,8 @@ class Cleaner {
         if (try_doublet(Index(v))) ++st.doublets, ++changed;
       for (std::size_t q = 0; q < m_.quads.size(); ++q)
         if (alive_[q] && try_collapse(Index(q))) ++st.collapses, ++changed;
+      for (std::size_t v = 0; v < around_.size(); ++v)
+        if (try_split(Index(v))) ++st.splits, ++changed;
       for (std::size_t q = 0; q < m_.quads.size(); ++q)
         for (int e = 0; e < 4 && alive_[q]; ++e)
           if (try_swap(Index(q), e)) ++st.swaps, ++changed;
@@ -90,7 +92,7 @@ class Cleaner {
 
  private:
   struct Rec {
-    enum Kind { Set, Kill, Move } kind;
+    enum Kind { Set, Kill, Move, Add } kind;
     Index i;
     Quad q;
     Vec3 p;
@@ -122,6 +124,24 @@ class Cleaner {
     m_.quads[std::size_t(q)] = nq;
     attach(q);
   }
+  /// A new quad (undone by killing it; the slot stays dead).
+  void add_quad(const Quad& nq, int tag) {
+    m_.quads.push_back(nq);
+    if (m_.quad_tags.size() + 1 == m_.quads.size()) m_.quad_tags.push_back(tag);
+    alive_.push_back(1);
+    const Index q = Index(m_.quads.size() - 1);
+    attach(q);
+    log_.push_back({Rec::Add, q, {}, {}});
+  }
+  /// A new inside node (left unused, then dropped by compact(), when its operation is undone).
+  Index add_node(Vec2 p) {
+    m_.nodes.push_back(lift(p));
+    around_.emplace_back();
+    fixed_.push_back(0);
+    ideal_.push_back(4);
+    angle_.push_back(2 * M_PI);
+    return Index(m_.nodes.size() - 1);
+  }
   void kill(Index q) {
     log_.push_back({Rec::Kill, q, {}, {}});
     detach(q);
@@ -144,6 +164,10 @@ class Cleaner {
         case Rec::Kill:
           alive_[std::size_t(r.i)] = 1;
           attach(r.i);
+          break;
+        case Rec::Add:
+          detach(r.i);
+          alive_[std::size_t(r.i)] = 0;
           break;
         case Rec::Move:
           m_.nodes[std::size_t(r.i)] = r.p;
@@ -330,6 +354,93 @@ class Cleaner {
       }
       if (!fixed_[std::size_t(x)]) move(x, mid);
       if (settle(mark, {x, p, r}, before)) return true;
+    }
+    return false;
+  }
+
+  /// Split an inside node v of valence k >= 5 in two along spokes p and r: the quads on one side
+  /// of p-v-r keep v (a quads), the others get a new node (k - a), and the diamond (p, v, r, new)
+  /// fills the gap: v and the new node get valence a + 1 and k - a + 1, p and r one more. The
+  /// inverse of the diamond collapse; kept when it lowers the deviation (a 5 or 6 between 3s).
+  bool try_split(Index v) {
+    const int k = val(v);
+    if (fixed_[std::size_t(v)] || k < 5) return false;
+    // The fan in counter-clockwise order: quad i spans spokes s[i] -> s[i + 1].
+    std::vector<Index> fan, spoke;
+    auto rotated = [&](Index q) {
+      Quad Q = m_.quads[std::size_t(q)];
+      while (Q[0] != v) std::rotate(Q.begin(), Q.begin() + 1, Q.end());
+      return Q;
+    };
+    fan.push_back(around_[std::size_t(v)][0]);
+    spoke.push_back(rotated(fan[0])[1]);
+    while (int(fan.size()) < k) {
+      const Index next_spoke = rotated(fan.back())[3];
+      Index next = kNone;
+      for (Index q : around_[std::size_t(v)])
+        if (rotated(q)[1] == next_spoke) next = q;
+      if (next == kNone || next == fan[0]) return false;  // not a closed fan
+      fan.push_back(next);
+      spoke.push_back(next_spoke);
+    }
+    if (rotated(fan.back())[3] != spoke[0]) return false;
+    struct Option {
+      int i, j, delta;
+    };
+    std::vector<Option> options;
+    // Each unordered pair of spokes i < j once: quads i .. j-1 keep v, at least two each side.
+    for (int i = 0; i < k; ++i)
+      for (int j = i + 2; j <= k - 2 + i && j < k; ++j) {
+        const int a = j - i;
+        const Index p = spoke[std::size_t(i)], r = spoke[std::size_t(j)];
+        if (p == r || share_quad_opposite(p, r)) continue;
+        const int delta = dev(v, a + 1) + dev(v, k - a + 1) - dev(v, k) + dev(p, val(p) + 1) -
+                          dev(p, val(p)) + dev(r, val(r) + 1) - dev(r, val(r));
+        if (delta < 0) options.push_back({i, j, delta});
+      }
+    std::stable_sort(options.begin(), options.end(),
+                     [](const Option& x, const Option& y) { return x.delta < y.delta; });
+    for (const Option& o : options) {
+      const Index p = spoke[std::size_t(o.i)], r = spoke[std::size_t(o.j)];
+      std::vector<Index> keep, give;  // quads i .. j-1 keep v, the rest go to the new node
+      for (int t = 0; t < k; ++t) {
+        const bool in = t >= o.i && t < o.j;
+        (in ? keep : give).push_back(fan[std::size_t(t)]);
+      }
+      std::vector<Index> nodes{v, p, r};
+      for (Index w : neighbours(v)) nodes.push_back(w);
+      const double before = patch_min(expand(nodes));
+      const std::size_t mark = log_.size();
+      const Vec2 c = P(v);
+      auto pull = [&](const std::vector<Index>& side) {
+        Vec2 m{0, 0};
+        for (Index q : side)
+          m = m + 0.25 * (P(rotated(q)[1]) + P(rotated(q)[2]) + P(rotated(q)[3]) + c);
+        return c + 0.3 * ((1.0 / double(side.size())) * m - c);
+      };
+      const Vec2 cx = pull(keep), cy = pull(give);
+      const Index y = add_node(cy);
+      for (Index q : give) {
+        Quad R = m_.quads[std::size_t(q)];
+        for (Index& n : R)
+          if (n == v) n = y;
+        set_quad(q, R);
+      }
+      move(v, cx);
+      // keep spans p -> ... -> r counter-clockwise around v, so v lies left of r -> p.
+      add_quad({r, y, p, v}, m_.quad_tags.empty() ? 0 : m_.quad_tags[std::size_t(fan[0])]);
+      nodes.push_back(y);
+      if (settle(mark, nodes, before)) return true;
+    }
+    return false;
+  }
+
+  /// p and r are opposite corners of some live quad.
+  bool share_quad_opposite(Index p, Index r) const {
+    for (Index q : around_[std::size_t(p)]) {
+      const Quad& Q = m_.quads[std::size_t(q)];
+      for (int i = 0; i < 4; ++i)
+        if (Q[i] == p && Q[(i + 2) % 4] == r) return true;
     }
     return false;
   }

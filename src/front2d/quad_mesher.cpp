@@ -774,6 +774,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     r.stats.cleanup_doublets = cs.doublets;
     r.stats.cleanup_collapses = cs.collapses;
     r.stats.cleanup_swaps = cs.swaps;
+    r.stats.cleanup_splits = cs.splits;
   }
   if (options.smooth_iterations > 0)
     r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);

@@ -228,3 +228,39 @@ TEST(Smooth, NeverLowersTheMinimumOnAMeshedPlate) {
   EXPECT_GT(min_sj(m), 0.75);
   EXPECT_TRUE(check_mesh(m).valid);
 }
+
+TEST(Cleanup, SplitsAValenceSixNode) {
+  // Quad (1,1)-(2,2) of a 4 x 4 grid collapsed: its corners (1,1) and (2,2) merged at the centre
+  // (valence 6), the other two corners left with valence 3. The split restores a regular grid.
+  Mesh m = grid(4);
+  const auto b0 = boundary(m);
+  const Index x = 6, y = 12;
+  m.nodes[std::size_t(x)] = {1.5, 1.5, 0};
+  std::vector<Quad> quads;
+  for (const Quad& q : m.quads) {
+    if (q == Quad{6, 7, 12, 11}) continue;
+    Quad r = q;
+    for (Index& n : r)
+      if (n == y) n = x;
+    quads.push_back(r);
+  }
+  m.quads = quads;
+  m.quad_tags.assign(quads.size(), 1);
+  m.nodes.erase(m.nodes.begin() + y);  // drop the merged node, renumber
+  for (Quad& q : m.quads)
+    for (Index& n : q)
+      if (n > y) --n;
+  for (Seg& s : m.segs)
+    for (Index& n : s)
+      if (n > y) --n;
+  const double sj0 = min_sj(m);
+  ASSERT_GT(sj0, 0.0);
+  ASSERT_EQ(irregular_vertices(m).size(), 3u);
+  const CleanupStats st = cleanup_quads(m);
+  EXPECT_GE(st.splits, 1u);
+  EXPECT_EQ(st.deviation_after, 0u);
+  EXPECT_TRUE(irregular_vertices(m).empty());
+  expect_valid(m, 16);
+  EXPECT_GE(min_sj(m), sj0);
+  EXPECT_EQ(boundary(m), b0);
+}
