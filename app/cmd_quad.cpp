@@ -173,7 +173,7 @@ Command add_quad(CLI::App& root, const Common& common) {
   c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
   c.sub->add_option("--max-elements", a->max_elements, "Refuse runs estimated above this");
   c.sub->add_flag("--no-cleanup", a->no_cleanup,
-                  "Skip the topological cleanup (doublets, collapses, edge swaps)");
+                  "Skip the topological cleanup (doublets, collapses, splits, edge swaps)");
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
   c.run = [a, &common]() -> int {
     const auto t0 = std::chrono::steady_clock::now();

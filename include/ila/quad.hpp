@@ -84,7 +84,8 @@ struct CleanupStats {
 };
 
 /// Topological cleanup of a planar quad mesh (counter-clockwise quads, boundary in segs):
-/// removes doublets, collapses valence-3-3 diamonds and swaps edges while that lowers the valence
+/// removes doublets, collapses valence-3-3 diamonds, splits valence >= 5 nodes between valence-3
+/// spokes and swaps edges (alone or in short sequences) while that lowers the valence
 /// deviation sum (ideal 4 inside, boundary angle / 90 degrees on the boundary) and does not lower
 /// the minimum scaled Jacobian of the quads changed. The nodes of a changed patch that are not on
 /// the boundary are re-placed (grid search maximising the patch's worst scaled Jacobian) as part
