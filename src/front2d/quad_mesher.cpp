@@ -17,6 +17,7 @@
 #include "front2d/front_update.hpp"
 #include "front2d/outcome.hpp"
 #include "front2d/rebuild.hpp"
+#include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
 #include "ila/error.hpp"
@@ -67,8 +68,16 @@ double mean_segment(const Domain2D& d) {
   return n ? total / double(n) : 1.0;
 }
 
-/// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse).
-constexpr double kCollapseAngle = 35.0 * M_PI / 180.0;
+/// Front angles below this (degrees) that are not input corners are sewn shut (try_collapse) when
+/// the two sides' far ends are close (< kCollapseGap h). 55 degrees: measured on the examples (35
+/// left sharp pattern-2 quads where fronts collide; 45-55 gave min scaled Jacobian 0.5 instead of
+/// 0.1 on the plate with a hole, fewer irregular nodes everywhere).
+constexpr double kCollapseAngle = 55.0 * M_PI / 180.0;
+/// ... and only when the two nodes sewn together are closer than this many local sizes (0.7
+/// before; 0.9 measured better: mean scaled Jacobian +0.01 and minimum up on most examples).
+constexpr double kCollapseGap = 0.9;
+/// Regenerations at one place (stalls within 4 sizes) before it counts as hopeless.
+constexpr int kAttemptsPerPlace = 12;
 
 /// One run of the 2-D mesher. Members are declared so that nodes_ outlives front_.
 class QuadMesher {
@@ -271,7 +280,8 @@ class QuadMesher {
     }
   }
 
-  /// Our rule for front angles under 45 deg that are not input corners (section 3.3 says nothing):
+  /// Our rule for front angles under kCollapseAngle that are not input corners (section 3.3 says
+  /// nothing):
   /// the two sides of the notch are sewn together. The neighbours p1 and n1 of the sharp vertex v
   /// become one node (at their midpoint, or at the one on the input boundary), the doubled edge
   /// leaves the front, and every quad around the merged node must stay valid.
@@ -296,53 +306,82 @@ class QuadMesher {
             (F[s].node == node || F[F[s].next].node == node) && F[s].next != p1 && F[s].next != n1)
           return false;
     }
-    const Vec2 target =
+    const Vec2 mid =
         fa || fb ? nodes_[std::size_t(a)] : 0.5 * (nodes_[std::size_t(a)] + nodes_[std::size_t(b)]);
-    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > 0.7 * h(target)) return false;
+    if (norm(nodes_[std::size_t(a)] - nodes_[std::size_t(b)]) > kCollapseGap * h(mid)) return false;
     // In a small loop, the sewing must shrink the loop, never turn it inside out.
     const double area_before = small_loop_area(f);
-    // Try it: move a to target, replace b by a in b's quads, check every quad around.
+    // Try it: replace b by a in b's quads, move a to a candidate place, check every quad around.
     const Vec2 old_a = nodes_[std::size_t(a)];
     std::vector<Index> qb = node_quads_[std::size_t(b)];
     std::vector<Quad> saved;
     for (Index q : qb) saved.push_back(quads_[std::size_t(q)]);
-    nodes_[std::size_t(a)] = target;
     for (Index q : qb)
       for (Index& n : quads_[std::size_t(q)])
         if (n == b) n = a;
-    bool ok = true;
-    for (const auto* list : {&node_quads_[std::size_t(a)], &qb})
-      for (Index q : *list) {
-        const Quad& Q = quads_[std::size_t(q)];
-        const std::array<Vec2, 4> p = {nodes_[std::size_t(Q[0])], nodes_[std::size_t(Q[1])],
-                                       nodes_[std::size_t(Q[2])], nodes_[std::size_t(Q[3])]};
-        ok = ok && fuzzy::quad_scaled_jacobian(p) > 0.15;
+    auto worst_at = [&](Vec2 p) {
+      nodes_[std::size_t(a)] = p;
+      double w = 1;
+      for (const auto* list : {&node_quads_[std::size_t(a)], &qb})
+        for (Index q : *list) {
+          const Quad& Q = quads_[std::size_t(q)];
+          w = std::min(w, fuzzy::quad_scaled_jacobian(
+                              {nodes_[std::size_t(Q[0])], nodes_[std::size_t(Q[1])],
+                               nodes_[std::size_t(Q[2])], nodes_[std::size_t(Q[3])]}));
+        }
+      return w;
+    };
+    // Candidates: the place near the midpoint that maximises the worst quad around the merged
+    // node (the fuzzy placement's grid search, section 3.5 (3a)), then the midpoint itself.
+    std::vector<Vec2> candidates;
+    if (!(fa || fb)) {
+      // Frame along a -> b (not the axes): a rotated input gets the rotated grid, exactly.
+      const Vec2 e1 = 0.3 * (nodes_[std::size_t(b)] - nodes_[std::size_t(a)]);
+      fuzzy::LocalFrame frame{mid, e1, perp(e1)};
+      fuzzy::GridOptions go;
+      go.points = 7;
+      go.refinements = 2;
+      go.grain = std::size_t(1) << 30;  // serial: the same for any thread count
+      const auto best = fuzzy::grid_search(frame, go, [&](Vec2 p) { return 2.0 + worst_at(p); });
+      if (best && best->point != mid) candidates.push_back(best->point);
+    }
+    candidates.push_back(mid);
+    bool ok = false;
+    Vec2 target = mid;
+    for (const Vec2 cand : candidates) {
+      target = cand;
+      ok = worst_at(target) > 0.15;
+      // The moved node's other front segments must not cross anything.
+      if (ok) {
+        const Index n2 = F[n1].next, p2 = F[p1].prev;
+        const Vec2 q2 = F.pos(n2), r2 = F.pos(p2);
+        near.clear();
+        F.query(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9), near);
+        for (Index s : near) {
+          if (!F[s].alive || s == p2 || s == p1 || s == f || s == n1) continue;
+          const Vec2 u = F.pos(s), w = F.pos(F[s].next);
+          if (geom::segments_conflict(target, q2, u, w) ||
+              geom::segments_conflict(r2, target, u, w))
+            ok = false;
+        }
       }
-    // The moved node's other front segments must not cross anything.
-    if (ok) {
-      const Index n2 = F[n1].next, p2 = F[p1].prev;
-      const Vec2 q2 = F.pos(n2), r2 = F.pos(p2);
-      near.clear();
-      F.query(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9), near);
-      for (Index s : near) {
-        if (!F[s].alive || s == p2 || s == p1 || s == f || s == n1) continue;
-        const Vec2 u = F.pos(s), w = F.pos(F[s].next);
-        if (geom::segments_conflict(target, q2, u, w) || geom::segments_conflict(r2, target, u, w))
+      if (ok && std::isfinite(area_before)) {
+        // The loop after sewing: p1 (at target) -> n2 -> ... -> p2 -> p1.
+        std::vector<Vec2> pts{target};
+        for (Index g = F[n1].next; g != p1; g = F[g].next)
+          pts.push_back(g == f ? target : F.pos(g));
+        const double after = signed_area(pts);
+        if ((after > 0) != (area_before > 0) || std::fabs(after) > std::fabs(area_before))
           ok = false;
       }
-    }
-    if (ok && std::isfinite(area_before)) {
-      // The loop after sewing: p1 (at target) -> n2 -> ... -> p2 -> p1.
-      std::vector<Vec2> pts{target};
-      for (Index g = F[n1].next; g != p1; g = F[g].next) pts.push_back(g == f ? target : F.pos(g));
-      const double after = signed_area(pts);
-      if ((after > 0) != (area_before > 0) || std::fabs(after) > std::fabs(area_before)) ok = false;
+      if (ok) break;
     }
     if (!ok) {
       nodes_[std::size_t(a)] = old_a;
       for (std::size_t i = 0; i < qb.size(); ++i) quads_[std::size_t(qb[i])] = saved[i];
       return false;
     }
+    nodes_[std::size_t(a)] = target;
     for (Index q : qb) node_quads_[std::size_t(a)].push_back(q);
     node_quads_[std::size_t(b)].clear();
     // Front: p2 -> p1 -> v -> n1 -> n2 becomes p2 -> p1(=a) -> n2.
@@ -481,16 +520,21 @@ class QuadMesher {
     if (fill_loops(0.2)) return;
     const std::size_t limit =
         opt_.max_regenerations >= 0 ? std::size_t(opt_.max_regenerations) : 40 + estimate_ / 200;
-    if (stats_.regenerations >= limit && fill_loops(0.0)) return;  // last resort: any valid fill
-    if (stats_.regenerations >= limit)
-      fail(domain_.source + ": front stuck near " + where(c) + " with " +
-           std::to_string(front_->size()) + " segments left after " +
-           std::to_string(stats_.regenerations) + " regenerations");
-    ++stats_.regenerations;
     // Attempts are counted by distance to earlier stalls (not by grid cell, which would make the
     // result depend on the orientation of the input).
     int attempt = 1;
     for (const Vec2& q : stalls_) attempt += norm(q - c) < 4 * h(c);
+    // A place regenerated this often will not come right by regenerating it again: go to the
+    // last resorts now rather than after the global limit (which grows with the mesh and made
+    // big runs spend most of their time regenerating hopeless places).
+    const bool hopeless = stats_.regenerations >= limit || attempt > kAttemptsPerPlace;
+    // Last resort: any valid fill, of a loop or of a loop with the hole loops inside it.
+    if (hopeless && (fill_loops(0.0) || fill_regions(0.0) || grow_fills())) return;
+    if (hopeless)
+      fail(domain_.source + ": front stuck near " + where(c) + " with " +
+           std::to_string(front_->size()) + " segments left after " +
+           std::to_string(stats_.regenerations) + " regenerations");
+    ++stats_.regenerations;
     stalls_.push_back(c);
     const double radius = (1.0 + std::min(attempt, 4)) * h(c);
     std::vector<Quad> keep;
@@ -531,6 +575,148 @@ class QuadMesher {
     return any;
   }
 
+  /// Fill every region (a counter-clockwise loop and the clockwise loops directly inside it) of
+  /// at most 512 segments with fill_even_region when its worst quad beats `min_sj`.
+  bool fill_regions(double min_sj) {
+    const auto loops = front_loops();
+    std::vector<std::vector<Vec2>> pts;
+    std::vector<double> area;
+    for (const auto& fv : loops) {
+      pts.push_back(positions(fv));
+      area.push_back(signed_area(pts.back()));
+    }
+    auto inside = [&](std::size_t r, Vec2 q) {
+      const auto& p = pts[r];
+      bool in = false;
+      for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+        if ((p[i].y > q.y) != (p[j].y > q.y) &&
+            q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+          in = !in;
+      return in;
+    };
+    // Each hole goes to the smallest positive loop around one of its vertices that is not on it.
+    std::vector<std::vector<std::size_t>> holes(loops.size());
+    for (std::size_t h = 0; h < loops.size(); ++h) {
+      if (area[h] >= 0) continue;
+      std::size_t best = loops.size();
+      for (std::size_t r = 0; r < loops.size(); ++r) {
+        if (area[r] <= 0) continue;
+        for (const Vec2& q : pts[h]) {
+          if (std::find(pts[r].begin(), pts[r].end(), q) != pts[r].end()) continue;
+          if (inside(r, q) && (best == loops.size() || area[r] < area[best])) best = r;
+          break;
+        }
+      }
+      if (best < loops.size()) holes[best].push_back(h);
+    }
+    bool any = false;
+    for (std::size_t r = 0; r < loops.size(); ++r) {
+      if (area[r] <= 0 || holes[r].empty()) continue;
+      std::vector<std::vector<Vec2>> region = {pts[r]};
+      std::vector<Index> fv = loops[r];
+      std::size_t segs = fv.size();
+      for (std::size_t h : holes[r]) {
+        region.push_back(pts[h]);
+        fv.insert(fv.end(), loops[h].begin(), loops[h].end());
+        segs += loops[h].size();
+      }
+      if (segs > 512) continue;
+      auto fill = front2d::fill_even_region(region);
+      if (!fill || fill->min_sj <= min_sj) continue;
+      apply_fill(fv, *fill, "closure-region");
+      any = true;
+    }
+    if (any) requeue_all();
+    return any;
+  }
+
+  /// Last resort for small loops that no fill can close (slivers, darts): merge each with the
+  /// rings of quads around it and fill the larger, rounder loop instead (a regeneration whose
+  /// refill is a closure, not the front). True when any loop was closed.
+  bool grow_fills() {
+    std::vector<std::vector<Index>> small;  // node ids of the small loops
+    for (const auto& fv : front_loops()) {
+      if (fv.size() > 64) continue;
+      small.emplace_back();
+      for (Index g : fv) small.back().push_back((*front_)[g].node);
+    }
+    // An odd loop is half of a pinched one (two loops through one node): no quads fill it alone,
+    // so it grows together with the nearest other odd loop.
+    auto centre = [&](const std::vector<Index>& l) {
+      Vec2 c{0, 0};
+      for (Index n : l) c = c + (1.0 / double(l.size())) * nodes_[std::size_t(n)];
+      return c;
+    };
+    for (std::size_t i = 0; i < small.size(); ++i) {
+      if (small[i].size() % 2 == 0) continue;
+      std::size_t best = small.size();
+      for (std::size_t j = 0; j < small.size(); ++j)
+        if (j != i && small[j].size() % 2 &&
+            (best == small.size() || norm(centre(small[j]) - centre(small[i])) <
+                                         norm(centre(small[best]) - centre(small[i]))))
+          best = j;
+      if (best == small.size()) continue;
+      small[i].insert(small[i].end(), small[best].begin(), small[best].end());
+      small.erase(small.begin() + std::ptrdiff_t(best));
+      if (best < i) --i;
+    }
+    bool any = false;
+    for (const auto& loop : small) {
+      std::vector<char> in(nodes_.size(), 0);
+      for (Index n : loop) in[std::size_t(n)] = 1;
+      for (int rings = 1; rings <= 5; ++rings) {
+        // Grow the node set by one ring of quads.
+        std::vector<char> grown = in;
+        std::vector<char> drop(quads_.size(), 0);
+        for (std::size_t q = 0; q < quads_.size(); ++q)
+          for (Index n : quads_[q])
+            if (in[std::size_t(n)]) drop[q] = 1;
+        for (std::size_t q = 0; q < quads_.size(); ++q)
+          if (drop[q])
+            for (Index n : quads_[q]) grown[std::size_t(n)] = 1;
+        in = grown;
+        std::vector<Quad> keep, saved = quads_;
+        for (std::size_t q = 0; q < quads_.size(); ++q)
+          if (!drop[q]) keep.push_back(quads_[q]);
+        quads_ = std::move(keep);
+        rebuild_adjacency();
+        rebuild_front();
+        // The removal may pinch the region into several loops: each must be fillable.
+        std::vector<std::vector<Index>> mine;
+        std::vector<front2d::Fill> fills;
+        bool ok = true;
+        for (const auto& fv : front_loops()) {
+          bool touches = false;
+          for (Index g : fv) touches |= in[std::size_t((*front_)[g].node)] != 0;
+          if (!touches) continue;
+          std::optional<front2d::Fill> fill;
+          if (fv.size() <= 256 && loop_is_empty(fv)) fill = front2d::fill_even_loop(positions(fv));
+          if (!fill || fill->min_sj <= 0) {
+            ok = false;
+            break;
+          }
+          mine.push_back(fv);
+          fills.push_back(std::move(*fill));
+        }
+        const bool done = ok && !mine.empty();
+        if (done) {
+          stats_.removed += saved.size() - quads_.size();
+          for (std::size_t k = 0; k < mine.size(); ++k)
+            apply_fill(mine[k], fills[k], "closure-grown");
+        }
+        if (done) {
+          any = true;
+          break;
+        }
+        quads_ = std::move(saved);
+        rebuild_adjacency();
+        rebuild_front();
+      }
+    }
+    if (any) requeue_all();
+    return any;
+  }
+
   void rebuild_front() {
     auto loops = front2d::unmeshed_loops(nodes_, boundary_, quads_);
     front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
@@ -542,6 +728,15 @@ class QuadMesher {
 
   /// Report the state (on_failure) and throw.
   [[noreturn]] void fail(const std::string& message) {
+    if (const char* dbg = std::getenv("ILA_DEBUG_FRONT"); dbg && !leftover_ok_) {
+      if (FILE* fp = std::fopen(dbg, "w")) {
+        for (const auto& fv : front_loops()) {
+          for (const Vec2& p : positions(fv)) std::fprintf(fp, "%.17g %.17g\n", p.x, p.y);
+          std::fprintf(fp, "\n");
+        }
+        std::fclose(fp);
+      }
+    }
     if (leftover_ok_) throw Stuck{};
     if (opt_.on_failure) {
       Mesh partial;
@@ -680,6 +875,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       o = QuadMesher(domain, fields, first).run();
     } catch (const MeshingError& e) {
       if (!options.fallback) throw;
+      if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
       // Last resort: ILA at twice the size on every other boundary vertex, leftovers
       // triangulated, everything split (see subdivide_coarse).
       aligned = front2d::align_for_coarsening(domain);
@@ -731,6 +927,13 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       throw MeshingError(domain.source +
                          ": the subdivision closure left an inverted quad that smoothing cannot "
                          "untangle (a boundary bend sharper than its segments can follow)");
+  }
+  if (options.cleanup) {
+    const CleanupStats cs = cleanup_quads(r.mesh);
+    r.stats.cleanup_doublets = cs.doublets;
+    r.stats.cleanup_collapses = cs.collapses;
+    r.stats.cleanup_swaps = cs.swaps;
+    r.stats.cleanup_splits = cs.splits;
   }
   if (options.smooth_iterations > 0)
     r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
