@@ -19,10 +19,9 @@ PRISMATIC=(
   "cylinder|$ex/disk.geo|--size 1.0 --smooth 30|8|8|0.5"
   "bearing|$ex/annulus.geo|--smooth 20|3|4|0.5"
   "plate-with-hole|$ex/plate-with-hole.geo|--smooth 20|2|3|0.5"
-  "spur-gear|$ex/spur-gear.json|--size 0.8 --smooth 30|4|4|0.2"
+  "spur-gear|$ex/spur-gear.json|--smooth 10|4|4|0.5"
+  "httr-block|$ex/httr-block.geo|--smooth 10|10|5|0.5"
 )
-# The HTTR block's 2-D mesh takes ~80 s (and its min scaled Jacobian is 0.03): only on request.
-[ "${ILA_HEX_SLOW:-0}" = 1 ] && PRISMATIC+=("httr-block|$ex/httr-block.geo|--size 0.35 --smooth 30|10|10|0.01")
 fail=0
 failed=()
 
