@@ -104,6 +104,8 @@ qo += [[T[0], T[1], T[2], T[3]], [U, T[3], T[4], T[5]], [U, T[5], T[6], T[7]], [
 qo += [[B[i], B[(i + 1) % 8], T[(i + 1) % 8], T[i]] for i in range(8)]
 write("mismatched-caps.obj", no, qo)
 PYEOF
+# Mixed elements: a closed surface of 4 triangles (a tetrahedron's boundary) and one stray quad.
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 5 5 5\nv 6 5 5\nv 6 6 5\nv 5 6 5\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\nf 5 6 7 8\n' >mixed.obj
 "$ILA" hex good.obj -o good-hex.vtu -q || { echo "FAIL: good.obj does not mesh"; exit 1; }
 
 fail=0
@@ -115,6 +117,7 @@ CASES=(
   "flipped-one.obj|2|not consistently oriented|"
   "degenerate.obj|2|is degenerate|"
   "odd.obj|2|odd number of quads (7)|"
+  "mixed.obj|2|contains 4 faces with 3 vertices|"
   "self-intersecting.obj|2|intersects itself|"
   "good-hex.vtu|2|is a hex mesh|"
   "good.obj|2|unknown hex mesh extension|-o out.obj"
