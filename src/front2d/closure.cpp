@@ -226,6 +226,123 @@ std::optional<std::vector<std::array<int, 3>>> triangulate(const std::vector<Vec
 
 }  // namespace
 
+namespace {
+
+/// Counter-clockwise angle from direction a to direction b, in [0, 2 pi).
+double ccw_angle(Vec2 a, Vec2 b) {
+  double t = std::atan2(cross(a, b), dot(a, b));
+  if (t < 0) t += 2 * M_PI;
+  return t;
+}
+
+/// Recursive splitting fill of a simple even counter-clockwise loop (in the spirit of Talbert and
+/// Parkinson's polygon decomposition): the best diagonal between two loop vertices, carrying as
+/// many new nodes as its length asks (parity chosen so that both parts stay even, both strictly
+/// smaller than the loop), splits it in two until parts of 4 or 6 remain, which the quad, the
+/// window frame and the hexagon templates close. Unlike the every-other-vertex triangulation it
+/// does not need the polygon of every other vertex to be simple, so it fills jagged slivers.
+/// Nodes are not smoothed here. Empty when no split works.
+std::optional<Fill> split_fill(const std::vector<Vec2>& loop, double h, int depth) {
+  const int n = int(loop.size());
+  if (n < 4 || n % 2) return std::nullopt;
+  if (n == 4) {
+    Fill f;
+    f.quads.push_back({0, 1, 2, 3});
+    if (worst(loop, f) > 0) return f;
+    return fill_even_loop(loop);  // the window frame
+  }
+  if (n == 6)
+    if (auto f = close_hexagon(loop)) return f;
+  if (depth > 64) return std::nullopt;
+  struct Cand {
+    double score;  ///< larger is better
+    int i, j, k;   ///< diagonal ends and the number of nodes on it
+  };
+  std::vector<Cand> cands;
+  const double min_split = 25.0 * M_PI / 180.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent
+      const Vec2 a = loop[std::size_t(i)], b = loop[std::size_t(j)];
+      const double len = norm(b - a);
+      if (!(len > 0)) continue;
+      // Inside the interior angle at both ends, splitting each into parts of >= 25 degrees.
+      double worst_part = M_PI;
+      bool inside = true;
+      for (int e = 0; e < 2 && inside; ++e) {
+        const int v = e ? j : i, w = e ? i : j;
+        const Vec2 pv = loop[std::size_t(v)];
+        const Vec2 to_next = loop[std::size_t((v + 1) % n)] - pv;
+        const Vec2 to_prev = loop[std::size_t((v + n - 1) % n)] - pv;
+        const double A = ccw_angle(to_next, to_prev),
+                     a1 = ccw_angle(to_next, loop[std::size_t(w)] - pv);
+        if (!(a1 > 0 && a1 < A)) inside = false;
+        worst_part = std::min({worst_part, a1, A - a1});
+      }
+      if (!inside || worst_part < min_split) continue;
+      bool crosses = false;
+      for (int e = 0; e < n && !crosses; ++e) {
+        const int f = (e + 1) % n;
+        if (e == i || f == i || e == j || f == j) continue;
+        crosses = geom::segments_intersect(a, b, loop[std::size_t(e)], loop[std::size_t(f)]);
+      }
+      if (crosses) continue;
+      // Nodes on the diagonal: about len / h segments, parity making part A even.
+      const double want = len / h;
+      int k = std::max(0, int(std::lround(want)) - 1);
+      if ((j - i + 1 + k) % 2) k = (k > 0 && want - 1 < k) ? k - 1 : k + 1;
+      if (j - i + 1 + k >= n || n - (j - i) + 1 + k >= n) continue;  // parts must shrink
+      const double seg = len / double(k + 1);
+      const double score = worst_part / (M_PI / 2) - 0.5 * std::fabs(std::log(seg / h));
+      cands.push_back({score, i, j, k});
+    }
+  std::sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) {
+    if (x.score != y.score) return x.score > y.score;
+    return x.i != y.i ? x.i < y.i : x.j < y.j;
+  });
+  for (std::size_t c = 0; c < cands.size() && c < 3; ++c) {
+    const auto [score, i, j, k] = cands[c];
+    (void)score;
+    // Corner ids of the result: loop vertices 0..n-1, then the diagonal nodes n..n+k-1.
+    std::vector<Vec2> diag;
+    for (int t = 1; t <= k; ++t)
+      diag.push_back(loop[std::size_t(i)] +
+                     (double(t) / double(k + 1)) * (loop[std::size_t(j)] - loop[std::size_t(i)]));
+    std::vector<int> ida, idb;  // part vertices as result corner ids
+    for (int v = i; v <= j; ++v) ida.push_back(v);
+    for (int t = k; t >= 1; --t) ida.push_back(n + t - 1);
+    for (int v = j; v != i; v = (v + 1) % n) idb.push_back(v);
+    idb.push_back(i);
+    for (int t = 1; t <= k; ++t) idb.push_back(n + t - 1);
+    Fill out;
+    out.new_points = diag;
+    bool ok = true;
+    for (const auto* ids : {&ida, &idb}) {
+      std::vector<Vec2> part;
+      for (int id : *ids)
+        part.push_back(id < n ? loop[std::size_t(id)] : diag[std::size_t(id - n)]);
+      auto f = split_fill(part, h, depth + 1);
+      if (!f) {
+        ok = false;
+        break;
+      }
+      const int m = int(part.size()), base = n + int(out.new_points.size());
+      out.new_points.insert(out.new_points.end(), f->new_points.begin(), f->new_points.end());
+      for (const auto& q : f->quads) {
+        std::array<int, 4> g{};
+        for (int r = 0; r < 4; ++r)
+          g[std::size_t(r)] = q[std::size_t(r)] < m ? (*ids)[std::size_t(q[std::size_t(r)])]
+                                                    : base + q[std::size_t(r)] - m;
+        out.quads.push_back(g);
+      }
+    }
+    if (ok) return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
   const int n = int(loop.size());
   if (n < 4 || n % 2 || !simple_vertices(loop)) return std::nullopt;
@@ -283,6 +400,17 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
     }
     smooth_fill(loop, f);
     if (f.min_sj > 0 && (!best || f.min_sj > best->min_sj)) best = std::move(f);
+  }
+  // Jagged loops (slivers left where fronts met) often have no simple polygon of every other
+  // vertex, or a poor fill from it: split recursively instead, and keep the better fill.
+  if ((!best || best->min_sj < 0.3) && n <= 64) {
+    double h = 0;
+    for (int i = 0; i < n; ++i) h += norm(loop[std::size_t((i + 1) % n)] - loop[std::size_t(i)]);
+    h /= n;
+    if (auto f = split_fill(loop, h, 0)) {
+      smooth_fill(loop, *f);
+      if (f->min_sj > 0 && (!best || f->min_sj > best->min_sj)) best = std::move(f);
+    }
   }
   return best;
 }

@@ -35,7 +35,7 @@ EXAMPLES=(
 # regenerations", exit 1, as of 2026-12-12); skipped, and listed in the log. Set
 # ILA_RUN_KNOWN_FAILING=1 to run them anyway (then they must pass): remove an entry as soon as it
 # does.
-KNOWN_FAILING=(plate-several-holes)
+KNOWN_FAILING=()
 [ "${ILA_RUN_KNOWN_FAILING:-0}" = 1 ] && KNOWN_FAILING=()
 
 echo "KNOWN_FAILING: ${KNOWN_FAILING[*]:-(none)}"

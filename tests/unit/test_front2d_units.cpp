@@ -179,6 +179,16 @@ TEST(Closure, EvenLoopFillTilesAnLShape) {
   EXPECT_GT(f->min_sj, 0.0);
 }
 
+TEST(Closure, SplittingFillsAZigzagStrip) {
+  // A thin strip with zigzag sides (what is left where two fronts meet): the polygon of every
+  // other vertex fills it only with SJ 0.23; splitting by diagonals gives a clean ladder.
+  const std::vector<Vec2> zig = {{0, 0}, {1, 0.3}, {2, 0}, {3, 0.3}, {4, 0}, {5, 0.3}, {6, 0},
+                                 {6, 1}, {5, 0.7}, {4, 1}, {3, 0.7}, {2, 1}, {1, 0.7}, {0, 1}};
+  const auto f = front2d::fill_even_loop(zig);
+  ASSERT_TRUE(f);
+  EXPECT_GT(f->min_sj, 0.5);
+}
+
 TEST(Closure, RegionFillTilesASquareRing) {
   // A 4 x 4 square with a 2 x 2 square hole, sides split in two: 16 + 8 segments.
   const auto outer = ring({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
