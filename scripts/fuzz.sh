@@ -8,17 +8,16 @@
 #   scripts/fuzz.sh fuzz_read_msh ...   only these targets
 #   FUZZ_JOBS=N                         targets run side by side (default: cores, at most 2)
 #   FUZZ_SEED=S FUZZ_RUNS=N             reproducible: libFuzzer seed S and at most N inputs per
-#                                       target (CI uses both, so a clean clone replays the
-#                                       same input sequence that passed here; FUZZ_SECONDS
-#                                       still caps the time)
+#                                       target, FUZZ_RUNS_<target>=N for one target (CI uses
+#                                       them, so a clean clone replays the same input sequence
+#                                       that passed here; FUZZ_SECONDS still caps the time)
 # New inputs found while fuzzing go to build-fuzz/corpus/<target>/ (not committed; copy small,
 # interesting ones into fuzz/corpus/ by hand).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-60}
-extra=()
-[ -n "${FUZZ_SEED:-}" ] && extra+=(-seed="$FUZZ_SEED")
-[ -n "${FUZZ_RUNS:-}" ] && extra+=(-runs="$FUZZ_RUNS")
+seed_args=()
+[ -n "${FUZZ_SEED:-}" ] && seed_args+=(-seed="$FUZZ_SEED")
 jobs=${FUZZ_JOBS:-$(nproc)}
 ((jobs > 2)) && jobs=2
 build=build-fuzz
@@ -37,7 +36,10 @@ logs=$build/fuzz-logs
 mkdir -p "$logs"
 
 run_one() {  # run_one TARGET: fuzz it, print one summary line, return libFuzzer's status
-  local t=$1 rc=0
+  local t=$1 rc=0 runs_var="FUZZ_RUNS_$1" extra=("${seed_args[@]}")
+  # FUZZ_RUNS_<target> overrides FUZZ_RUNS for one target (slow targets need fewer inputs).
+  local runs=${!runs_var:-${FUZZ_RUNS:-}}
+  [ -n "$runs" ] && extra+=(-runs="$runs")
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
   TMPDIR=$build/artifacts/$t "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=16384 -print_final_stats=1 "${extra[@]}" \

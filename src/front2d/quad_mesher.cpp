@@ -935,6 +935,22 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     r.stats.cleanup_swaps = cs.swaps;
     r.stats.cleanup_splits = cs.splits;
   }
+  {
+    // Last guard of the contract "valid all-quad mesh or a clean error": the quads must tile the
+    // domain exactly (their signed areas add up to its area; an overlap or a gap - seen from the
+    // subdivision closure on tiny holes, fuzz_mesh_quad - fails here instead of being written).
+    double a = 0;
+    for (const Quad& q : r.mesh.quads)
+      a += 0.5 * cross(xy(r.mesh.nodes[std::size_t(q[2])]) - xy(r.mesh.nodes[std::size_t(q[0])]),
+                       xy(r.mesh.nodes[std::size_t(q[3])]) - xy(r.mesh.nodes[std::size_t(q[1])]));
+    const double want = domain_area(domain);
+    if (!(std::fabs(a - want) <= 1e-9 * std::fabs(want))) {
+      if (options.on_failure) options.on_failure(r.mesh, {});
+      throw MeshingError(domain.source + ": the quads made do not tile the domain (area " +
+                         std::to_string(a) + " of " + std::to_string(want) +
+                         "); the front and the subdivision closure both failed here");
+    }
+  }
   if (options.smooth_iterations > 0)
     r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
   return r;
