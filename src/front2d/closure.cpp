@@ -10,6 +10,7 @@
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/triangulate.hpp"
+#include "ila/domain.hpp"
 
 namespace ila::front2d {
 namespace {
@@ -413,6 +414,34 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
     }
   }
   return best;
+}
+
+std::vector<std::size_t> enclosing_regions(const std::vector<std::vector<Vec2>>& loops) {
+  const std::size_t none = loops.size();
+  std::vector<double> area;
+  for (const auto& l : loops) area.push_back(signed_area(l));
+  auto inside = [&](std::size_t r, Vec2 q) {  // crossing-number test
+    const auto& p = loops[r];
+    bool in = false;
+    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+      if ((p[i].y > q.y) != (p[j].y > q.y) &&
+          q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
+        in = !in;
+    return in;
+  };
+  std::vector<std::size_t> owner(loops.size(), none);
+  for (std::size_t h = 0; h < loops.size(); ++h) {
+    if (area[h] >= 0) continue;
+    for (std::size_t r = 0; r < loops.size(); ++r) {
+      if (area[r] <= 0) continue;
+      for (const Vec2& q : loops[h]) {
+        if (std::find(loops[r].begin(), loops[r].end(), q) != loops[r].end()) continue;
+        if (inside(r, q) && (owner[h] == none || area[r] < area[owner[h]])) owner[h] = r;
+        break;
+      }
+    }
+  }
+  return owner;
 }
 
 std::optional<Fill> fill_even_region(const std::vector<std::vector<Vec2>>& loops) {

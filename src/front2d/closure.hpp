@@ -32,4 +32,10 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop);
 /// no variant gives valid quads.
 std::optional<Fill> fill_even_region(const std::vector<std::vector<Vec2>>& loops);
 
+/// Which region each hole lies in, for loops given by their positions (counter-clockwise loops
+/// bound regions, clockwise ones are holes): for hole h, the smallest counter-clockwise loop
+/// around the first vertex of h that is not one of its own vertices; loops.size() for region
+/// loops and for holes that lie in none.
+std::vector<std::size_t> enclosing_regions(const std::vector<std::vector<Vec2>>& loops);
+
 }  // namespace ila::front2d

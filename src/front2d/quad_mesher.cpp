@@ -580,38 +580,14 @@ class QuadMesher {
   bool fill_regions(double min_sj) {
     const auto loops = front_loops();
     std::vector<std::vector<Vec2>> pts;
-    std::vector<double> area;
-    for (const auto& fv : loops) {
-      pts.push_back(positions(fv));
-      area.push_back(signed_area(pts.back()));
-    }
-    auto inside = [&](std::size_t r, Vec2 q) {
-      const auto& p = pts[r];
-      bool in = false;
-      for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
-        if ((p[i].y > q.y) != (p[j].y > q.y) &&
-            q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
-          in = !in;
-      return in;
-    };
-    // Each hole goes to the smallest positive loop around one of its vertices that is not on it.
+    for (const auto& fv : loops) pts.push_back(positions(fv));
+    const auto owner = front2d::enclosing_regions(pts);
     std::vector<std::vector<std::size_t>> holes(loops.size());
-    for (std::size_t h = 0; h < loops.size(); ++h) {
-      if (area[h] >= 0) continue;
-      std::size_t best = loops.size();
-      for (std::size_t r = 0; r < loops.size(); ++r) {
-        if (area[r] <= 0) continue;
-        for (const Vec2& q : pts[h]) {
-          if (std::find(pts[r].begin(), pts[r].end(), q) != pts[r].end()) continue;
-          if (inside(r, q) && (best == loops.size() || area[r] < area[best])) best = r;
-          break;
-        }
-      }
-      if (best < loops.size()) holes[best].push_back(h);
-    }
+    for (std::size_t h = 0; h < loops.size(); ++h)
+      if (owner[h] < loops.size()) holes[owner[h]].push_back(h);
     bool any = false;
     for (std::size_t r = 0; r < loops.size(); ++r) {
-      if (area[r] <= 0 || holes[r].empty()) continue;
+      if (holes[r].empty()) continue;  // (only region loops own holes)
       std::vector<std::vector<Vec2>> region = {pts[r]};
       std::vector<Index> fv = loops[r];
       std::size_t segs = fv.size();

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "front2d/closure.hpp"
 #include "front2d/outcome.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/triangulate.hpp"
@@ -63,40 +64,23 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
     for (Index n : loop) p.push_back(o.nodes[std::size_t(n)]);
     return p;
   };
+  std::vector<std::vector<Vec2>> pts;
   std::vector<double> area;
-  for (const auto& l : o.leftover) area.push_back(signed_area(pts_of(l)));
-  auto inside = [&](const std::vector<Index>& loop, Vec2 q) {
-    const auto p = pts_of(loop);
-    bool in = false;
-    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
-      if ((p[i].y > q.y) != (p[j].y > q.y) &&
-          q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
-        in = !in;
-    return in;
-  };
+  for (const auto& l : o.leftover) {
+    pts.push_back(pts_of(l));
+    area.push_back(signed_area(pts.back()));
+  }
   if (std::getenv("ILA_DEBUG"))
     for (std::size_t i = 0; i < o.leftover.size(); ++i)
       std::fprintf(stderr, "leftover %zu: %zu segs area %g\n", i, o.leftover[i].size(), area[i]);
+  const auto owner = enclosing_regions(pts);
   std::vector<std::vector<std::size_t>> holes_of(o.leftover.size());
   for (std::size_t h = 0; h < o.leftover.size(); ++h) {
     if (area[h] >= 0) continue;
-    std::size_t best = o.leftover.size();
-    for (std::size_t r = 0; r < o.leftover.size(); ++r) {
-      if (area[r] <= 0) continue;
-      // a vertex of the hole that is not a vertex of the candidate region
-      for (Index n : o.leftover[h]) {
-        if (std::find(o.leftover[r].begin(), o.leftover[r].end(), n) != o.leftover[r].end())
-          continue;
-        if (inside(o.leftover[r], o.nodes[std::size_t(n)]) &&
-            (best == o.leftover.size() || area[r] < area[best]))
-          best = r;
-        break;
-      }
-    }
-    if (best == o.leftover.size())
+    if (owner[h] == o.leftover.size())
       throw MeshingError(src + ": an open hole loop near " +
                          at(o.nodes[std::size_t(o.leftover[h][0])]) + " lies in no open region");
-    holes_of[best].push_back(h);
+    holes_of[owner[h]].push_back(h);
   }
   std::vector<std::array<Index, 3>> tris;
   for (std::size_t r = 0; r < o.leftover.size(); ++r) {
@@ -104,10 +88,10 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
     std::vector<Index> ids = o.leftover[r];
     std::vector<std::vector<Vec2>> holes;
     for (std::size_t h : holes_of[r]) {
-      holes.push_back(pts_of(o.leftover[h]));
+      holes.push_back(pts[h]);
       ids.insert(ids.end(), o.leftover[h].begin(), o.leftover[h].end());
     }
-    auto t = geom::triangulate(pts_of(o.leftover[r]), holes);
+    auto t = geom::triangulate(pts[r], holes);
     if (!t)
       throw MeshingError(src + ": the open region near " +
                          at(o.nodes[std::size_t(o.leftover[r][0])]) + " cannot be triangulated");
