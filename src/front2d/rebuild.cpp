@@ -10,22 +10,47 @@ namespace ila::front2d {
 std::vector<std::vector<Index>> unmeshed_loops(const std::vector<Vec2>& nodes,
                                                const std::vector<std::vector<Index>>& boundary,
                                                const std::vector<Quad>& quads) {
-  // Directed edges of quads (counter-clockwise: the quad is on their left).
-  std::set<std::pair<Index, Index>> qe;
+  // Directed edges of quads (counter-clockwise: the quad is on their left), by start node in a
+  // compressed adjacency: this runs after every regeneration over the whole mesh, so it must be
+  // linear with small constants (a std::set of all edges was a quarter of a 230k-quad run).
+  const std::size_t n = nodes.size();
+  std::vector<std::size_t> first(n + 1, 0);
   for (const Quad& q : quads)
-    for (int i = 0; i < 4; ++i) qe.insert({q[i], q[(i + 1) % 4]});
-  std::set<std::pair<Index, Index>> be;
+    for (Index v : q) ++first[std::size_t(v) + 1];
+  for (std::size_t v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<Index> head(first[n]);
+  {
+    std::vector<std::size_t> at(first.begin(), first.end() - 1);
+    for (const Quad& q : quads)
+      for (int i = 0; i < 4; ++i) head[at[std::size_t(q[i])]++] = q[(i + 1) % 4];
+  }
+  auto quad_edge = [&](Index a, Index b) {
+    for (std::size_t k = first[std::size_t(a)]; k < first[std::size_t(a) + 1]; ++k)
+      if (head[k] == b) return true;
+    return false;
+  };
+  std::vector<std::pair<Index, Index>> be;
   for (const auto& l : boundary)
-    for (std::size_t i = 0; i < l.size(); ++i) be.insert({l[i], l[(i + 1) % l.size()]});
+    for (std::size_t i = 0; i < l.size(); ++i) be.push_back({l[i], l[(i + 1) % l.size()]});
+  std::sort(be.begin(), be.end());
+  be.erase(std::unique(be.begin(), be.end()), be.end());
+  auto boundary_edge = [&](Index a, Index b) {
+    return std::binary_search(be.begin(), be.end(), std::pair<Index, Index>{a, b});
+  };
   // Region edges (region on the left): boundary edges no quad owns, and reversed quad edges
   // whose other side is neither a quad nor outside the domain.
-  std::multimap<Index, Index> out;
   std::vector<std::pair<Index, Index>> edges;
-  for (const auto& e : be)
-    if (!qe.count(e)) edges.push_back(e);
-  for (const auto& [a, b] : qe)
-    if (!qe.count({b, a}) && !be.count({a, b}) && !be.count({b, a})) edges.push_back({b, a});
+  for (const auto& [a, b] : be)
+    if (!quad_edge(a, b)) edges.push_back({a, b});
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t k = first[a]; k < first[a + 1]; ++k) {
+      const Index b = head[k];
+      if (!quad_edge(b, Index(a)) && !boundary_edge(Index(a), b) && !boundary_edge(b, Index(a)))
+        edges.push_back({b, Index(a)});
+    }
   std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::multimap<Index, Index> out;
   for (const auto& [a, b] : edges) out.insert({a, b});
   std::set<std::pair<Index, Index>> used;
   std::vector<std::vector<Index>> loops;
