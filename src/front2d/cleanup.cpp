@@ -545,20 +545,23 @@ class Cleaner {
   bool find_gain(const std::vector<Index>& active, int depth,
                  std::vector<std::pair<SwapPlan, int>>& seq) {
     std::vector<std::pair<SwapPlan, int>> zero;
-    for (Index v : active) {
-      const std::vector<Index> qs = around_[std::size_t(v)];
-      for (Index r : qs)
-        for (int e2 = 0; e2 < 4; ++e2) {
-          const SwapPlan t = plan_swap(r, e2, false);
-          for (int o2 = 0; o2 < t.count; ++o2) {
-            if (t.delta[o2] < 0) {
-              seq.push_back({t, o2});
-              return true;
-            }
-            if (t.delta[o2] == 0 && depth > 0) zero.push_back({t, o2});
+    // Quads around the active nodes, each once (in order of first appearance: planning a quad's
+    // edges twice gives the same plans, so skipping repeats changes nothing but the cost).
+    std::vector<Index> qs;
+    for (Index v : active)
+      for (Index r : around_[std::size_t(v)])
+        if (std::find(qs.begin(), qs.end(), r) == qs.end()) qs.push_back(r);
+    for (Index r : qs)
+      for (int e2 = 0; e2 < 4; ++e2) {
+        const SwapPlan t = plan_swap(r, e2, false);
+        for (int o2 = 0; o2 < t.count; ++o2) {
+          if (t.delta[o2] < 0) {
+            seq.push_back({t, o2});
+            return true;
           }
+          if (t.delta[o2] == 0 && depth > 0) zero.push_back({t, o2});
         }
-    }
+      }
     for (const auto& [t, o2] : zero) {
       const std::size_t mark = log_.size();
       seq.push_back({t, o2});
