@@ -46,8 +46,8 @@ bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e) {
 }
 
 double clearance(const Front& front, const LocalInfo& li, Vec2 p,
-                 const std::array<Index, 4>& consumed) {
-  double d2 = INFINITY;
+                 const std::array<Index, 4>& consumed, double limit) {
+  double d2 = limit * limit;
   for (Index s : li.nearby) {
     if (!front[s].alive) continue;
     const Vec2 a = front.pos(s), b = front.pos(front[s].next);
@@ -57,7 +57,7 @@ double clearance(const Front& front, const LocalInfo& li, Vec2 p,
     if (dx * dx + dy * dy >= d2 || is_consumed(s, consumed)) continue;
     d2 = std::min(d2, geom::dist2_point_segment(p, a, b));
   }
-  return std::sqrt(d2);
+  return std::min(limit, std::sqrt(d2));
 }
 
 double front_angle(Vec2 prev, Vec2 at, Vec2 next) {

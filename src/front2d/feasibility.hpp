@@ -2,6 +2,7 @@
 // inspect intersection of front boundaries"), with exact predicates over the bucketed neighbours.
 #pragma once
 #include <array>
+#include <cmath>
 
 #include "front2d/local_info.hpp"
 
@@ -22,9 +23,11 @@ inline constexpr double kMinScaledJacobian = 0.02;
 /// node lies inside it.
 bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e);
 
-/// Distance from p to the nearest nearby front segment that the element does not consume.
+/// Distance from p to the nearest nearby front segment that the element does not consume, or
+/// `limit` when none is nearer (callers whose membership is 1 beyond a distance pass it: segments
+/// farther away are then skipped by their bounding boxes).
 double clearance(const Front& front, const LocalInfo& li, Vec2 p,
-                 const std::array<Index, 4>& consumed);
+                 const std::array<Index, 4>& consumed, double limit = INFINITY);
 
 /// Interior angle (radians, (0, 2 pi]) at `at` of a front running prev -> at -> next.
 double front_angle(Vec2 prev, Vec2 at, Vec2 next);

@@ -40,13 +40,24 @@ struct Ctx {
   Vec2 P(int o) const { return f.pos(li.at(o)); }
   /// Membership of a remaining front angle (radians).
   double mu_angle(double a) const { return fuzzy::lower_membership(a, pp.front_angle_good * kDeg); }
+  /// mu_angle(front_angle(prev, at, next)) without the atan2 where the answer is 1 anyway: an
+  /// angle of at least 90 degrees (dot <= 0 or a right turn) is above any front_angle_good under
+  /// 90, and this runs at every grid point of every step (exactly the same values).
+  double mu_turn(Vec2 prev, Vec2 at, Vec2 next) const {
+    const Vec2 a = next - at, b = prev - at;
+    const double cr = cross(a, b), dt = dot(a, b);
+    if (pp.front_angle_good < 89.0 && (cr < 0 || (cr > 0 && dt <= 0))) return 1.0;
+    return mu_angle(front_angle(prev, at, next));
+  }
   /// Membership of a new node's clearance d from the rest of the front: the gap it leaves will
   /// be bridged later by an element about d high (a virtual element of the step), so d near l0 or
   /// beyond 2 l0 is good, a sliver gap is bad.
   double mu_clear(Vec2 x, const std::array<Index, 4>& consumed) const {
-    const double d = clearance(f, li, x, consumed), h = target.size * target.aspect;
+    // Beyond clearance_good * h the membership is 1 whatever d is: no need to look farther.
+    const double h = target.size * target.aspect, good = pp.clearance_good * h;
+    const double d = clearance(f, li, x, consumed, good);
     return std::max(fuzzy::ratio_membership(d / h, pp.widths.size),
-                    fuzzy::lower_membership(d, pp.clearance_good * h));
+                    fuzzy::lower_membership(d, good));
   }
 };
 
@@ -81,8 +92,8 @@ Plan pattern1(const Ctx& c, int dir) {
   if (!feasible(c.f, c.li, e)) return {};
   // Remaining front: ... c.P(s-1) -> q[0] -> q[3] -> c.P(s+4) ...
   double mu = shape(c, q);
-  mu *= c.mu_angle(front_angle(c.P(s - 1), q[0], q[3]));
-  mu *= c.mu_angle(front_angle(q[0], q[3], c.P(s + 4)));
+  mu *= c.mu_turn(c.P(s - 1), q[0], q[3]);
+  mu *= c.mu_turn(q[0], q[3], c.P(s + 4));
   if (mu <= 0) return {};
   return make(dir > 0 ? PlanKind::P1Next : PlanKind::P1Prev, q, mu);
 }
@@ -104,7 +115,7 @@ Plan pattern2(const Ctx& c) {
     const std::array<Vec2, 4> q = {p1, v, n1, x};
     double mu = shape(c, q);
     if (mu < 1e-12) return 0.0;
-    mu *= c.mu_angle(front_angle(p2, p1, x)) * c.mu_angle(front_angle(x, n1, n2));
+    mu *= c.mu_turn(p2, p1, x) * c.mu_turn(x, n1, n2);
     mu *= c.mu_clear(x, consumed);
     return mu < 1e-12 ? 0.0 : mu;
   };
@@ -147,7 +158,7 @@ Plan pattern2_seam(const Ctx& c, Vec2 around, double radius) {
     const double corner_w = front_angle(n1, x, p1);
     if (std::fabs(left + corner_w + right - c.f.angle(w)) > 1e-6) continue;
     double mu = shape(c, q);
-    mu *= c.mu_angle(front_angle(p2, p1, x)) * c.mu_angle(front_angle(x, n1, n2));
+    mu *= c.mu_turn(p2, p1, x) * c.mu_turn(x, n1, n2);
     mu *= c.mu_angle(left) * c.mu_angle(right);
     if (mu > best.score) {
       best = make(PlanKind::P2Seam, q, mu);
@@ -185,8 +196,8 @@ Plan pattern3(const Ctx& c, int k, int side) {
     const auto q = quad_of(x, y);
     double mu = shape(c, q);
     if (mu < 1e-12) return 0.0;
-    mu *= c.mu_angle(side > 0 ? front_angle(o, v, x) : front_angle(x, v, o));
-    mu *= c.mu_angle(side > 0 ? front_angle(y, a, a2) : front_angle(a2, a, y));
+    mu *= (side > 0 ? c.mu_turn(o, v, x) : c.mu_turn(x, v, o));
+    mu *= (side > 0 ? c.mu_turn(y, a, a2) : c.mu_turn(a2, a, y));
     mu *= c.mu_clear(x, consumed) * c.mu_clear(y, consumed);
     return mu < 1e-12 ? 0.0 : mu;
   };
