@@ -15,6 +15,9 @@
 namespace ila::front2d {
 namespace {
 
+/// Calls one splitting-fill search may make (see split_fill).
+constexpr int kSplitBudget = 2000;
+
 Vec2 corner(const std::vector<Vec2>& loop, const Fill& f, int k) {
   const int n = int(loop.size());
   return k < n ? loop[std::size_t(k)] : f.new_points[std::size_t(k - n)];
@@ -242,8 +245,11 @@ double ccw_angle(Vec2 a, Vec2 b) {
 /// smaller than the loop), splits it in two until parts of 4 or 6 remain, which the quad, the
 /// window frame and the hexagon templates close. Unlike the every-other-vertex triangulation it
 /// does not need the polygon of every other vertex to be simple, so it fills jagged slivers.
-/// Nodes are not smoothed here. Empty when no split works.
-std::optional<Fill> split_fill(const std::vector<Vec2>& loop, double h, int depth) {
+/// Nodes are not smoothed here. Empty when no split works. `budget` bounds the calls of the whole
+/// search (3 candidates per level make a failing search exponential: a 58-segment loop of
+/// hilbert --size 0.25 took 15 072 calls to fail; successes in the examples need at most 243).
+std::optional<Fill> split_fill(const std::vector<Vec2>& loop, double h, int depth, int& budget) {
+  if (--budget < 0) return std::nullopt;
   const int n = int(loop.size());
   if (n < 4 || n % 2) return std::nullopt;
   if (n == 4) {
@@ -322,7 +328,7 @@ std::optional<Fill> split_fill(const std::vector<Vec2>& loop, double h, int dept
       std::vector<Vec2> part;
       for (int id : *ids)
         part.push_back(id < n ? loop[std::size_t(id)] : diag[std::size_t(id - n)]);
-      auto f = split_fill(part, h, depth + 1);
+      auto f = split_fill(part, h, depth + 1, budget);
       if (!f) {
         ok = false;
         break;
@@ -408,7 +414,8 @@ std::optional<Fill> fill_even_loop(const std::vector<Vec2>& loop) {
     double h = 0;
     for (int i = 0; i < n; ++i) h += norm(loop[std::size_t((i + 1) % n)] - loop[std::size_t(i)]);
     h /= n;
-    if (auto f = split_fill(loop, h, 0)) {
+    int budget = kSplitBudget;
+    if (auto f = split_fill(loop, h, 0, budget)) {
       smooth_fill(loop, *f);
       if (f->min_sj > 0 && (!best || f->min_sj > best->min_sj)) best = std::move(f);
     }

@@ -560,14 +560,29 @@ class QuadMesher {
     }
   }
 
+  /// fill_even_loop of a front loop when its worst quad beats `min_sj`. Fills are remembered by
+  /// the loop's points: fill_even_loop is a pure function of them, and trying every small loop
+  /// again at every stall (most of them unchanged) was most of the time of runs with many
+  /// stalls (hilbert --size 0.25: a third of it in the splitting fill's quality checks).
+  std::optional<front2d::Fill> fill_of(const std::vector<Index>& fv, double min_sj) {
+    const std::vector<Vec2> pts = positions(fv);
+    std::vector<double> key;
+    key.reserve(2 * pts.size());
+    for (const Vec2& p : pts) key.insert(key.end(), {p.x, p.y});
+    auto it = fills_.find(key);
+    if (it == fills_.end()) it = fills_.emplace(std::move(key), front2d::fill_even_loop(pts)).first;
+    if (!it->second || it->second->min_sj <= min_sj) return std::nullopt;
+    return it->second;
+  }
+
   /// Fill every loop that is small, empty and simple with fill_even_loop when the fill's worst
   /// quad beats `min_sj`; true when any loop was closed.
   bool fill_loops(double min_sj) {
     bool any = false;
     for (const auto& fv : front_loops()) {
       if (fv.size() > 256 || !loop_is_empty(fv)) continue;
-      auto fill = front2d::fill_even_loop(positions(fv));
-      if (!fill || fill->min_sj <= min_sj) continue;
+      auto fill = fill_of(fv, min_sj);
+      if (!fill) continue;
       apply_fill(fv, *fill, "closure-fill");
       any = true;
     }
@@ -666,8 +681,8 @@ class QuadMesher {
           for (Index g : fv) touches |= in[std::size_t((*front_)[g].node)] != 0;
           if (!touches) continue;
           std::optional<front2d::Fill> fill;
-          if (fv.size() <= 256 && loop_is_empty(fv)) fill = front2d::fill_even_loop(positions(fv));
-          if (!fill || fill->min_sj <= 0) {
+          if (fv.size() <= 256 && loop_is_empty(fv)) fill = fill_of(fv, 0.0);
+          if (!fill) {
             ok = false;
             break;
           }
@@ -797,10 +812,12 @@ class QuadMesher {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  ///< places
   std::vector<std::uint32_t> version_;  ///< per front vertex: latest heap entry
   std::vector<Vec2> stalls_;            ///< where regenerations happened
-  QuadStats stats_;                     ///< what was done
-  std::size_t estimate_ = 0;            ///< expected element count
-  std::size_t iterations_ = 0;          ///< heap pops (progress bound)
-  Vec2 last_place_;                     ///< for messages
+  /// fill_even_loop's answer per loop (key: the loop's x, y coordinates in order), see fill_of.
+  std::map<std::vector<double>, std::optional<front2d::Fill>> fills_;
+  QuadStats stats_;             ///< what was done
+  std::size_t estimate_ = 0;    ///< expected element count
+  std::size_t iterations_ = 0;  ///< heap pops (progress bound)
+  Vec2 last_place_;             ///< for messages
 };
 
 /// The Mesh of an outcome: used nodes only (boundary first), quads tagged 1, boundary segments
