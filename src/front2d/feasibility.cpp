@@ -45,17 +45,27 @@ bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e) {
   return true;
 }
 
-double clearance(const Front& front, const LocalInfo& li, Vec2 p,
-                 const std::array<Index, 4>& consumed, double limit) {
-  double d2 = limit * limit;
+OpenSegments open_segments(const Front& front, const LocalInfo& li,
+                           const std::array<Index, 4>& consumed) {
+  OpenSegments o;
+  o.segs.reserve(li.nearby.size());
   for (Index s : li.nearby) {
-    if (!front[s].alive) continue;
+    if (!front[s].alive || is_consumed(s, consumed)) continue;
     const Vec2 a = front.pos(s), b = front.pos(front[s].next);
+    o.segs.push_back(
+        {a, b, {std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)}});
+  }
+  return o;
+}
+
+double clearance(const OpenSegments& open, Vec2 p, double limit) {
+  double d2 = limit * limit;
+  for (const OpenSegments::Seg& s : open.segs) {
     // The distance to the segment's bounding box is a lower bound: skip when it cannot win.
-    const double dx = std::max({std::min(a.x, b.x) - p.x, p.x - std::max(a.x, b.x), 0.0});
-    const double dy = std::max({std::min(a.y, b.y) - p.y, p.y - std::max(a.y, b.y), 0.0});
-    if (dx * dx + dy * dy >= d2 || is_consumed(s, consumed)) continue;
-    d2 = std::min(d2, geom::dist2_point_segment(p, a, b));
+    const double dx = std::max({s.lo.x - p.x, p.x - s.hi.x, 0.0});
+    const double dy = std::max({s.lo.y - p.y, p.y - s.hi.y, 0.0});
+    if (dx * dx + dy * dy >= d2) continue;
+    d2 = std::min(d2, geom::dist2_point_segment(p, s.a, s.b));
   }
   return std::min(limit, std::sqrt(d2));
 }

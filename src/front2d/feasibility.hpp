@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "front2d/local_info.hpp"
 
@@ -23,11 +24,25 @@ inline constexpr double kMinScaledJacobian = 0.02;
 /// node lies inside it.
 bool feasible(const Front& front, const LocalInfo& li, const ElementCheck& e);
 
-/// Distance from p to the nearest nearby front segment that the element does not consume, or
-/// `limit` when none is nearer (callers whose membership is 1 beyond a distance pass it: segments
-/// farther away are then skipped by their bounding boxes).
-double clearance(const Front& front, const LocalInfo& li, Vec2 p,
-                 const std::array<Index, 4>& consumed, double limit = INFINITY);
+/// The nearby front segments an element does not consume, as flat end-point pairs with their
+/// bounding boxes: built once per grid search and read at every grid point, so clearance() does
+/// not go through the front's vertex -> node -> position indirections each time.
+struct OpenSegments {
+  /// One segment: its ends and its bounding box (lo, hi).
+  struct Seg {
+    Vec2 a, b, lo, hi;
+  };
+  std::vector<Seg> segs;  ///< in the order of LocalInfo::nearby
+};
+
+/// The alive segments of li.nearby that are not in `consumed`.
+OpenSegments open_segments(const Front& front, const LocalInfo& li,
+                           const std::array<Index, 4>& consumed);
+
+/// Distance from p to the nearest of the segments, or `limit` when none is nearer (callers whose
+/// membership is 1 beyond a distance pass it: segments farther away are then skipped by their
+/// bounding boxes).
+double clearance(const OpenSegments& open, Vec2 p, double limit = INFINITY);
 
 /// Interior angle (radians, (0, 2 pi]) at `at` of a front running prev -> at -> next.
 double front_angle(Vec2 prev, Vec2 at, Vec2 next);

@@ -52,10 +52,10 @@ struct Ctx {
   /// Membership of a new node's clearance d from the rest of the front: the gap it leaves will
   /// be bridged later by an element about d high (a virtual element of the step), so d near l0 or
   /// beyond 2 l0 is good, a sliver gap is bad.
-  double mu_clear(Vec2 x, const std::array<Index, 4>& consumed) const {
+  double mu_clear(Vec2 x, const OpenSegments& open) const {
     // Beyond clearance_good * h the membership is 1 whatever d is: no need to look farther.
     const double h = target.size * target.aspect, good = pp.clearance_good * h;
-    const double d = clearance(f, li, x, consumed, good);
+    const double d = clearance(open, x, good);
     return std::max(fuzzy::ratio_membership(d / h, pp.widths.size),
                     fuzzy::lower_membership(d, good));
   }
@@ -102,6 +102,7 @@ Plan pattern1(const Ctx& c, int dir) {
 Plan pattern2(const Ctx& c) {
   const Vec2 p1 = c.P(-1), v = c.P(0), n1 = c.P(1), p2 = c.P(-2), n2 = c.P(2);
   const std::array<Index, 4> consumed = {c.li.at(-1), c.li.at(0), kNone, kNone};
+  const OpenSegments open = open_segments(c.f, c.li, consumed);
   // Ideal: the parallelogram completion, pulled to the target size along the diagonal from v.
   Vec2 ideal = p1 + n1 - v;
   const Vec2 diag = ideal - v;
@@ -116,7 +117,7 @@ Plan pattern2(const Ctx& c) {
     double mu = shape(c, q);
     if (mu < 1e-12) return 0.0;
     mu *= c.mu_turn(p2, p1, x) * c.mu_turn(x, n1, n2);
-    mu *= c.mu_clear(x, consumed);
+    mu *= c.mu_clear(x, open);
     return mu < 1e-12 ? 0.0 : mu;
   };
   auto ok = [&](Vec2 x) {
@@ -187,6 +188,7 @@ Plan pattern3(const Ctx& c, int k, int side) {
                                    d.x * std::sin(phi) + d.y * std::cos(phi)};
   const double height = c.target.aspect * c.target.size;
   const std::array<Index, 4> consumed = {side > 0 ? c.li.at(0) : c.li.at(-1), kNone, kNone, kNone};
+  const OpenSegments open = open_segments(c.f, c.li, consumed);
   auto quad_of = [&](Vec2 x, Vec2 y) -> std::array<Vec2, 4> {
     return side > 0 ? std::array<Vec2, 4>{v, a, y, x} : std::array<Vec2, 4>{a, v, x, y};
   };
@@ -198,7 +200,7 @@ Plan pattern3(const Ctx& c, int k, int side) {
     if (mu < 1e-12) return 0.0;
     mu *= (side > 0 ? c.mu_turn(o, v, x) : c.mu_turn(x, v, o));
     mu *= (side > 0 ? c.mu_turn(y, a, a2) : c.mu_turn(a2, a, y));
-    mu *= c.mu_clear(x, consumed) * c.mu_clear(y, consumed);
+    mu *= c.mu_clear(x, open) * c.mu_clear(y, open);
     return mu < 1e-12 ? 0.0 : mu;
   };
   auto ok = [&](Vec2 x, Vec2 y) {
