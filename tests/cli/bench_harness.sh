@@ -50,3 +50,32 @@ print("ok   harness ran: " + ", ".join(f"{r['tool']} {r['quality'].get('quads')}
 sys.exit(1 if errs else 0)
 PYEOF
 grep -q "Ratios ila / gmsh" "$ILA_TMP/out.txt" || { echo "FAIL no ratio table"; exit 1; }
+
+# The per-example quality comparison (scripts/compare_examples.py) on a .geo and a JSON polygon
+# (given to Gmsh as a generated .geo): both tools run, meshcheck judges both, the table is printed.
+set +e
+"$PY" "$src/scripts/compare_examples.py" --ila "$ILA" --python "$PY" \
+  --shared "$(dirname "$(dirname "$MESHCHECK")")" --only plate-with-hole,hilbert \
+  --json "$ILA_TMP/examples.json" >"$ILA_TMP/examples.txt" 2>&1
+rc=$?
+set -e
+cat "$ILA_TMP/examples.txt"
+[ "$rc" -le 1 ] || { echo "FAIL compare_examples.py exited with $rc"; exit 1; }
+"$PY" - "$ILA_TMP/examples.json" <<'PYEOF'
+import json, sys
+rows = json.load(open(sys.argv[1]))
+errs = []
+if [r["example"] for r in rows] != ["plate-with-hole", "hilbert"]:
+    errs.append(f"examples run: {[r['example'] for r in rows]}")
+for r in rows:
+    for tool in ("ila", "blossom"):
+        q = r[tool]
+        if q.get("rc") != 0 or not q.get("quads") or q.get("sj_min") is None:
+            errs.append(f"{r['example']} {tool}: exit {q.get('rc')}, {q.get('quads')} quads")
+for e in errs:
+    print("FAIL", e)
+print("ok   example comparison ran: " + ", ".join(
+    f"{r['example']} ila {r['ila'].get('quads')} / gmsh {r['blossom'].get('quads')}" for r in rows))
+sys.exit(1 if errs else 0)
+PYEOF
+grep -q "| hilbert | Gmsh Blossom |" "$ILA_TMP/examples.txt" || { echo "FAIL no table"; exit 1; }
