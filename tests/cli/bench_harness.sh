@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The Gmsh comparison harness (scripts/compare_gmsh.py) runs end to end on a tiny case (--quick,
+# The Gmsh comparison harnesses (scripts/compare_gmsh.py, compare_examples.py, compare_gmsh_3d.py)
+# run end to end on tiny cases. compare_gmsh.py --quick (
 # a few hundred quads): every tool's command line works, each run is timed and checked, the tables,
 # the JSON and the PNG are written. Timings and quality are NOT asserted (other tests judge the
 # mesher); this only guards the harness itself.
@@ -79,3 +80,35 @@ print("ok   example comparison ran: " + ", ".join(
 sys.exit(1 if errs else 0)
 PYEOF
 grep -q "| hilbert | Gmsh Blossom |" "$ILA_TMP/examples.txt" || { echo "FAIL no table"; exit 1; }
+
+# The 3-D comparison (scripts/compare_gmsh_3d.py --quick): the ila pipeline (quad, extrude-surface,
+# hex), Gmsh extrusion and Gmsh tet splitting each run and are refereed; ila's input quads kept.
+set +e
+"$PY" "$src/scripts/compare_gmsh_3d.py" --quick --ila "$ILA" --meshcheck "$MESHCHECK" \
+  --python "$PY" --work "$ILA_TMP/work3d" --json "$ILA_TMP/runs3d.json" \
+  --png "$ILA_TMP/plot3d.png" >"$ILA_TMP/out3d.txt" 2>&1
+rc=$?
+set -e
+cat "$ILA_TMP/out3d.txt"
+[ "$rc" -le 1 ] || { echo "FAIL compare_gmsh_3d.py exited with $rc"; exit 1; }
+"$PY" - "$ILA_TMP/runs3d.json" "$ILA_TMP/plot3d.png" <<'PYEOF'
+import json, os, sys
+runs = json.load(open(sys.argv[1]))["runs"]
+errs = []
+if sorted(r["tool"] for r in runs) != ["extrude", "ila", "tetsplit"]:
+    errs.append(f"tools run: {sorted(r['tool'] for r in runs)}")
+for r in runs:
+    q = r.get("quality", {})
+    if r["rc"] != 0 or not q.get("hexes") or q.get("sj_min") is None:
+        errs.append(f"{r['tool']}: exit {r['rc']}, {q.get('hexes')} hexes")
+    if r["tool"] == "ila":
+        kept = str(q.get("kept"))
+        if "/" not in kept or kept.split("/")[0] != kept.split("/")[1]:
+            errs.append(f"ila: boundary quads kept {kept}")
+if not (os.path.exists(sys.argv[2]) and os.path.getsize(sys.argv[2]) > 0):
+    errs.append("no 3-D PNG written")
+for e in errs:
+    print("FAIL", e)
+print("ok   3-D harness ran: " + ", ".join(f"{r['tool']} {r['quality'].get('hexes')} hexes" for r in runs))
+sys.exit(1 if errs else 0)
+PYEOF
