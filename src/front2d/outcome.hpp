@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ila/domain.hpp"
+#include "ila/fields.hpp"
 #include "ila/quad.hpp"
 
 namespace ila::front2d {
@@ -16,6 +17,14 @@ struct Outcome {
   std::vector<std::vector<Index>> leftover;  ///< loops left open (leftover mode only)
   QuadStats stats;                           ///< what was done
 };
+
+/// One run of the 2-D ILA front (quad_mesher.cpp): the place, local information, category,
+/// pattern, placement and front update loop with regeneration and the closures. `scale`
+/// multiplies the size field; with `leftover_ok` a stuck run returns what it made and the loops
+/// left (Outcome::leftover) instead of throwing MeshingError (the coarse pass of the last
+/// resort). Must run inside the caller's TBB arena (the thread count).
+Outcome run_front(const Domain2D& domain, const Fields& fields, const QuadOptions& options,
+                  double scale = 1.0, bool leftover_ok = false);
 
 /// The domain with each loop started at the vertex (0 or 1) that makes the skipped (odd) vertices
 /// the flattest: sharp corners then stay coarse vertices, so the split quads next to them keep

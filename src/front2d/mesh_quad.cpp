@@ -1,0 +1,151 @@
+// mesh_quad, the 2-D mesher's entry point: the ILA run of quad_mesher.cpp (run_front), the
+// last-resort subdivision closure when it gets stuck, then the untangling of that closure, the
+// topological cleanup, the tiling guard and the optional smoothing (docs/algorithm.md).
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "front2d/outcome.hpp"
+#include "fuzzy/quad_shape.hpp"
+#include "ila/error.hpp"
+#include "ila/quad.hpp"
+
+namespace ila {
+
+namespace {
+
+using front2d::Outcome;
+
+/// The Mesh of an outcome: used nodes only (boundary first), quads tagged 1, boundary segments
+/// tagged by curve, curve names as physical names.
+Mesh assemble(const Domain2D& d, const Outcome& o) {
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  std::vector<Index> map(o.nodes.size(), kNone);
+  auto id = [&](Index n) {
+    if (map[std::size_t(n)] == kNone)
+      map[std::size_t(n)] = m.add_node(lift(o.nodes[std::size_t(n)]));
+    return map[std::size_t(n)];
+  };
+  for (const auto& b : o.boundary)
+    for (Index n : b) id(n);
+  for (const Quad& q : o.quads) {
+    m.quads.push_back({id(q[0]), id(q[1]), id(q[2]), id(q[3])});
+    m.quad_tags.push_back(1);
+  }
+  for (std::size_t l = 0; l < o.boundary.size(); ++l) {
+    const auto& b = o.boundary[l];
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      m.segs.push_back({id(b[i]), id(b[(i + 1) % b.size()])});
+      m.seg_tags.push_back(d.loops[l].curve_tags[i]);
+    }
+  }
+  for (const auto& [tag, nm] : d.curve_names) m.names[{1, tag}] = nm;
+  return m;
+}
+
+}  // namespace
+
+QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options) {
+  if (domain.loops.empty()) throw InputError(domain.source + ": no boundary loops");
+  if (domain.segment_count() % 2)
+    throw InputError(domain.source + ": odd number of boundary segments (" +
+                     std::to_string(domain.segment_count()) +
+                     "); an all-quad mesh needs an even one");
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  Outcome o;
+  Domain2D aligned = domain;  // the domain as the outcome's boundary runs (rotated loops)
+  arena.execute([&] {
+    // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
+    // its own pieces fail.
+    QuadOptions first = options;
+    first.on_failure = nullptr;
+    try {
+      o = front2d::run_front(domain, fields, first);
+    } catch (const MeshingError& e) {
+      if (!options.fallback) throw;
+      if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
+      // Last resort: ILA at twice the size on every other boundary vertex, leftovers
+      // triangulated, everything split (see subdivide_coarse).
+      aligned = front2d::align_for_coarsening(domain);
+      const Domain2D coarse = front2d::coarsen(aligned);
+      const Outcome c = front2d::run_front(coarse, fields, first, 2.0, true);
+      if (std::getenv("ILA_DEBUG")) {
+        double a = 0;
+        for (const Quad& q : c.quads)
+          a += 0.5 * cross(c.nodes[std::size_t(q[2])] - c.nodes[std::size_t(q[0])],
+                           c.nodes[std::size_t(q[3])] - c.nodes[std::size_t(q[1])]);
+        std::fprintf(stderr, "coarse: %zu quads area %g of %g, %zu leftover\n", c.quads.size(), a,
+                     domain_area(coarse), c.leftover.size());
+      }
+      try {
+        o = front2d::subdivide_coarse(aligned, c);
+      } catch (const MeshingError& e2) {
+        if (options.on_failure) {
+          Outcome partial = c;
+          std::vector<std::vector<Vec2>> loops;
+          for (const auto& l : c.leftover) {
+            loops.emplace_back();
+            for (Index n : l) loops.back().push_back(c.nodes[std::size_t(n)]);
+          }
+          options.on_failure(assemble(coarse, partial), loops);
+        }
+        throw MeshingError(std::string(e.what()) +
+                           "; the subdivision closure failed too: " + e2.what());
+      }
+    }
+  });
+  QuadResult r;
+  r.mesh = assemble(aligned, o);
+  r.stats = o.stats;
+  if (o.stats.subdivision_closure) {
+    // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
+    // smoothing of the interior nodes (each accepted move raises the local minimum).
+    auto worst = [&] {
+      double w = 1;
+      for (const Quad& q : r.mesh.quads)
+        w = std::min(
+            w, fuzzy::quad_scaled_jacobian(
+                   {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
+                    xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
+      return w;
+    };
+    untangle_quads(r.mesh, 20);
+    if (worst() <= 0 && options.on_failure) options.on_failure(r.mesh, {});
+    if (worst() <= 0)
+      throw MeshingError(domain.source +
+                         ": the subdivision closure left an inverted quad that smoothing cannot "
+                         "untangle (a boundary bend sharper than its segments can follow)");
+  }
+  if (options.cleanup) {
+    const CleanupStats cs = cleanup_quads(r.mesh);
+    r.stats.cleanup_doublets = cs.doublets;
+    r.stats.cleanup_collapses = cs.collapses;
+    r.stats.cleanup_swaps = cs.swaps;
+    r.stats.cleanup_splits = cs.splits;
+  }
+  {
+    // Last guard of the contract "valid all-quad mesh or a clean error": the quads must tile the
+    // domain exactly (their signed areas add up to its area; an overlap or a gap - seen from the
+    // subdivision closure on tiny holes, fuzz_mesh_quad - fails here instead of being written).
+    double a = 0;
+    for (const Quad& q : r.mesh.quads)
+      a += 0.5 * cross(xy(r.mesh.nodes[std::size_t(q[2])]) - xy(r.mesh.nodes[std::size_t(q[0])]),
+                       xy(r.mesh.nodes[std::size_t(q[3])]) - xy(r.mesh.nodes[std::size_t(q[1])]));
+    const double want = domain_area(domain);
+    if (!(std::fabs(a - want) <= 1e-9 * std::fabs(want))) {
+      if (options.on_failure) options.on_failure(r.mesh, {});
+      throw MeshingError(domain.source + ": the quads made do not tile the domain (area " +
+                         std::to_string(a) + " of " + std::to_string(want) +
+                         "); the front and the subdivision closure both failed here");
+    }
+  }
+  if (options.smooth_iterations > 0)
+    r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
+  return r;
+}
+
+}  // namespace ila
