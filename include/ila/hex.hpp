@@ -82,4 +82,13 @@ std::size_t smooth_hexes(Mesh& mesh, Index first_free, int iterations);
 /// InputError for a mesh that is not planar with quads, height <= 0 or layers < 1.
 Mesh extrude_surface(const Mesh& planar, double height, int layers);
 
+/// A closed quad surface made by revolving a planar quad mesh (in the x-y plane) about the line
+/// x = axis_x: the 2-D point (x, y) at angle t goes to ((x - axis_x) cos t, (x - axis_x) sin t,
+/// y), i.e. the axis becomes the z axis. The boundary edges are swept through `angle_deg` in
+/// `slices` slices (tag 3). angle_deg = 360 closes the ring: no caps, a torus-like surface
+/// (genus 1 per boundary loop); below 360 the mesh itself is the start cap at t = 0 (tag 1) and
+/// the end cap at t = angle_deg (tag 2). Throws InputError for a mesh that is not planar with
+/// quads, a node on or across the axis, an angle outside (0, 360] or slices < 1 (< 3 for 360).
+Mesh revolve_surface(const Mesh& planar, double axis_x, double angle_deg, int slices);
+
 }  // namespace ila

@@ -12,10 +12,16 @@
 
 namespace ila {
 
-Mesh extrude_surface(const Mesh& planar, double height, int layers) {
-  if (!(height > 0) || !std::isfinite(height))
-    throw InputError(fmt::format("--height: must be a finite number > 0, got {:g}", height));
-  if (layers < 1) throw InputError(fmt::format("--layers: must be >= 1, got {}", layers));
+namespace {
+
+/// A planar quad mesh checked for sweeping: its quads counter-clockwise from +z and its boundary
+/// edges (a, b) with the domain on the left of a -> b.
+struct PlanarBoundary {
+  std::vector<Quad> quads;                        ///< the quads, counter-clockwise from +z
+  std::vector<std::pair<Index, Index>> boundary;  ///< boundary edges, domain on the left
+};
+
+PlanarBoundary planar_boundary(const Mesh& planar) {
   if (!planar.hexes.empty() || planar.quads.empty())
     throw InputError("not a planar quad mesh (needs quads and no hexes)");
   for (const Quad& q : planar.quads)
@@ -27,21 +33,50 @@ Mesh extrude_surface(const Mesh& planar, double height, int layers) {
   for (const Quad& q : planar.quads)
     for (int i = 0; i < 4; ++i)
       area += cross(xy(planar.nodes[q[i]]), xy(planar.nodes[q[(i + 1) % 4]]));
-  std::vector<Quad> quads = planar.quads;
+  PlanarBoundary pb;
+  pb.quads = planar.quads;
   if (area < 0)
-    for (Quad& q : quads) std::swap(q[1], q[3]);
+    for (Quad& q : pb.quads) std::swap(q[1], q[3]);
   for (const Vec3& p : planar.nodes)
     if (std::fabs(p.z) > 1e-9 * (1 + std::fabs(p.x) + std::fabs(p.y)))
       throw InputError("not a planar mesh (nodes off z = 0)");
   // Boundary edges: directed edges whose reverse is not used.
   std::map<std::pair<Index, Index>, int> directed;
-  for (const Quad& q : quads)
+  for (const Quad& q : pb.quads)
     for (int i = 0; i < 4; ++i) ++directed[{q[i], q[(i + 1) % 4]}];
-  std::vector<std::pair<Index, Index>> boundary;
   for (const auto& [e, n] : directed) {
     if (n > 1) throw InputError("not a conforming quad mesh (an edge used twice the same way)");
-    if (!directed.count({e.second, e.first})) boundary.push_back(e);
+    if (!directed.count({e.second, e.first})) pb.boundary.push_back(e);
   }
+  return pb;
+}
+
+/// Drop the nodes no quad uses (first use order) and set the tag names.
+void compact(Mesh& s, std::map<std::pair<int, int>, std::string> names) {
+  std::vector<Index> renum(s.nodes.size(), kNone);
+  std::vector<Vec3> kept;
+  for (Quad& q : s.quads)
+    for (Index& v : q) {
+      if (renum[v] == kNone) {
+        renum[v] = Index(kept.size());
+        kept.push_back(s.nodes[v]);
+      }
+      v = renum[v];
+    }
+  s.nodes = std::move(kept);
+  s.names = std::move(names);
+  s.normalise_tags();
+}
+
+}  // namespace
+
+Mesh extrude_surface(const Mesh& planar, double height, int layers) {
+  if (!(height > 0) || !std::isfinite(height))
+    throw InputError(fmt::format("--height: must be a finite number > 0, got {:g}", height));
+  if (layers < 1) throw InputError(fmt::format("--layers: must be >= 1, got {}", layers));
+  const PlanarBoundary pb = planar_boundary(planar);
+  const std::vector<Quad>& quads = pb.quads;
+  const auto& boundary = pb.boundary;
   // Nodes: layer k of node v is v + k * N (only boundary nodes are used in the middle layers,
   // unused ones are dropped at the end).
   const Index n = Index(planar.nodes.size());
@@ -63,20 +98,78 @@ Mesh extrude_surface(const Mesh& planar, double height, int layers) {
       s.quads.push_back({a + k * n, b + k * n, b + (k + 1) * n, a + (k + 1) * n});
       s.quad_tags.push_back(3);
     }
-  // Compact the nodes.
-  std::vector<Index> renum(s.nodes.size(), kNone);
-  std::vector<Vec3> kept;
-  for (Quad& q : s.quads)
-    for (Index& v : q) {
-      if (renum[v] == kNone) {
-        renum[v] = Index(kept.size());
-        kept.push_back(s.nodes[v]);
-      }
-      v = renum[v];
+  compact(s, {{{2, 1}, "bottom"}, {{2, 2}, "top"}, {{2, 3}, "side"}});
+  return s;
+}
+
+Mesh revolve_surface(const Mesh& planar, double axis_x, double angle_deg, int slices) {
+  if (!std::isfinite(axis_x))
+    throw InputError(fmt::format("--revolve-axis: must be a finite number, got {:g}", axis_x));
+  if (!(angle_deg > 0 && angle_deg <= 360))
+    throw InputError(fmt::format("--angle: must be in (0, 360] degrees, got {:g}", angle_deg));
+  const bool ring = angle_deg == 360;
+  if (slices < (ring ? 3 : 1))
+    throw InputError(
+        fmt::format("--slices: must be >= {} for this angle, got {}", ring ? 3 : 1, slices));
+  const PlanarBoundary pb = planar_boundary(planar);
+  // Radius x - axis_x: every node used must be strictly on one side of the axis.
+  double lo = INFINITY, hi = -INFINITY, extent = 0;
+  for (const Quad& q : pb.quads)
+    for (Index v : q) {
+      const double r = planar.nodes[v].x - axis_x;
+      lo = std::min(lo, r);
+      hi = std::max(hi, r);
+      extent = std::max(extent, std::fabs(r));
     }
-  s.nodes = std::move(kept);
-  s.names = {{{2, 1}, "bottom"}, {{2, 2}, "top"}, {{2, 3}, "side"}};
-  s.normalise_tags();
+  if (!(lo > 1e-9 * extent) && !(hi < -1e-9 * extent))
+    throw InputError(
+        "--revolve-axis: the mesh touches or crosses the axis (every node must be "
+        "on one side of it)");
+  // The mesh on the side x < axis_x is mirrored so that the radius is positive (the quads then
+  // run clockwise: the orientation is taken reversed).
+  const double side = lo > 0 ? 1.0 : -1.0;
+  std::vector<Quad> quads = pb.quads;
+  auto boundary = pb.boundary;
+  if (side < 0) {
+    for (Quad& q : quads) std::swap(q[1], q[3]);
+    for (auto& e : boundary) std::swap(e.first, e.second);
+  }
+  const Index n = Index(planar.nodes.size());
+  const int rings = ring ? slices : slices + 1;  // node layers (360: the last is the first)
+  Mesh s;
+  s.kind = MeshKind::Surface;
+  for (int k = 0; k < rings; ++k) {
+    const double t = angle_deg * M_PI / 180 * k / slices;
+    for (const Vec3& p : planar.nodes) {
+      const double r = side * (p.x - axis_x);
+      s.nodes.push_back({r * std::cos(t), r * std::sin(t), p.y});
+    }
+  }
+  // The 2-D normal +z maps to -t at t = 0 ((x, y) -> (x, z), x cross z = -y), so sweeping along
+  // +t is an extrusion along -z: the start cap is the mesh as given, the end cap reversed and
+  // a side face (a, a', b', b).
+  if (!ring) {
+    for (const Quad& q : quads) {
+      s.quads.push_back(q);
+      s.quad_tags.push_back(1);
+    }
+    for (const Quad& q : quads) {
+      const Index o = slices * n;
+      s.quads.push_back({q[0] + o, q[3] + o, q[2] + o, q[1] + o});
+      s.quad_tags.push_back(2);
+    }
+  }
+  for (int k = 0; k < slices; ++k) {
+    const Index a0 = k * n, a1 = ((k + 1) % rings) * n;
+    for (const auto& [a, b] : boundary) {
+      s.quads.push_back({a + a0, a + a1, b + a1, b + a0});
+      s.quad_tags.push_back(3);
+    }
+  }
+  if (ring)
+    compact(s, {{{2, 3}, "surface"}});
+  else
+    compact(s, {{{2, 1}, "start"}, {{2, 2}, "end"}, {{2, 3}, "side"}});
   return s;
 }
 
