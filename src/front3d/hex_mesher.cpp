@@ -9,9 +9,12 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "front3d/front.hpp"
+#include "front3d/ring_sweep.hpp"
 #include "front3d/surface_check.hpp"
 #include "front3d/sweep.hpp"
 #include "ila/error.hpp"
@@ -279,6 +282,86 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   return "";
 }
 
+/// Build the hexes of a ring sweep (front3d/ring_sweep.hpp) into res.mesh, slice by slice. The
+/// ring is cut open along meridian 0: the cross-section's faces there are on the front twice
+/// (both sides of the cut) and the last slice closes on them. Returns "" on success, else why
+/// the plan gives no valid mesh.
+std::string ring_hexes(const Front& fr, const front3d::RingPlan& plan, const HexOptions& o,
+                       HexResult& res, std::vector<HexTraceStep>& steps) {
+  Mesh& mesh = res.mesh;
+  front3d::RingSweepOptions ro;
+  ro.quad.threads = o.threads;
+  ro.quad.smooth_iterations = 20;
+  const Index first_new = Index(mesh.nodes.size());
+  const front3d::RingHexes rh = front3d::ring_sweep_hexes(fr, plan, ro, first_new);
+  if (!rh.why.empty()) return rh.why;
+  mesh.nodes.insert(mesh.nodes.end(), rh.nodes.begin(), rh.nodes.end());
+  std::unordered_map<std::array<Index, 4>, int, FaceHash> front;
+  for (const Quad& q : fr.faces) {
+    std::array<Index, 4> k = q;
+    std::sort(k.begin(), k.end());
+    ++front[k];
+  }
+  for (const front3d::RingHex& h : rh.hexes)
+    if (h.slice == 0) front[face_key(h.hex, 0)] += 2;
+  std::vector<char> known(mesh.nodes.size(), 0);
+  for (const Quad& q : fr.faces)
+    for (Index v : q) known[v] = 1;
+  const int slices = int(plan.meridian.size());
+  for (std::size_t step = 0; step < rh.hexes.size(); ++step) {
+    const front3d::RingHex& rhex = rh.hexes[step];
+    const Hex& h = rhex.hex;
+    std::array<bool, 6> on{};
+    for (int i = 0; i < 6; ++i) {
+      const auto key = face_key(h, i);
+      const auto it = front.find(key);
+      on[i] = it != front.end();
+      if (!on[i])
+        front[key] = 1;
+      else if (--it->second == 0)
+        front.erase(it);
+    }
+    int fresh = 0;
+    for (Index v : h)
+      if (!known[v]) {
+        known[v] = 1;
+        ++fresh;
+      }
+    const int p = pattern_index(on);
+    if (p < 9) ++res.stats.pattern[p];
+    mesh.hexes.push_back(h);
+    mesh.hex_tags.push_back(1);
+    if (o.trace) {
+      HexTraceStep t;
+      t.step = step;
+      t.face = rhex.face;
+      t.layer = rhex.slice;
+      t.pattern = p < 9 ? kHexPatternNames[p] : "none";
+      t.front_faces = int(std::count(on.begin(), on.end(), true));
+      t.new_nodes = fresh;
+      t.hex = h;
+      t.front_size = front.size();
+      steps.push_back(std::move(t));
+    }
+    if (o.progress && (step + 1) % rh.disk_quads == 0) o.progress(double(rhex.slice + 1) / slices);
+  }
+  mesh.normalise_tags();
+  res.stats.layers = slices;
+  res.stats.source_faces = rh.disk_quads;
+  res.stats.strategy =
+      fmt::format("rotational sweep, {} slices ({}-edge meridians, cross-section of {} quads)",
+                  slices, plan.meridian[0].size(), rh.disk_quads);
+  if (!front.empty())
+    return fmt::format("internal: {} faces left on the front after the ring sweep", front.size());
+  if (o.smooth_iterations > 0)
+    res.stats.smoothed_nodes = smooth_hexes(mesh, first_new, o.smooth_iterations);
+  const QualityReport q = check_mesh(mesh);
+  if (!q.valid)
+    return fmt::format("the sweep ({}) gives an invalid mesh: {}", res.stats.strategy,
+                       q.problems.empty() ? std::string("?") : q.problems.front());
+  return "";
+}
+
 }  // namespace
 
 HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o) {
@@ -345,8 +428,14 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     const std::string where = bodies > 1 ? fmt::format("body {} of {}: ", body + 1, bodies) : "";
     // Strategy: one shell -> prismatic sweep; a shell and one cavity -> two-shell sweep.
     front3d::SweepSearch search;
+    std::optional<front3d::RingSearch> ring;  // rotational sweep: a ring of slices, no caps
     if (bf.shells == 1) {
       search = front3d::find_prismatic_sweep(bf);
+      if (!search.plan) {
+        ring = front3d::find_ring_sweep(bf);
+        if (ring->structured && ring->plans.empty()) search.reason = ring->reason;
+        if (ring->plans.empty()) ring.reset();
+      }
     } else if (bf.shells == 2) {
       int inner = -1;
       for (int sh = 0; sh < 2; ++sh) {
@@ -370,7 +459,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     } else {
       search.reason = fmt::format("a body with {} cavities", bf.shells - 1);
     }
-    if (!search.plan) {
+    if (!search.plan && !ring) {
       if (search.mismatch)
         fail(o, fr, acc,
              fmt::format("{}sweep found but it cannot be closed: {}", where, search.reason));
@@ -380,23 +469,28 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
                        where, search.reason));
     }
     // The first plan whose hexes are all valid wins; the others are tried when one folds.
-    std::vector<const SweepPlan*> plans{&*search.plan};
+    std::vector<const SweepPlan*> plans;
+    if (search.plan) plans.push_back(&*search.plan);
     for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
     std::string why;
     bool done = false;
-    for (const SweepPlan* plan : plans) {
+    for (std::size_t k = 0; k < (ring ? ring->plans.size() : plans.size()); ++k) {
       HexResult attempt;
       attempt.mesh.kind = MeshKind::Volume;
       attempt.mesh.nodes = acc.nodes;
       attempt.mesh.quads = quads;
       attempt.mesh.normalise_tags();
       std::vector<HexTraceStep> steps;
-      why = sweep_hexes(bf, *plan, o, attempt, steps);
-      if (!why.empty()) continue;
+      const std::string w = ring ? ring_hexes(bf, ring->plans[k], o, attempt, steps)
+                                 : sweep_hexes(bf, *plans[k], o, attempt, steps);
+      if (!w.empty()) {
+        if (why.empty()) why = w;  // the likelier plan's reason
+        continue;
+      }
       if (o.trace)
         for (HexTraceStep& t : steps) {
           t.step += step_offset;
-          t.face = ids[t.face];
+          if (t.face != kNone) t.face = ids[t.face];
           o.trace(t);
         }
       step_offset += attempt.mesh.hexes.size();
@@ -411,6 +505,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       done = true;
       break;
     }
+    if (!done && ring && !ring->reason.empty()) why += "; " + ring->reason;
     if (!done) fail(o, fr, acc, where + why);
   }
   acc.hex_tags.assign(acc.hexes.size(), 1);

@@ -1,0 +1,392 @@
+// Ring sweep (see ring_sweep.hpp): recognition of a periodic quad grid by walking face strips,
+// the cross-section disk by 2-D ILA on the best-fit plane of one meridian, and the transport of
+// the disk around the ring by fitted similarity transforms plus blended residuals.
+#include "front3d/ring_sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "front3d/surface_check.hpp"
+#include "ila/domain.hpp"
+#include "ila/error.hpp"
+#include "ila/fields.hpp"
+#include "ila/quality.hpp"
+
+namespace ila::front3d {
+
+namespace {
+
+/// A face with the local edge index of its "-v" side: the face's edges, counter-clockwise from
+/// outside, are -v (r), +u (r + 1), +v (r + 2), -u (r + 3), and corner r is its (u, v) origin.
+struct Cell {
+  Index face = kNone;  ///< front face
+  int r = 0;           ///< local edge of the -v side
+  bool operator==(const Cell& o) const { return face == o.face && r == o.r; }
+};
+
+/// The cell across the +u side (dir 0) or the +v side (dir 1) of c, or {kNone} on an open edge.
+Cell step(const Front& fr, Cell c, int dir) {
+  const int e = (c.r + 1 + dir) % 4;
+  const Index g = fr.neighbour[c.face][e];
+  if (g == kNone) return {};
+  const int k = fr.neighbour_edge[c.face][e];
+  // Entering across g's -u side (k = r_g + 3) or its -v side (k = r_g).
+  return {g, dir == 0 ? (k + 1) % 4 : k};
+}
+
+/// Period of the walk from c along dir (steps until c again), 0 when it does not come back to
+/// c with the same orientation within `limit` steps.
+int period(const Front& fr, Cell c, int dir, std::size_t limit) {
+  Cell x = c;
+  for (std::size_t n = 1; n <= limit; ++n) {
+    x = step(fr, x, dir);
+    if (x.face == kNone) return 0;
+    if (x.face == c.face) return x.r == c.r ? int(n) : 0;
+  }
+  return 0;
+}
+
+/// Similarity transform x -> s R x + t.
+struct Similarity {
+  Eigen::Matrix3d rs = Eigen::Matrix3d::Identity();  ///< s R
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();       ///< translation
+  /// Image of p.
+  Vec3 operator()(Vec3 p) const {
+    const Eigen::Vector3d y = rs * Eigen::Vector3d(p.x, p.y, p.z) + t;
+    return {y.x(), y.y(), y.z()};
+  }
+};
+
+/// Least-squares similarity (rotation, uniform scale, translation) taking a[i] to b[i] (Umeyama
+/// 1991: SVD of the cross-covariance, with the reflection removed).
+Similarity fit_similarity(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  const std::size_t n = a.size();
+  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    ca += Eigen::Vector3d(a[i].x, a[i].y, a[i].z);
+    cb += Eigen::Vector3d(b[i].x, b[i].y, b[i].z);
+  }
+  ca /= double(n);
+  cb /= double(n);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  double var = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d x = Eigen::Vector3d(a[i].x, a[i].y, a[i].z) - ca;
+    const Eigen::Vector3d y = Eigen::Vector3d(b[i].x, b[i].y, b[i].z) - cb;
+    cov += y * x.transpose();
+    var += x.squaredNorm();
+  }
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(2, 2) = -1;
+  const Eigen::Matrix3d r = svd.matrixU() * d * svd.matrixV().transpose();
+  const double s = var > 0 ? (svd.singularValues().asDiagonal() * d).trace() / var : 1.0;
+  Similarity out;
+  out.rs = s * r;
+  out.t = cb - out.rs * ca;
+  return out;
+}
+
+/// Best-fit plane of points: centroid and an orthonormal basis (e1, e2) of the plane.
+struct Plane {
+  Vec3 origin;  ///< centroid of the points
+  Vec3 e1;      ///< first in-plane axis (largest spread)
+  Vec3 e2;      ///< second in-plane axis
+  /// Coordinates of p in the plane.
+  Vec2 to2d(Vec3 p) const { return {dot(p - origin, e1), dot(p - origin, e2)}; }
+  /// The point of the plane with coordinates q.
+  Vec3 to3d(Vec2 q) const { return origin + q.x * e1 + q.y * e2; }
+};
+
+Plane best_fit_plane(const std::vector<Vec3>& p) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Vec3& x : p) c += Eigen::Vector3d(x.x, x.y, x.z);
+  c /= double(p.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& x : p) {
+    const Eigen::Vector3d d = Eigen::Vector3d(x.x, x.y, x.z) - c;
+    cov += d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);  // eigenvalues ascending
+  const Eigen::Vector3d a = es.eigenvectors().col(2), b = es.eigenvectors().col(1);
+  Plane pl;
+  pl.origin = {c.x(), c.y(), c.z()};
+  pl.e1 = {a.x(), a.y(), a.z()};
+  pl.e2 = {b.x(), b.y(), b.z()};
+  return pl;
+}
+
+/// Mean length of the loop's edges (closed).
+double mean_loop_edge(const std::vector<Vec3>& p) {
+  double s = 0;
+  for (std::size_t j = 0; j < p.size(); ++j) s += norm(p[(j + 1) % p.size()] - p[j]);
+  return s / double(p.size());
+}
+
+}  // namespace
+
+RingSearch find_ring_sweep(const Front& fr) {
+  RingSearch out;
+  const std::size_t nf = fr.faces.size();
+  if (nf == 0 || fr.shells != 1) {
+    out.reason = "not one shell";
+    return out;
+  }
+  // A periodic quad grid has as many nodes as faces (Euler characteristic 0, genus 1).
+  std::vector<char> used(fr.nodes.size(), 0);
+  std::size_t nv = 0;
+  for (const Quad& q : fr.faces)
+    for (Index v : q) nv += used[v] ? 0 : (used[v] = 1);
+  if (nv != nf) {
+    out.reason = fmt::format("not a ring: Euler characteristic {}, a ring (torus) has 0",
+                             long(nv) - long(nf));
+    return out;
+  }
+  const Cell origin{0, 0};
+  const int mu = period(fr, origin, 0, nf), mv = period(fr, origin, 1, nf);
+  if (mu == 0 || mv == 0 || std::size_t(mu) * std::size_t(mv) != nf) {
+    out.reason =
+        "not a ring of structured slices (the face strips do not close into a "
+        "periodic grid)";
+    return out;
+  }
+  // grid[b * mu + a]: the cell a steps along u and b along v from the origin.
+  std::vector<Cell> grid(nf);
+  std::vector<char> seen(nf, 0);
+  Cell row = origin;
+  for (int b = 0; b < mv; ++b) {
+    Cell c = row;
+    for (int a = 0; a < mu; ++a) {
+      if (c.face == kNone || seen[c.face]) {
+        out.reason = "not a ring of structured slices (a face strip runs into itself)";
+        return out;
+      }
+      seen[c.face] = 1;
+      grid[std::size_t(b) * mu + a] = c;
+      c = step(fr, c, 0);
+    }
+    if (!(c == row)) {
+      out.reason = "not a ring of structured slices (face strips of different lengths)";
+      return out;
+    }
+    row = step(fr, row, 1);
+  }
+  auto cell = [&](int a, int b) { return grid[std::size_t((b % mv + mv) % mv) * mu + (a % mu)]; };
+  auto node = [&](int a, int b) {
+    const Cell c = cell(a, b);
+    return fr.faces[c.face][c.r];
+  };
+  // Consistency: +v steps land on the next row, and the grid's corners are shared as a grid's.
+  std::vector<char> node_seen(fr.nodes.size(), 0);
+  for (int b = 0; b < mv; ++b)
+    for (int a = 0; a < mu; ++a) {
+      const Cell c = cell(a, b);
+      const Quad& q = fr.faces[c.face];
+      if (!(step(fr, c, 1) == cell(a, b + 1)) || q[(c.r + 1) % 4] != node(a + 1, b) ||
+          q[(c.r + 3) % 4] != node(a, b + 1) || node_seen[q[c.r]]) {
+        out.reason = "not a ring of structured slices (a node is not of valence 4)";
+        return out;
+      }
+      node_seen[q[c.r]] = 1;
+    }
+  out.structured = true;
+  // The two edge families: loops along u (fixed b) and loops along v (fixed a).
+  for (int family = 0; family < 2; ++family) {
+    const int n = family == 0 ? mv : mu, m = family == 0 ? mu : mv;
+    RingPlan p;
+    p.forward = family == 0;
+    p.meridian.assign(std::size_t(n), std::vector<Index>(std::size_t(m)));
+    p.face.assign(std::size_t(n), std::vector<Index>(std::size_t(m)));
+    for (int s = 0; s < n; ++s)
+      for (int j = 0; j < m; ++j) {
+        const int a = family == 0 ? j : s, b = family == 0 ? s : j;
+        p.meridian[s][j] = node(a, b);
+        p.face[s][j] = cell(a, b).face;
+      }
+    if (n < 3 || m < 4 || m % 2 != 0) {
+      if (out.reason.empty() || m % 2 == 0)
+        out.reason = fmt::format(
+            "a ring of {} slices whose meridians have {} edges (needs >= 3 slices and an even "
+            "number >= 4 of edges per meridian)",
+            n, m);
+      continue;
+    }
+    out.plans.push_back(std::move(p));
+  }
+  // Likelier meridians first: the family with the shorter loops (a tube around a hole).
+  auto loop_length = [&](const RingPlan& p) {
+    double s = 0;
+    for (const auto& loop : p.meridian) {
+      std::vector<Vec3> x;
+      for (Index v : loop) x.push_back(fr.nodes[v]);
+      s += mean_loop_edge(x) * double(x.size());
+    }
+    return s / double(p.meridian.size());
+  };
+  if (out.plans.size() == 2 && loop_length(out.plans[1]) < loop_length(out.plans[0]))
+    std::swap(out.plans[0], out.plans[1]);
+  return out;
+}
+
+RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSweepOptions& o,
+                           Index first_new) {
+  RingHexes out;
+  const int n = int(plan.meridian.size()), m = int(plan.meridian[0].size());
+  std::vector<Vec3> loop0;
+  for (Index v : plan.meridian[0]) loop0.push_back(fr.nodes[v]);
+  const Plane pl = best_fit_plane(loop0);
+  std::vector<Vec2> p2(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j) p2[j] = pl.to2d(loop0[j]);
+  // The 2-D domain: counter-clockwise, so the loop order j is reversed when it runs clockwise.
+  const bool reversed = signed_area(p2) < 0;
+  Domain2D dom;
+  dom.source = "ring cross-section";
+  dom.loops.resize(1);
+  std::vector<int> j_of(static_cast<std::size_t>(m));  // domain point -> j
+  for (int i = 0; i < m; ++i) {
+    j_of[i] = reversed ? m - 1 - i : i;
+    dom.loops[0].points.push_back(p2[j_of[i]]);
+    dom.loops[0].curve_tags.push_back(1);
+  }
+  Box box{{INFINITY, INFINITY, 0}, {-INFINITY, -INFINITY, 0}};
+  for (const Vec2& q : p2) {
+    box.lo = {std::min(box.lo.x, q.x), std::min(box.lo.y, q.y), 0};
+    box.hi = {std::max(box.hi.x, q.x), std::max(box.hi.y, q.y), 0};
+  }
+  // The cross-section is meshed once for the whole ring: try a few interior sizes around the
+  // meridian's edge length and keep the mesh of best (min, then mean) scaled Jacobian.
+  const double h = mean_loop_edge(loop0);
+  Mesh disk;
+  double best_min = -INFINITY, best_mean = -INFINITY;
+  std::string first_error;
+  for (double factor : o.size_factors) {
+    Mesh cand;
+    try {
+      cand = mesh_quad(dom, Fields::constant(factor * h, box, 2), o.quad).mesh;
+    } catch (const std::runtime_error& e) {
+      if (first_error.empty()) first_error = e.what();
+      continue;
+    }
+    double lo = INFINITY, sum = 0;
+    for (const Quad& q : cand.quads) {
+      const double sj = quad_scaled_jacobian(corners(cand, q), Vec3{0, 0, 1});
+      lo = std::min(lo, sj);
+      sum += sj;
+    }
+    const double mean = sum / double(std::max<std::size_t>(1, cand.quads.size()));
+    if (lo > best_min || (lo == best_min && mean > best_mean)) {
+      best_min = lo;
+      best_mean = mean;
+      disk = std::move(cand);
+    }
+  }
+  if (disk.quads.empty()) {
+    out.why = fmt::format("the cross-section of meridian 0 cannot be meshed: {}",
+                          first_error.empty() ? std::string("no size to try") : first_error);
+    return out;
+  }
+  // Disk nodes: loop nodes (by their exact coordinates; the 2-D mesher never moves them) and
+  // interior nodes numbered 0..ni-1.
+  std::map<std::pair<double, double>, int> j_at;
+  for (int j = 0; j < m; ++j) j_at[{p2[j].x, p2[j].y}] = j;
+  std::vector<int> dj(disk.nodes.size(), -1), di(disk.nodes.size(), -1);
+  std::vector<Vec2> inner;
+  std::vector<char> hit(std::size_t(m), 0);
+  std::vector<char> in_use(disk.nodes.size(), 0);
+  for (const Quad& q : disk.quads)
+    for (Index v : q) in_use[v] = 1;
+  for (std::size_t v = 0; v < disk.nodes.size(); ++v) {
+    if (!in_use[v]) continue;
+    const auto it = j_at.find({disk.nodes[v].x, disk.nodes[v].y});
+    if (it != j_at.end() && !hit[it->second]) {
+      dj[v] = it->second;
+      hit[it->second] = 1;
+    } else {
+      di[v] = int(inner.size());
+      inner.push_back(xy(disk.nodes[v]));
+    }
+  }
+  if (std::count(hit.begin(), hit.end(), 1) != m) {
+    out.why = "the cross-section mesh does not keep the meridian's nodes as its boundary";
+    return out;
+  }
+  // Interior node u at meridian s: T_s(X_u) + sum_j w_uj r_sj, T_s the similarity fitted from
+  // the projected loop 0 to loop s and r_sj its residuals (inverse-distance weights, power 2).
+  const std::size_t ni = inner.size();
+  std::vector<Vec3> ref(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j) ref[j] = pl.to3d(p2[j]);
+  std::vector<double> w(ni * std::size_t(m));
+  for (std::size_t u = 0; u < ni; ++u) {
+    double sum = 0;
+    for (int j = 0; j < m; ++j) {
+      const Vec2 d = inner[u] - p2[j];
+      sum += w[u * m + j] = 1.0 / std::max(dot(d, d), 1e-300);
+    }
+    for (int j = 0; j < m; ++j) w[u * m + j] /= sum;
+  }
+  const Index base = first_new;
+  out.nodes.resize(std::size_t(n) * ni);
+  for (int s = 0; s < n; ++s) {
+    std::vector<Vec3> q(static_cast<std::size_t>(m));
+    for (int j = 0; j < m; ++j) q[j] = fr.nodes[plan.meridian[s][j]];
+    const Similarity t = fit_similarity(ref, q);
+    std::vector<Vec3> res(static_cast<std::size_t>(m));
+    for (int j = 0; j < m; ++j) res[j] = q[j] - t(ref[j]);
+    for (std::size_t u = 0; u < ni; ++u) {
+      Vec3 x = t(pl.to3d(inner[u]));
+      for (int j = 0; j < m; ++j) x = x + w[u * m + j] * res[j];
+      out.nodes[std::size_t(s) * ni + u] = x;
+    }
+  }
+  auto id = [&](int s, Index v) {
+    return dj[v] >= 0 ? plan.meridian[s][dj[v]] : base + Index(std::size_t(s) * ni + di[v]);
+  };
+  auto at = [&](int s, Index v) {
+    const Index i = id(s, v);
+    return i < base ? fr.nodes[i] : out.nodes[std::size_t(i - base)];
+  };
+  // Orientation: a disk quad's boundary edges must run with increasing j when the faces list
+  // the loops forward (then the hex side (0 1 5 4) is the input face as given), else against.
+  std::vector<Quad> quads = disk.quads;
+  if (reversed == plan.forward)
+    for (Quad& q : quads) std::swap(q[1], q[3]);
+  out.disk_quads = quads.size();
+  // The meridian test: the disk of a meridian lies inside the solid, that of a longitude (a loop
+  // around the hole) does not.
+  const std::size_t tests = std::min<std::size_t>(quads.size(), std::size_t(o.min_inside_tests));
+  for (std::size_t k = 0; k < tests; ++k) {
+    const Quad& q = quads[k * quads.size() / tests];
+    const Vec3 c = 0.25 * (at(0, q[0]) + at(0, q[1]) + at(0, q[2]) + at(0, q[3]));
+    if (!point_inside(c, fr.nodes, fr.faces)) {
+      out.why = "the loops are not meridians (their disk leaves the solid)";
+      return out;
+    }
+  }
+  for (int s = 0; s < n; ++s) {
+    const int t = (s + 1) % n;
+    for (const Quad& q : quads) {
+      RingHex rh;
+      rh.slice = s;
+      for (int i = 0; i < 4; ++i) {
+        rh.hex[i] = id(s, q[i]);
+        rh.hex[i + 4] = id(t, q[i]);
+        const Index a = q[i], b = q[(i + 1) % 4];
+        if (rh.face == kNone && dj[a] >= 0 && dj[b] >= 0) {
+          const int ja = dj[a], jb = dj[b];
+          if ((ja + 1) % m == jb) rh.face = plan.face[s][ja];
+          if ((jb + 1) % m == ja) rh.face = plan.face[s][jb];
+        }
+      }
+      out.hexes.push_back(rh);
+    }
+  }
+  return out;
+}
+
+}  // namespace ila::front3d

@@ -1,0 +1,76 @@
+// Rotational (ring) sweep: directional creation priority (paper section 3.5 (2)) around a hole.
+// A one-shell front of genus 1 whose quads form a closed ring of n slices between meridian loops
+// (a torus made by revolving a cross-section's boundary, or any ring with the same structure:
+// a periodic n x m grid of quads, every node of valence 4) is cut open along one meridian, the
+// cross-section disk bounded by it is meshed with the 2-D ILA mesher, and the disk is carried
+// slice by slice around the ring; the last slice closes on the first. Every input quad is kept.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "front3d/front.hpp"
+#include "ila/hex.hpp"
+#include "ila/quad.hpp"
+
+namespace ila::front3d {
+
+/// A ring found on a front: the meridian loops in order around the ring.
+struct RingPlan {
+  /// meridian[s][j]: node j of meridian loop s (s = 0..n-1 around the ring, j = 0..m-1 around
+  /// the tube). Nodes with the same j lie on one longitude line; the input face between
+  /// meridians s and s+1 (mod n) at j is (meridian[s][j], meridian[s][j+1], meridian[s+1][j+1],
+  /// meridian[s+1][j]) up to orientation.
+  std::vector<std::vector<Index>> meridian;
+  /// face[s][j]: front face between meridians s and s + 1 (mod n) and longitudes j and j + 1.
+  std::vector<std::vector<Index>> face;
+  /// True when that face lists (meridian[s][j], meridian[s][j+1], ...) counter-clockwise from
+  /// outside, i.e. the loop order j runs with the outward orientation of slice s.
+  bool forward = true;
+};
+
+/// Outcome of a search: the candidate plans (both edge families of the grid, the likelier
+/// meridian family first), or the reason none was found.
+struct RingSearch {
+  std::vector<RingPlan> plans;  ///< candidates, tried in order
+  std::string reason;           ///< why not, or why a family is no candidate (may be empty)
+  bool structured = false;      ///< the front is a periodic quad grid (a ring) at all
+};
+
+/// Look for a ring of slices on a one-shell front (see the file comment).
+RingSearch find_ring_sweep(const Front& front);
+
+/// Parameters of a ring sweep (no global state).
+struct RingSweepOptions {
+  QuadOptions quad;  ///< 2-D ILA options for the cross-section disk
+  /// Interior sizes tried for the cross-section, as factors of the meridian's mean edge; the
+  /// mesh of best min (then mean) scaled Jacobian is kept.
+  std::vector<double> size_factors{1.0, 0.8, 1.25};
+  int min_inside_tests = 8;  ///< disk nodes tested to lie inside the solid (the meridian test)
+};
+
+/// One hex of a ring sweep with its bookkeeping, in creation order.
+struct RingHex {
+  Hex hex{};           ///< node ids (VTK order: bottom on meridian s, top on meridian s + 1)
+  int slice = 0;       ///< slice s
+  Index face = kNone;  ///< front face the hex lies on (boundary hexes), else kNone
+};
+
+/// Result of building the hexes of one plan.
+struct RingHexes {
+  std::vector<Vec3> nodes;     ///< new nodes (appended after the front's nodes, in this order)
+  std::vector<RingHex> hexes;  ///< the hexes
+  std::size_t disk_quads = 0;  ///< quads of the cross-section mesh
+  std::string why;             ///< non-empty when the plan cannot be swept (the reason)
+};
+
+/// Mesh the cross-section disk of meridian 0 (2-D ILA on its best-fit plane, the loop's nodes
+/// kept as the boundary; best of options.size_factors) and carry its interior nodes to every
+/// meridian by the similarity transform fitted to the loops (Umeyama) plus an inverse-distance
+/// blend of the loops' residuals (exact for a revolved or scaled cross-section); build the hexes
+/// slice by slice. New nodes get the ids first_new, first_new + 1, ... (first_new >= the front's
+/// node count).
+RingHexes ring_sweep_hexes(const Front& front, const RingPlan& plan,
+                           const RingSweepOptions& options, Index first_new);
+
+}  // namespace ila::front3d
