@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # `ila hex` on example surfaces built with the project itself, as a user would:
 #   ila quad GEOMETRY -> ila extrude-surface -> ila hex -> meshcheck --boundary SURFACE,
-# plus the two-shell example examples/box-cavity.obj and `ila refine` (1 -> 8) of a hex mesh.
+# plus the two-shell example examples/box-cavity.obj, a torus (the disk's boundary revolved by
+# `ila extrude-surface --revolve-axis`, meshed by the rotational sweep) and `ila refine` (1 -> 8)
+# of hex meshes (the cylinder and the subway station, the paper's Figure 13 (e) -> (f)).
 # Asserted: every step exits 0; meshcheck says VALID with every input quad kept; `ila check`
 # agrees (verdict, hex count, min/mean scaled Jacobian within 1e-6); the volume is the 2-D area
 # times the height (1e-9 relative); the report's hex count and strategy; the hexes' min scaled
@@ -21,6 +23,7 @@ PRISMATIC=(
   "plate-with-hole|$ex/plate-with-hole.geo|--smooth 20|2|3|0.5"
   "spur-gear|$ex/spur-gear.json|--smooth 10|4|4|0.5"
   "httr-block|$ex/httr-block.geo|--smooth 10|10|5|0.5"
+  "subway-station|$ex/subway-station.geo|--smooth 20|48|24|0.5"
 )
 fail=0
 failed=()
@@ -118,25 +121,61 @@ else
   echo "FAIL box-cavity: ila hex"; cat "$d/hex.txt"; fail=1; failed+=(box-cavity)
 fi
 
-# ila refine on a hex mesh: 1 -> 8, still valid, boundary quads 1 -> 4. And determinism: the
-# same surface meshed again (with --threads 1) gives a byte-identical file.
+# Torus: the boundary of the cylinder's disk (radius 5) revolved about x = -10 in 40 slices;
+# the rotational sweep meshes the cross-section with 2-D ILA and carries it around the ring.
+# Asserted as above, plus the strategy and the volume = the surface's enclosed volume.
+d=$ILA_TMP/torus
+rm -rf "$d"
+mkdir -p "$d"
+if "$ILA" quad "$ex/disk.geo" -o "$d/m2d.msh" --size 1.0 --smooth 30 >"$d/quad.txt" 2>&1 &&
+    "$ILA" extrude-surface "$d/m2d.msh" -o "$d/surf.vtu" --revolve-axis -10 --slices 40 \
+      >"$d/extrude.txt" 2>&1 &&
+    "$PY" "$MESHCHECK" "$d/surf.vtu" --json "$d/surf.json" >"$d/surf-check.txt" 2>&1 &&
+    "$ILA" hex "$d/surf.vtu" -o "$d/hex.vtu" --report "$d/r.json" >"$d/hex.txt" 2>&1; then
+  referee torus "$d" "$d/surf.vtu" "$d/hex.vtu" 0.5 || { fail=1; failed+=(torus); }
+  "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=(torus); }
+import json, sys
+d = sys.argv[1]
+m, s, r = (json.load(open(f"{d}/{f}.json")) for f in ("m", "surf", "r"))
+want = s.get("enclosed_volume", s.get("volume"))
+errs = []
+if not r["strategy"].startswith("rotational sweep, 40 slices"):
+    errs.append(f"strategy {r['strategy']!r}")
+if want is None or abs(m["volume"] - want) > 1e-9 * abs(want):
+    errs.append(f"volume {m['volume']!r} is not the surface's enclosed volume {want!r}")
+for e in errs:
+    print(f"FAIL torus: {e}")
+sys.exit(1 if errs else 0)
+PYEOF
+else
+  echo "FAIL torus: ila quad / extrude-surface --revolve-axis / meshcheck / ila hex"
+  tail -3 "$d"/*.txt; fail=1; failed+=(torus)
+fi
+
+# ila refine on hex meshes: 1 -> 8, still valid, boundary quads 1 -> 4, same volume (the subway
+# station's coarse mesh refined as in the paper's Figure 13 (f)). And determinism: the cylinder
+# meshed again (with --threads 1) gives a byte-identical file.
 d=$ILA_TMP/cylinder
 if [ -f "$d/hex.vtu" ]; then
   "$ILA" hex "$d/surf.vtu" -o "$d/again.vtu" --threads 1 -q &&
     cmp -s "$d/hex.vtu" "$d/again.vtu" && echo "  deterministic: yes" ||
     { echo "FAIL determinism: $d/hex.vtu and $d/again.vtu differ"; fail=1; }
-  "$ILA" refine "$d/hex.vtu" -o "$d/fine.vtu" >/dev/null 2>&1 || { echo "FAIL refine"; fail=1; }
-  "$PY" "$MESHCHECK" "$d/fine.vtu" --json "$d/fine.json" >/dev/null 2>&1 || { echo "FAIL refine: meshcheck"; fail=1; }
-  "$PY" - "$d" <<'PYEOF' || fail=1
+fi
+for name in cylinder subway-station; do
+  d=$ILA_TMP/$name
+  [ -f "$d/hex.vtu" ] || continue
+  "$ILA" refine "$d/hex.vtu" -o "$d/fine.vtu" >/dev/null 2>&1 || { echo "FAIL refine $name"; fail=1; }
+  "$PY" "$MESHCHECK" "$d/fine.vtu" --json "$d/fine.json" >/dev/null 2>&1 || { echo "FAIL refine $name: meshcheck"; fail=1; }
+  "$PY" - "$d" "$name" <<'PYEOF' || fail=1
 import json, sys
-d = sys.argv[1]
+d, name = sys.argv[1:]
 a, b = json.load(open(f"{d}/m.json")), json.load(open(f"{d}/fine.json"))
 ok = b["valid"] and b["elements"] == 8 * a["elements"] and b["boundary_quads"] == 4 * a["boundary_quads"] \
     and abs(b["volume"] - a["volume"]) < 1e-9 * a["volume"]
-print(f"  refine: {a['elements']} -> {b['elements']} hexes, min SJ {b['scaled_jacobian']['min']:.3f}" + ("" if ok else "  FAIL"))
+print(f"  refine {name}: {a['elements']} -> {b['elements']} hexes, min SJ {b['scaled_jacobian']['min']:.3f}" + ("" if ok else "  FAIL"))
 sys.exit(0 if ok else 1)
 PYEOF
-fi
+done
 
 [ $fail = 0 ] && echo "hex_examples: all passed" || echo "hex_examples: FAILED: ${failed[*]:-refine}"
 exit $fail
