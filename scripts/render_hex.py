@@ -2,7 +2,7 @@
 """Render a clipped view of a hex mesh to PNG (pictures of the `ila hex` examples).
 
     /usr/bin/python3 scripts/render_hex.py MESH.vtu -o out.png [--normal x,y,z] [--offset 0]
-        [--view AZIMUTH,ELEVATION] [--title TEXT] [--size W,H] [--dpi 100]
+        [--view AZIMUTH,ELEVATION] [--up x,y,z] [--title TEXT] [--size W,H] [--dpi 110]
 
 The hexes whose centroid lies on the negative side of the clipping plane (normal `--normal`,
 through the bounding-box centre shifted by `--offset` times the half-extent along the normal)
@@ -76,21 +76,28 @@ def clipped_faces(pts, hexes, normal, offset):
     return faces, cut
 
 
-def camera(azimuth, elevation):
-    """Orthonormal view basis (right, up, towards the viewer) for angles in degrees."""
+def camera(azimuth, elevation, up):
+    """Orthonormal view basis (right, up, towards the viewer) for angles in degrees about the
+    model's vertical `up` (azimuth 0 looks from the first horizontal axis: x for up = z, z for
+    up = y, y for up = x)."""
+    up = up / np.linalg.norm(up)
+    axes = np.eye(3)
+    h1 = axes[(int(np.argmax(np.abs(up))) + 1) % 3]
+    h1 = h1 - (h1 @ up) * up
+    h1 /= np.linalg.norm(h1)
+    h2 = np.cross(up, h1)
     a, e = np.radians(azimuth), np.radians(elevation)
-    eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
-    up = np.array([0.0, 0.0, 1.0])
+    eye = np.cos(e) * (np.cos(a) * h1 + np.sin(a) * h2) + np.sin(e) * up
     right = np.cross(up, eye)
     if np.linalg.norm(right) < 1e-9:
-        right = np.array([1.0, 0.0, 0.0])
+        right = h2
     right /= np.linalg.norm(right)
     return right, np.cross(eye, right), eye
 
 
-def render(pts, faces, cut, view, title, size, dpi):
+def render(pts, faces, cut, view, up, title, size, dpi):
     """Figure with the faces drawn in painter's order, back faces culled."""
-    right, up, eye = camera(*view)
+    right, up, eye = camera(view[0], view[1], up)
     p = pts[faces]  # k x 4 x 3
     nrm = np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 1])
     nrm /= np.maximum(np.linalg.norm(nrm, axis=1), 1e-300)[:, None]
@@ -145,6 +152,7 @@ def main():
     ap.add_argument("--offset", type=float, default=0.0,
                     help="plane shift along the normal in half-extents (default 0: the centre)")
     ap.add_argument("--view", default="-60,25", help="azimuth,elevation in degrees")
+    ap.add_argument("--up", default="0,0,1", help="the model's vertical (default 0,0,1)")
     ap.add_argument("--title", default="", help="caption above the picture")
     ap.add_argument("--size", default="5,3.6", help="figure size in inches (default 5,3.6)")
     ap.add_argument("--dpi", type=int, default=110, help="resolution (default 110)")
@@ -153,7 +161,8 @@ def main():
     faces, cut = clipped_faces(pts, hexes, vector(a.normal), a.offset)
     if len(faces) == 0:
         raise SystemExit("render_hex: the clipping plane keeps no hex")
-    fig = render(pts, faces, cut, tuple(vector(a.view)), a.title, tuple(vector(a.size)), a.dpi)
+    fig = render(pts, faces, cut, tuple(vector(a.view)), vector(a.up), a.title,
+                 tuple(vector(a.size)), a.dpi)
     save_png(fig, a.output, a.dpi)
     print(f"render_hex: {len(hexes)} hexes, {len(faces)} faces drawn -> {a.output}")
 
