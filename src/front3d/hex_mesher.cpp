@@ -283,7 +283,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
 }
 
 /// Build the hexes of a ring sweep (front3d/ring_sweep.hpp) into res.mesh, slice by slice. The
-/// ring is cut open along meridian 0: the cross-section's faces there are on the front twice
+/// ring is cut open at the cross-section's meridian: its faces there are on the front twice
 /// (both sides of the cut) and the last slice closes on them. Returns "" on success, else why
 /// the plan gives no valid mesh.
 std::string ring_hexes(const Front& fr, const front3d::RingPlan& plan, const HexOptions& o,
@@ -431,11 +431,11 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     std::optional<front3d::RingSearch> ring;  // rotational sweep: a ring of slices, no caps
     if (bf.shells == 1) {
       search = front3d::find_prismatic_sweep(bf);
-      if (!search.plan) {
-        ring = front3d::find_ring_sweep(bf);
-        if (ring->structured && ring->plans.empty()) search.reason = ring->reason;
-        if (ring->plans.empty()) ring.reset();
-      }
+      // Rings are tried after the prismatic plans (a ring with flat caps is both).
+      ring = front3d::find_ring_sweep(bf);
+      if (!search.plan && !search.mismatch && ring->genus_one && ring->plans.empty())
+        search.reason = ring->reason;
+      if (ring->plans.empty()) ring.reset();
     } else if (bf.shells == 2) {
       int inner = -1;
       for (int sh = 0; sh < 2; ++sh) {
@@ -474,15 +474,17 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
     std::string why;
     bool done = false;
-    for (std::size_t k = 0; k < (ring ? ring->plans.size() : plans.size()); ++k) {
+    const std::size_t rings = ring ? ring->plans.size() : 0;
+    for (std::size_t k = 0; k < plans.size() + rings; ++k) {
       HexResult attempt;
       attempt.mesh.kind = MeshKind::Volume;
       attempt.mesh.nodes = acc.nodes;
       attempt.mesh.quads = quads;
       attempt.mesh.normalise_tags();
       std::vector<HexTraceStep> steps;
-      const std::string w = ring ? ring_hexes(bf, ring->plans[k], o, attempt, steps)
-                                 : sweep_hexes(bf, *plans[k], o, attempt, steps);
+      const std::string w = k < plans.size()
+                                ? sweep_hexes(bf, *plans[k], o, attempt, steps)
+                                : ring_hexes(bf, ring->plans[k - plans.size()], o, attempt, steps);
       if (!w.empty()) {
         if (why.empty()) why = w;  // the likelier plan's reason
         continue;

@@ -95,9 +95,10 @@ Similarity fit_similarity(const std::vector<Vec3>& a, const std::vector<Vec3>& b
 
 /// Best-fit plane of points: centroid and an orthonormal basis (e1, e2) of the plane.
 struct Plane {
-  Vec3 origin;  ///< centroid of the points
-  Vec3 e1;      ///< first in-plane axis (largest spread)
-  Vec3 e2;      ///< second in-plane axis
+  Vec3 origin;          ///< centroid of the points
+  Vec3 e1;              ///< first in-plane axis (largest spread)
+  Vec3 e2;              ///< second in-plane axis
+  double flatness = 0;  ///< smallest / total variance of the points (0 = exactly planar)
   /// Coordinates of p in the plane.
   Vec2 to2d(Vec3 p) const { return {dot(p - origin, e1), dot(p - origin, e2)}; }
   /// The point of the plane with coordinates q.
@@ -119,6 +120,8 @@ Plane best_fit_plane(const std::vector<Vec3>& p) {
   pl.origin = {c.x(), c.y(), c.z()};
   pl.e1 = {a.x(), a.y(), a.z()};
   pl.e2 = {b.x(), b.y(), b.z()};
+  const double total = es.eigenvalues().sum();
+  pl.flatness = total > 0 ? std::max(0.0, es.eigenvalues()(0)) / total : 0;
   return pl;
 }
 
@@ -148,6 +151,7 @@ RingSearch find_ring_sweep(const Front& fr) {
                              long(nv) - long(nf));
     return out;
   }
+  out.genus_one = true;
   const Cell origin{0, 0};
   const int mu = period(fr, origin, 0, nf), mv = period(fr, origin, 1, nf);
   if (mu == 0 || mv == 0 || std::size_t(mu) * std::size_t(mv) != nf) {
@@ -234,12 +238,22 @@ RingSearch find_ring_sweep(const Front& fr) {
   return out;
 }
 
-RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSweepOptions& o,
-                           Index first_new) {
+namespace {
+
+/// The ring sweep with the cross-section at meridian `start` (the ring renumbered from there).
+RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, const RingSweepOptions& o,
+                     Index first_new) {
   RingHexes out;
-  const int n = int(plan.meridian.size()), m = int(plan.meridian[0].size());
-  std::vector<Vec3> loop0;
-  for (Index v : plan.meridian[0]) loop0.push_back(fr.nodes[v]);
+  const int n = int(given.meridian.size()), m = int(given.meridian[0].size());
+  auto loop_at = [&](int s) {
+    std::vector<Vec3> x;
+    for (Index v : given.meridian[s]) x.push_back(fr.nodes[v]);
+    return x;
+  };
+  RingPlan plan = given;
+  std::rotate(plan.meridian.begin(), plan.meridian.begin() + start, plan.meridian.end());
+  std::rotate(plan.face.begin(), plan.face.begin() + start, plan.face.end());
+  const std::vector<Vec3> loop0 = loop_at(start);
   const Plane pl = best_fit_plane(loop0);
   std::vector<Vec2> p2(static_cast<std::size_t>(m));
   for (int j = 0; j < m; ++j) p2[j] = pl.to2d(loop0[j]);
@@ -287,7 +301,7 @@ RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSwee
     }
   }
   if (disk.quads.empty()) {
-    out.why = fmt::format("the cross-section of meridian 0 cannot be meshed: {}",
+    out.why = fmt::format("the ring's cross-section cannot be meshed: {}",
                           first_error.empty() ? std::string("no size to try") : first_error);
     return out;
   }
@@ -387,6 +401,62 @@ RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSwee
     }
   }
   return out;
+}
+
+/// Worst and mean scaled Jacobian of the hexes of a ring sweep.
+std::pair<double, double> ring_quality(const Front& fr, const RingHexes& r, Index first_new) {
+  double lo = INFINITY, sum = 0;
+  for (const RingHex& h : r.hexes) {
+    HexCorners x;
+    for (int i = 0; i < 8; ++i)
+      x[i] = h.hex[i] < first_new ? fr.nodes[h.hex[i]] : r.nodes[std::size_t(h.hex[i] - first_new)];
+    const double sj = hex_scaled_jacobian(x);
+    lo = std::min(lo, sj);
+    sum += sj;
+  }
+  return {lo, sum / double(std::max<std::size_t>(1, r.hexes.size()))};
+}
+
+}  // namespace
+
+RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSweepOptions& o,
+                           Index first_new) {
+  // Where to cut: the flattest meridian (a perturbed ring's loops are not planar; the flattest
+  // projects best) and cross_sections - 1 more spread around the ring; the sweep of best worst
+  // (then mean) scaled Jacobian wins, the first in this order on ties. Even on an exact solid of
+  // revolution the cuts differ: the 2-D front starts from another place of the projected loop.
+  const int n = int(plan.meridian.size());
+  std::vector<int> starts;
+  double flattest = INFINITY;
+  for (int s = 0; s < n; ++s) {
+    std::vector<Vec3> x;
+    for (Index v : plan.meridian[s]) x.push_back(fr.nodes[v]);
+    const double f = best_fit_plane(x).flatness;
+    if (f < flattest - 1e-12) {
+      flattest = f;
+      starts.assign(1, s);
+    }
+  }
+  const int more = std::max(0, o.cross_sections - 1);
+  for (int k = 0; k < more; ++k) {
+    const int s = (starts[0] + (k + 1) * n / (more + 1)) % n;
+    if (std::find(starts.begin(), starts.end(), s) == starts.end()) starts.push_back(s);
+  }
+  RingHexes best;
+  std::pair<double, double> best_q{-INFINITY, -INFINITY};
+  for (int s : starts) {
+    RingHexes r = sweep_from(fr, plan, s, o, first_new);
+    if (!r.why.empty()) {
+      if (best.hexes.empty() && best.why.empty()) best.why = r.why;
+      continue;
+    }
+    const auto q = ring_quality(fr, r, first_new);
+    if (q > best_q) {
+      best_q = q;
+      best = std::move(r);
+    }
+  }
+  return best;
 }
 
 }  // namespace ila::front3d

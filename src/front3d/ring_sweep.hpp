@@ -35,6 +35,7 @@ struct RingSearch {
   std::vector<RingPlan> plans;  ///< candidates, tried in order
   std::string reason;           ///< why not, or why a family is no candidate (may be empty)
   bool structured = false;      ///< the front is a periodic quad grid (a ring) at all
+  bool genus_one = false;       ///< Euler characteristic 0: a ring solid, structured or not
 };
 
 /// Look for a ring of slices on a one-shell front (see the file comment).
@@ -46,13 +47,16 @@ struct RingSweepOptions {
   /// Interior sizes tried for the cross-section, as factors of the meridian's mean edge; the
   /// mesh of best min (then mean) scaled Jacobian is kept.
   std::vector<double> size_factors{1.0, 0.8, 1.25};
-  int min_inside_tests = 8;  ///< disk nodes tested to lie inside the solid (the meridian test)
+  int min_inside_tests = 8;  ///< disk quads tested to lie inside the solid (the meridian test)
+  /// Meridians tried as the cross-section (the flattest, then spread around the ring); the
+  /// sweep of best worst (then mean) hex scaled Jacobian is kept.
+  int cross_sections = 4;
 };
 
 /// One hex of a ring sweep with its bookkeeping, in creation order.
 struct RingHex {
   Hex hex{};           ///< node ids (VTK order: bottom on meridian s, top on meridian s + 1)
-  int slice = 0;       ///< slice s
+  int slice = 0;       ///< slice s, counted from the cross-section's meridian
   Index face = kNone;  ///< front face the hex lies on (boundary hexes), else kNone
 };
 
@@ -64,12 +68,13 @@ struct RingHexes {
   std::string why;             ///< non-empty when the plan cannot be swept (the reason)
 };
 
-/// Mesh the cross-section disk of meridian 0 (2-D ILA on its best-fit plane, the loop's nodes
-/// kept as the boundary; best of options.size_factors) and carry its interior nodes to every
-/// meridian by the similarity transform fitted to the loops (Umeyama) plus an inverse-distance
-/// blend of the loops' residuals (exact for a revolved or scaled cross-section); build the hexes
-/// slice by slice. New nodes get the ids first_new, first_new + 1, ... (first_new >= the front's
-/// node count).
+/// Mesh the cross-section disk of a meridian (2-D ILA on its best-fit plane, the loop's nodes
+/// kept as the boundary; best of options.size_factors; best of options.cross_sections
+/// meridians) and carry its interior nodes to
+/// every meridian by the similarity transform fitted to the loops (Umeyama) plus an
+/// inverse-distance blend of the loops' residuals (exact for a revolved or scaled cross-section);
+/// build the hexes slice by slice. New nodes get the ids first_new, first_new + 1, ... (first_new
+/// >= the front's node count).
 RingHexes ring_sweep_hexes(const Front& front, const RingPlan& plan,
                            const RingSweepOptions& options, Index first_new);
 

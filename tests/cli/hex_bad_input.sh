@@ -4,8 +4,8 @@
 #     quad, odd quad count, self-intersection, a hex mesh, a bad output name): exit 2, one line
 #     "ila: error: FILE: problem" naming the file, no output file;
 #   - an inward surface: exit 0 with a one-line warning, and the mesh is valid;
-#   - surfaces no strategy handles (a sphere, three shells) and a prism whose target cap does
-#     not match its source cap: exit 1, one line "ila: meshing failed: ...", no output file,
+#   - surfaces no strategy handles (a sphere, three shells, rings whose meridians differ in edge
+#     count or are odd) and a prism whose target cap does not match its source cap: exit 1, one line "ila: meshing failed: ...", no output file,
 #     --dump-on-failure writes the front.
 set -uo pipefail
 : "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
@@ -103,6 +103,33 @@ qo = [[C, B[(i + 2) % 8], B[i + 1], B[i]] for i in range(0, 8, 2)]
 qo += [[T[0], T[1], T[2], T[3]], [U, T[3], T[4], T[5]], [U, T[5], T[6], T[7]], [U, T[7], T[0], T[3]]]
 qo += [[B[i], B[(i + 1) % 8], T[(i + 1) % 8], T[i]] for i in range(8)]
 write("mismatched-caps.obj", no, qo)
+# Rings (torus-like, genus 1) the rotational sweep refuses: meridian loops of 4, 6, 6, 6, 6, 4,
+# 4, 4 edges (the 4 -> 6 slices need a fan quad: no ring of structured slices), and a torus of
+# 6 slices with 5-edge meridians (an odd cross-section boundary cannot be all-quad).
+def ring(counts):
+    nodes, loops, quads = [], [], []
+    for i, c in enumerate(counts):
+        t = 2 * math.pi * i / len(counts)
+        deg = [0, 90, 180, 270] if c == 4 else [0, 90, 180, 240, 270, 300] if c == 6 else \
+            [360 * j / c for j in range(c)]
+        loops.append([])
+        for a in deg:
+            ph = math.radians(a)
+            rho = 3 + math.cos(ph)
+            loops[-1].append(len(nodes))
+            nodes.append((rho * math.cos(t), rho * math.sin(t), math.sin(ph)))
+    for i in range(len(counts)):
+        a, b = loops[i], loops[(i + 1) % len(counts)]
+        if len(a) == len(b):
+            quads += [[a[j], b[j], b[(j + 1) % len(a)], a[(j + 1) % len(a)]] for j in range(len(a))]
+            continue
+        lo, hi, rev = (a, b, False) if len(a) == 4 else (b, a, True)
+        tq = [[lo[0], hi[0], hi[1], lo[1]], [lo[1], hi[1], hi[2], lo[2]], [lo[2], hi[2], hi[3], lo[3]],
+              [lo[3], hi[3], hi[4], hi[5]], [lo[3], hi[5], hi[0], lo[0]]]
+        quads += [[x[0], x[3], x[2], x[1]] if rev else x for x in tq]
+    return nodes, quads
+write("ring-mixed-meridians.obj", *ring([4, 6, 6, 6, 6, 4, 4, 4]))
+write("ring-odd-meridians.obj", *ring([5] * 6))
 PYEOF
 # Mixed elements: a closed surface of 4 triangles (a tetrahedron's boundary) and one stray quad.
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 5 5 5\nv 6 5 5\nv 6 6 5\nv 5 6 5\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\nf 5 6 7 8\n' >mixed.obj
@@ -125,6 +152,8 @@ CASES=(
   "three-shells.obj|1|general 3-D ILA front not yet implemented|"
   "cavity-other-topology.obj|1|inner shell has 6 quads, outer shell 24|"
   "mismatched-caps.obj|1|does not match the source cap|--dump-on-failure dump-caps"
+  "ring-mixed-meridians.obj|1|no sweep direction found|"
+  "ring-odd-meridians.obj|1|meridians have 5 edges|"
 )
 for entry in "${CASES[@]}"; do
   IFS='|' read -r file want msg extra <<<"$entry"
