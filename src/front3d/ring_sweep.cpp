@@ -326,7 +326,20 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, const Ri
       inner.push_back(xy(disk.nodes[v]));
     }
   }
-  if (std::count(hit.begin(), hit.end(), 1) != m) {
+  // ... and its boundary is exactly the loop's m edges (a 2-D closure that split a boundary
+  // segment would leave a node of the side faces that is no input node).
+  std::map<std::pair<Index, Index>, int> edge_use;
+  for (const Quad& q : disk.quads)
+    for (int i = 0; i < 4; ++i) ++edge_use[std::minmax(q[i], q[(i + 1) % 4])];
+  int boundary_edges = 0;
+  bool on_loop = true;
+  for (const auto& [e, k] : edge_use)
+    if (k == 1) {
+      ++boundary_edges;
+      const int a = dj[e.first], b = dj[e.second];
+      on_loop = on_loop && a >= 0 && b >= 0 && ((a + 1) % m == b || (b + 1) % m == a);
+    }
+  if (std::count(hit.begin(), hit.end(), 1) != m || boundary_edges != m || !on_loop) {
     out.why = "the cross-section mesh does not keep the meridian's nodes as its boundary";
     return out;
   }

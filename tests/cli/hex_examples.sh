@@ -24,6 +24,7 @@ PRISMATIC=(
   "spur-gear|$ex/spur-gear.json|--smooth 10|4|4|0.5"
   "httr-block|$ex/httr-block.geo|--smooth 10|10|5|0.5"
   "subway-station|$ex/subway-station.geo|--smooth 20|48|24|0.5"
+  "subway-concourse|$ex/subway-concourse.json|--smooth 20|4.5|5|0.5"
 )
 fail=0
 failed=()
@@ -133,6 +134,9 @@ if "$ILA" quad "$ex/disk.geo" -o "$d/m2d.msh" --size 1.0 --smooth 30 >"$d/quad.t
     "$PY" "$MESHCHECK" "$d/surf.vtu" --json "$d/surf.json" >"$d/surf-check.txt" 2>&1 &&
     "$ILA" hex "$d/surf.vtu" -o "$d/hex.vtu" --report "$d/r.json" >"$d/hex.txt" 2>&1; then
   referee torus "$d" "$d/surf.vtu" "$d/hex.vtu" 0.5 || { fail=1; failed+=(torus); }
+  # Deterministic whatever the threads of the cross-section's 2-D ILA.
+  "$ILA" hex "$d/surf.vtu" -o "$d/again.vtu" --threads 1 -q && cmp -s "$d/hex.vtu" "$d/again.vtu" ||
+    { echo "FAIL torus: --threads 1 gives another mesh"; fail=1; failed+=(torus); }
   "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=(torus); }
 import json, sys
 d = sys.argv[1]
