@@ -17,6 +17,7 @@ VIEWS=(
   "httr-block|httr-block/hex.vtu|--normal 0,-1,0 --offset 0.1 --view=-60,35"
   "box-cavity|box-cavity/hex.msh|--normal 0,-1,0 --view=-55,25"
   "torus|torus/hex.vtu|--normal 0,-1,0 --view=-60,35"
+  "perturbed-ring|perturbed-ring/hex.vtu|--normal 0,-1,0 --view=-60,35"
   "subway-station|subway-station/hex.vtu|--up 0,1,0 --normal 0,0,1 --view=25,12"
   "subway-concourse|subway-concourse/hex.vtu|--normal 0,0,1 --offset 0.2 --view=-75,50"
   "subway-station-fine|subway-station/fine.vtu|--up 0,1,0 --normal 0,0,1 --view=25,12"

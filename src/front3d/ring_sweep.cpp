@@ -240,9 +240,10 @@ RingSearch find_ring_sweep(const Front& fr) {
 
 namespace {
 
-/// The ring sweep with the cross-section at meridian `start` (the ring renumbered from there).
-RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, const RingSweepOptions& o,
-                     Index first_new) {
+/// The ring sweep with the cross-section at meridian `start` (the ring renumbered from there),
+/// meshed at size_factor x the meridian's mean edge.
+RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double size_factor,
+                     const RingSweepOptions& o, Index first_new) {
   RingHexes out;
   const int n = int(given.meridian.size()), m = int(given.meridian[0].size());
   auto loop_at = [&](int s) {
@@ -273,36 +274,12 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, const Ri
     box.lo = {std::min(box.lo.x, q.x), std::min(box.lo.y, q.y), 0};
     box.hi = {std::max(box.hi.x, q.x), std::max(box.hi.y, q.y), 0};
   }
-  // The cross-section is meshed once for the whole ring: try a few interior sizes around the
-  // meridian's edge length and keep the mesh of best (min, then mean) scaled Jacobian.
-  const double h = mean_loop_edge(loop0);
   Mesh disk;
-  double best_min = -INFINITY, best_mean = -INFINITY;
-  std::string first_error;
-  for (double factor : o.size_factors) {
-    Mesh cand;
-    try {
-      cand = mesh_quad(dom, Fields::constant(factor * h, box, 2), o.quad).mesh;
-    } catch (const std::runtime_error& e) {
-      if (first_error.empty()) first_error = e.what();
-      continue;
-    }
-    double lo = INFINITY, sum = 0;
-    for (const Quad& q : cand.quads) {
-      const double sj = quad_scaled_jacobian(corners(cand, q), Vec3{0, 0, 1});
-      lo = std::min(lo, sj);
-      sum += sj;
-    }
-    const double mean = sum / double(std::max<std::size_t>(1, cand.quads.size()));
-    if (lo > best_min || (lo == best_min && mean > best_mean)) {
-      best_min = lo;
-      best_mean = mean;
-      disk = std::move(cand);
-    }
-  }
-  if (disk.quads.empty()) {
-    out.why = fmt::format("the ring's cross-section cannot be meshed: {}",
-                          first_error.empty() ? std::string("no size to try") : first_error);
+  try {
+    disk =
+        mesh_quad(dom, Fields::constant(size_factor * mean_loop_edge(loop0), box, 2), o.quad).mesh;
+  } catch (const std::runtime_error& e) {
+    out.why = fmt::format("the ring's cross-section cannot be meshed: {}", e.what());
     return out;
   }
   // Disk nodes: loop nodes (by their exact coordinates; the 2-D mesher never moves them) and
@@ -435,9 +412,12 @@ std::pair<double, double> ring_quality(const Front& fr, const RingHexes& r, Inde
 RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSweepOptions& o,
                            Index first_new) {
   // Where to cut: the flattest meridian (a perturbed ring's loops are not planar; the flattest
-  // projects best) and cross_sections - 1 more spread around the ring; the sweep of best worst
-  // (then mean) scaled Jacobian wins, the first in this order on ties. Even on an exact solid of
-  // revolution the cuts differ: the 2-D front starts from another place of the projected loop.
+  // projects best) and cross_sections - 1 more spread around the ring, each meshed at every
+  // size factor. Even on an exact solid of revolution the cuts differ: the 2-D front starts
+  // from another place of the projected loop. The cross-section serves the whole ring, so it
+  // is chosen by the hexes: the best worst scaled Jacobian, except that the coarsest sweep whose
+  // worst is within coarser_tolerance of it is taken (then the better worst, then the better
+  // mean, then the first tried).
   const int n = int(plan.meridian.size());
   std::vector<int> starts;
   double flattest = INFINITY;
@@ -455,21 +435,34 @@ RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSwee
     const int s = (starts[0] + (k + 1) * n / (more + 1)) % n;
     if (std::find(starts.begin(), starts.end(), s) == starts.end()) starts.push_back(s);
   }
-  RingHexes best;
-  std::pair<double, double> best_q{-INFINITY, -INFINITY};
-  for (int s : starts) {
-    RingHexes r = sweep_from(fr, plan, s, o, first_new);
-    if (!r.why.empty()) {
-      if (best.hexes.empty() && best.why.empty()) best.why = r.why;
-      continue;
+  std::vector<RingHexes> tried;
+  std::vector<std::pair<double, double>> quality;  // worst, mean scaled Jacobian
+  std::string why;
+  for (int s : starts)
+    for (double factor : o.size_factors) {
+      RingHexes r = sweep_from(fr, plan, s, factor, o, first_new);
+      if (!r.why.empty()) {
+        if (why.empty()) why = r.why;
+        continue;
+      }
+      quality.push_back(ring_quality(fr, r, first_new));
+      tried.push_back(std::move(r));
     }
-    const auto q = ring_quality(fr, r, first_new);
-    if (q > best_q) {
-      best_q = q;
-      best = std::move(r);
-    }
+  if (tried.empty()) {
+    RingHexes none;
+    none.why = why;
+    return none;
   }
-  return best;
+  double top = -INFINITY;
+  for (const auto& q : quality) top = std::max(top, q.first);
+  std::size_t pick = tried.size();
+  for (std::size_t k = 0; k < tried.size(); ++k) {
+    if (quality[k].first < top - o.coarser_tolerance) continue;
+    if (pick == tried.size() || tried[k].hexes.size() < tried[pick].hexes.size() ||
+        (tried[k].hexes.size() == tried[pick].hexes.size() && quality[k] > quality[pick]))
+      pick = k;
+  }
+  return std::move(tried[pick]);
 }
 
 }  // namespace ila::front3d

@@ -44,12 +44,14 @@ RingSearch find_ring_sweep(const Front& front);
 /// Parameters of a ring sweep (no global state).
 struct RingSweepOptions {
   QuadOptions quad;  ///< 2-D ILA options for the cross-section disk
-  /// Interior sizes tried for the cross-section, as factors of the meridian's mean edge; the
-  /// mesh of best min (then mean) scaled Jacobian is kept.
-  std::vector<double> size_factors{1.0, 0.8, 1.25};
+  /// Interior sizes tried for the cross-section, as factors of the meridian's mean edge (a
+  /// finer interior gives every boundary node an interior edge more often).
+  std::vector<double> size_factors{1.25, 1.0, 0.8, 0.65};
+  /// A coarser sweep whose worst hex scaled Jacobian is within this of the best one is taken.
+  double coarser_tolerance = 0.02;
   int min_inside_tests = 8;  ///< disk quads tested to lie inside the solid (the meridian test)
-  /// Meridians tried as the cross-section (the flattest, then spread around the ring); the
-  /// sweep of best worst (then mean) hex scaled Jacobian is kept.
+  /// Meridians tried as the cross-section (the flattest, then spread around the ring), each
+  /// at every size factor; the sweep is chosen by its hexes' quality (see coarser_tolerance).
   int cross_sections = 4;
 };
 
@@ -69,8 +71,8 @@ struct RingHexes {
 };
 
 /// Mesh the cross-section disk of a meridian (2-D ILA on its best-fit plane, the loop's nodes
-/// kept as the boundary; best of options.size_factors; best of options.cross_sections
-/// meridians) and carry its interior nodes to
+/// kept as the boundary; options.cross_sections meridians x options.size_factors tried, chosen
+/// by the hexes' scaled Jacobian) and carry its interior nodes to
 /// every meridian by the similarity transform fitted to the loops (Umeyama) plus an
 /// inverse-distance blend of the loops' residuals (exact for a revolved or scaled cross-section);
 /// build the hexes slice by slice. New nodes get the ids first_new, first_new + 1, ... (first_new

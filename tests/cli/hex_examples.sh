@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `ila hex` on example surfaces built with the project itself, as a user would:
 #   ila quad GEOMETRY -> ila extrude-surface -> ila hex -> meshcheck --boundary SURFACE,
-# plus the two-shell example examples/box-cavity.obj, a torus (the disk's boundary revolved by
-# `ila extrude-surface --revolve-axis`, meshed by the rotational sweep) and `ila refine` (1 -> 8)
+# plus the two-shell example examples/box-cavity.obj, two rings meshed by the rotational sweep (a
+# torus: the disk's boundary revolved by `ila extrude-surface --revolve-axis`; a perturbed ring
+# from examples/make_ring.py) and `ila refine` (1 -> 8)
 # of hex meshes (the cylinder and the subway station, the paper's Figure 13 (e) -> (f)).
 # Asserted: every step exits 0; meshcheck says VALID with every input quad kept; `ila check`
 # agrees (verdict, hex count, min/mean scaled Jacobian within 1e-6); the volume is the 2-D area
@@ -122,38 +123,56 @@ else
   echo "FAIL box-cavity: ila hex"; cat "$d/hex.txt"; fail=1; failed+=(box-cavity)
 fi
 
-# Torus: the boundary of the cylinder's disk (radius 5) revolved about x = -10 in 40 slices;
-# the rotational sweep meshes the cross-section with 2-D ILA and carries it around the ring.
-# Asserted as above, plus the strategy and the volume = the surface's enclosed volume.
+# Rings (rotational sweep): the torus, the boundary of the cylinder's disk (radius 5) revolved
+# about x = -10 in 40 slices, and examples/make_ring.py's perturbed ring (elliptic, rising and
+# falling centre line, elliptic tube of varying radius that twists, 2 % jitter; 36 x 20). The
+# sweep meshes a cross-section with 2-D ILA and carries it around the ring. Asserted as above
+# (the refereed checks, MIN), plus the strategy, the volume = the surface's enclosed volume, and
+# the same file again with --threads 1.
+# ring_case NAME SURFACE MIN SLICES
+ring_case() {
+  local name=$1 d=$ILA_TMP/$1 surf=$2 min=$3 slices=$4
+  if "$PY" "$MESHCHECK" "$surf" --json "$d/surf.json" >"$d/surf-check.txt" 2>&1 &&
+      "$ILA" hex "$surf" -o "$d/hex.vtu" --report "$d/r.json" >"$d/hex.txt" 2>&1; then
+    referee "$name" "$d" "$surf" "$d/hex.vtu" "$min" || { fail=1; failed+=("$name"); }
+    "$PY" - "$d" "$name" "$slices" <<'PYEOF' || { fail=1; failed+=("$name"); }
+import json, sys
+d, name, slices = sys.argv[1:]
+m, s, r = (json.load(open(f"{d}/{f}.json")) for f in ("m", "surf", "r"))
+want = s.get("enclosed_volume", s.get("volume"))
+errs = []
+if not r["strategy"].startswith(f"rotational sweep, {slices} slices"):
+    errs.append(f"strategy {r['strategy']!r}")
+if want is None or abs(m["volume"] - want) > 1e-9 * abs(want):
+    errs.append(f"volume {m['volume']!r} is not the surface's enclosed volume {want!r}")
+for e in errs:
+    print(f"FAIL {name}: {e}")
+sys.exit(1 if errs else 0)
+PYEOF
+    # Deterministic whatever the threads of the cross-section's 2-D ILA.
+    "$ILA" hex "$surf" -o "$d/again.vtu" --threads 1 -q && cmp -s "$d/hex.vtu" "$d/again.vtu" ||
+      { echo "FAIL $name: --threads 1 gives another mesh"; fail=1; failed+=("$name"); }
+  else
+    echo "FAIL $name: meshcheck of the surface / ila hex"; tail -3 "$d"/*.txt; fail=1; failed+=("$name")
+  fi
+}
 d=$ILA_TMP/torus
 rm -rf "$d"
 mkdir -p "$d"
 if "$ILA" quad "$ex/disk.geo" -o "$d/m2d.msh" --size 1.0 --smooth 30 >"$d/quad.txt" 2>&1 &&
     "$ILA" extrude-surface "$d/m2d.msh" -o "$d/surf.vtu" --revolve-axis -10 --slices 40 \
-      >"$d/extrude.txt" 2>&1 &&
-    "$PY" "$MESHCHECK" "$d/surf.vtu" --json "$d/surf.json" >"$d/surf-check.txt" 2>&1 &&
-    "$ILA" hex "$d/surf.vtu" -o "$d/hex.vtu" --report "$d/r.json" >"$d/hex.txt" 2>&1; then
-  referee torus "$d" "$d/surf.vtu" "$d/hex.vtu" 0.5 || { fail=1; failed+=(torus); }
-  # Deterministic whatever the threads of the cross-section's 2-D ILA.
-  "$ILA" hex "$d/surf.vtu" -o "$d/again.vtu" --threads 1 -q && cmp -s "$d/hex.vtu" "$d/again.vtu" ||
-    { echo "FAIL torus: --threads 1 gives another mesh"; fail=1; failed+=(torus); }
-  "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=(torus); }
-import json, sys
-d = sys.argv[1]
-m, s, r = (json.load(open(f"{d}/{f}.json")) for f in ("m", "surf", "r"))
-want = s.get("enclosed_volume", s.get("volume"))
-errs = []
-if not r["strategy"].startswith("rotational sweep, 40 slices"):
-    errs.append(f"strategy {r['strategy']!r}")
-if want is None or abs(m["volume"] - want) > 1e-9 * abs(want):
-    errs.append(f"volume {m['volume']!r} is not the surface's enclosed volume {want!r}")
-for e in errs:
-    print(f"FAIL torus: {e}")
-sys.exit(1 if errs else 0)
-PYEOF
+      >"$d/extrude.txt" 2>&1; then
+  ring_case torus "$d/surf.vtu" 0.5 40
 else
-  echo "FAIL torus: ila quad / extrude-surface --revolve-axis / meshcheck / ila hex"
-  tail -3 "$d"/*.txt; fail=1; failed+=(torus)
+  echo "FAIL torus: ila quad / extrude-surface --revolve-axis"; tail -3 "$d"/*.txt; fail=1; failed+=(torus)
+fi
+d=$ILA_TMP/perturbed-ring
+rm -rf "$d"
+mkdir -p "$d"
+if "$PY" "$ex/make_ring.py" 36 20 "$d/surf.obj"; then
+  ring_case perturbed-ring "$d/surf.obj" 0.5 36
+else
+  echo "FAIL perturbed-ring: make_ring.py"; fail=1; failed+=(perturbed-ring)
 fi
 
 # ila refine on hex meshes: 1 -> 8, still valid, boundary quads 1 -> 4, same volume (the subway

@@ -107,26 +107,27 @@ TEST(HexRing, TinyDiamondTorusIsExactlyOneHexPerSlice) {
 TEST(HexRing, RevolvedDiskTorus) {
   // The boundary of a 2-D ILA disk mesh revolved into 24 slices (ila extrude-surface
   // --revolve-axis): the ring sweep re-meshes the cross-section and keeps every input quad.
-  // 32 meridian edges (boundary angles of 168.75 degrees; with 16 edges a quad on two boundary
-  // edges has a 157.5 degree corner, scaled Jacobian sin(157.5) = 0.38, in any mesh).
+  // 16 meridian edges: a cross-section quad on two boundary edges would have a 157.5 degree
+  // corner (scaled Jacobian sin(157.5) = 0.38); the sizes tried (finer ones give every boundary
+  // node an interior edge) avoid it.
   Domain2D d;
   d.loops.resize(1);
-  for (int k = 0; k < 32; ++k) {
-    d.loops[0].points.push_back({4 + std::cos(2 * M_PI * k / 32), std::sin(2 * M_PI * k / 32)});
+  for (int k = 0; k < 16; ++k) {
+    d.loops[0].points.push_back({4 + std::cos(2 * M_PI * k / 16), std::sin(2 * M_PI * k / 16)});
     d.loops[0].curve_tags.push_back(1);
   }
-  const Mesh disk = mesh_quad(d, Fields::constant(0.2, Box{{2, -2, 0}, {6, 2, 0}}, 2), {}).mesh;
+  const Mesh disk = mesh_quad(d, Fields::constant(0.4, Box{{2, -2, 0}, {6, 2, 0}}, 2), {}).mesh;
   const Mesh s = revolve_surface(disk, 0, 360, 24);
-  EXPECT_EQ(s.quads.size(), 24u * 32u);
+  EXPECT_EQ(s.quads.size(), 24u * 16u);
   const HexResult r = mesh_hex(s, unit_fields(1), {});
-  EXPECT_NE(r.stats.strategy.find("rotational sweep, 24 slices (32-edge meridians"),
+  EXPECT_NE(r.stats.strategy.find("rotational sweep, 24 slices (16-edge meridians"),
             std::string::npos)
       << r.stats.strategy;
   EXPECT_EQ(r.mesh.hexes.size() % 24, 0u);
   EXPECT_TRUE(keeps_boundary(s, r.mesh));
   const QualityReport q = check_mesh(r.mesh);
   EXPECT_TRUE(q.valid);
-  EXPECT_GE(q.scaled_jacobian.min, 0.5);
+  EXPECT_GE(q.scaled_jacobian.min, 0.8);
   EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
   // Deterministic: the same input gives the same mesh.
   const HexResult again = mesh_hex(s, unit_fields(1), {});
@@ -156,7 +157,7 @@ TEST(HexRing, PerturbedEllipticTorus) {
   EXPECT_TRUE(keeps_boundary(s, r.mesh));
   const QualityReport q = check_mesh(r.mesh);
   EXPECT_TRUE(q.valid);
-  EXPECT_GE(q.scaled_jacobian.min, 0.3);
+  EXPECT_GE(q.scaled_jacobian.min, 0.3);  // measured 0.379: a coarse 12-edge tube, 6 % noise
   EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
 }
 
