@@ -4,6 +4,7 @@
 #     quad, odd quad count, self-intersection, a hex mesh, a bad output name): exit 2, one line
 #     "ila: error: FILE: problem" naming the file, no output file;
 #   - an inward surface: exit 0 with a one-line warning, and the mesh is valid;
+#   - `ila extrude-surface --revolve-axis` with bad arguments: exit 2, one line;
 #   - surfaces no strategy handles (a sphere, three shells, rings whose meridians differ in edge
 #     count or are odd) and a prism whose target cap does not match its source cap: exit 1, one line "ila: meshing failed: ...", no output file,
 #     --dump-on-failure writes the front.
@@ -186,6 +187,34 @@ for entry in "${CASES[@]}"; do
     echo "ok   $file -> $rc: $(grep -v "^ila: state written" stderr.txt)"
   fi
 done
+
+# ila extrude-surface --revolve-axis on bad arguments: exit 2 with one line each, no output.
+printf 'v 1 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nf 1 2 3 4\n' >square.obj
+REVOLVE=(
+  "--revolve-axis 1.5|the mesh touches or crosses the axis"
+  "--revolve-axis 0 --angle 400|--angle: must be in (0, 360] degrees, got 400"
+  "--revolve-axis 0 --slices 2|--slices: must be >= 3 for this angle, got 2"
+  "--revolve-axis 0 --height 2|--height excludes --revolve-axis"
+  "--angle 90|--angle requires --revolve-axis"
+)
+for entry in "${REVOLVE[@]}"; do
+  IFS='|' read -r args msg <<<"$entry"
+  rm -f rev.obj
+  # shellcheck disable=SC2086
+  "$ILA" extrude-surface square.obj -o rev.obj $args >stdout.txt 2>stderr.txt
+  rc=$?
+  if [ $rc != 2 ] || ! grep -qF -- "$msg" stderr.txt || [ -e rev.obj ]; then
+    echo "FAIL extrude-surface $args: exit $rc"; cat stderr.txt; fail=1
+  else
+    echo "ok   extrude-surface $args -> 2: $(head -1 stderr.txt)"
+  fi
+done
+# ... and on good ones: a closed ring (16 quads, no caps) and a quarter with caps (6 quads).
+"$ILA" extrude-surface square.obj -o ring.obj --revolve-axis 0 --slices 4 -q &&
+  "$ILA" extrude-surface square.obj -o quarter.obj --revolve-axis 0 --angle 90 --slices 1 -q &&
+  [ "$(grep -c '^f ' ring.obj)" = 16 ] && [ "$(grep -c '^f ' quarter.obj)" = 6 ] &&
+  "$PY" "$MESHCHECK" ring.obj >/dev/null 2>&1 && "$PY" "$MESHCHECK" quarter.obj >/dev/null 2>&1 ||
+  { echo "FAIL extrude-surface --revolve-axis on a square"; fail=1; }
 
 # Inward surface: flipped with a one-line warning, then meshed.
 "$ILA" hex inward.obj -o inward.vtu -q 2>stderr.txt
