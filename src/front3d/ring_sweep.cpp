@@ -369,6 +369,7 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
     const Vec3 c = 0.25 * (at(0, q[0]) + at(0, q[1]) + at(0, q[2]) + at(0, q[3]));
     if (!point_inside(c, fr.nodes, fr.faces)) {
       out.why = "the loops are not meridians (their disk leaves the solid)";
+      out.not_meridians = true;
       return out;
     }
   }
@@ -441,6 +442,7 @@ RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSwee
   for (int s : starts)
     for (double factor : o.size_factors) {
       RingHexes r = sweep_from(fr, plan, s, factor, o, first_new);
+      if (r.not_meridians) return r;
       if (!r.why.empty()) {
         if (why.empty()) why = r.why;
         continue;

@@ -68,6 +68,7 @@ struct RingHexes {
   std::vector<RingHex> hexes;  ///< the hexes
   std::size_t disk_quads = 0;  ///< quads of the cross-section mesh
   std::string why;             ///< non-empty when the plan cannot be swept (the reason)
+  bool not_meridians = false;  ///< the loops bound no disk inside the solid (no cut can help)
 };
 
 /// Mesh the cross-section disk of a meridian (2-D ILA on its best-fit plane, the loop's nodes

@@ -161,6 +161,32 @@ TEST(HexRing, PerturbedEllipticTorus) {
   EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
 }
 
+TEST(HexRing, TallRingWhoseLoopsAroundTheHoleAreTheShorterOnes) {
+  // A pipe-like ring: ring radius 3, an elliptic tube 1.5 wide radially and 6 high. Its
+  // meridians (~27 long) are longer than the loops around the hole (mean 2 pi 3 ~ 19): the
+  // family tried first is rejected by the inside test (its disk spans the hole), the meridians
+  // are used.
+  Mesh s = torus(24, 16, 3, 1);
+  for (int i = 0; i < 24; ++i)
+    for (int j = 0; j < 16; ++j) {
+      const double t = 2 * M_PI * i / 24, p = 2 * M_PI * j / 16;
+      const double rho = 3 + 1.5 * std::cos(p);
+      s.nodes[std::size_t(i * 16 + j)] = {rho * std::cos(t), rho * std::sin(t), 6 * std::sin(p)};
+    }
+  const front3d::Front fr = front3d::build_front(s.nodes, s.quads);
+  const front3d::RingSearch rs = front3d::find_ring_sweep(fr);
+  ASSERT_EQ(rs.plans.size(), 2u);
+  EXPECT_EQ(rs.plans[0].meridian.size(), 16u);  // 16 loops of 24 edges around the hole first
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_NE(r.stats.strategy.find("rotational sweep, 24 slices (16-edge meridians"),
+            std::string::npos)
+      << r.stats.strategy;
+  EXPECT_TRUE(keeps_boundary(s, r.mesh));
+  const QualityReport q = check_mesh(r.mesh);
+  EXPECT_TRUE(q.valid);
+  EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
+}
+
 TEST(HexRing, MeridiansOfDifferentEdgeCountsAreNoRing) {
   // Meridian loops of 4, 6, 6, 6, 6, 4, 4, 4 edges: the slices 4 -> 6 and 6 -> 4 need a fan
   // quad (one node on the 4-loop, three on the 6-loop), so the surface is a closed all-quad
