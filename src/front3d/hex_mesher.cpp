@@ -12,6 +12,8 @@
 #include <unordered_set>
 
 #include "front3d/front.hpp"
+#include "front3d/general.hpp"
+#include "front3d/patterns.hpp"
 #include "front3d/surface_check.hpp"
 #include "front3d/sweep.hpp"
 #include "ila/error.hpp"
@@ -23,57 +25,11 @@ namespace ila {
 
 namespace {
 
+using front3d::face_key;
+using front3d::FaceHash;
 using front3d::Front;
+using front3d::pattern_index;
 using front3d::SweepPlan;
-using quality_detail::kHexFaces;
-
-/// Opposite face of each hex face (kHexFaces order: bottom, top, front, right, back, left).
-constexpr int kOppositeFace[6] = {1, 0, 4, 5, 2, 3};
-
-/// Index into HexStats::pattern of a hex with the given faces on the front (notes' reading of
-/// Figure 6: 6 faces -> 0, tube -> 1, 5 -> 2, 4 with two adjacent missing -> 2a, U-trough -> 3,
-/// sandwich -> 4, corner -> 5, two adjacent -> 6, one face -> 7).
-int pattern_index(const std::array<bool, 6>& on) {
-  int n = 0;
-  for (bool b : on) n += b;
-  auto has_opposite_pair = [&](bool value) {
-    for (int f = 0; f < 6; ++f)
-      if (on[f] == value && on[kOppositeFace[f]] == value) return true;
-    return false;
-  };
-  switch (n) {
-    case 6:
-      return 0;
-    case 5:
-      return 2;
-    case 4:
-      return has_opposite_pair(false) ? 1 : 3;
-    case 3:
-      return has_opposite_pair(true) ? 4 : 6;
-    case 2:
-      return has_opposite_pair(true) ? 5 : 7;
-    default:
-      return 8;
-  }
-}
-
-/// Hash of a sorted face key (FNV-1a over the four ids); only membership is asked, never order,
-/// so the output does not depend on it.
-struct FaceHash {
-  std::size_t operator()(const std::array<Index, 4>& k) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (Index v : k) h = (h ^ std::uint64_t(std::uint32_t(v))) * 1099511628211ull;
-    return std::size_t(h);
-  }
-};
-
-/// Sorted corners of a face: the key of the face in the front set.
-std::array<Index, 4> face_key(const Hex& h, int f) {
-  std::array<Index, 4> k;
-  for (int i = 0; i < 4; ++i) k[i] = h[kHexFaces[f][i]];
-  std::sort(k.begin(), k.end());
-  return k;
-}
 
 /// Node ids of every layer above each source node: layer 0 = the node, the last = its image;
 /// in between the side columns (prismatic boundary nodes) or new nodes placed by blending.
@@ -369,6 +325,51 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       }
     } else {
       search.reason = fmt::format("a body with {} cavities", bf.shells - 1);
+    }
+    if (!search.plan && bf.shells == 1) {
+      // No sweep: the general front (inward ILA layers + a mapped core).
+      front3d::GeneralOptions go;
+      const front3d::GeneralResult g = front3d::general_front(acc.nodes, quads, fields, go);
+      if (g.ok) {
+        HexResult attempt;
+        attempt.mesh.kind = MeshKind::Volume;
+        attempt.mesh.nodes = g.nodes;
+        attempt.mesh.quads = quads;
+        attempt.mesh.hexes = g.hexes;
+        attempt.mesh.hex_tags.assign(g.hexes.size(), 1);
+        attempt.mesh.normalise_tags();
+        const Index first_new = Index(acc.nodes.size());
+        if (o.smooth_iterations > 0)
+          res.stats.smoothed_nodes += smooth_hexes(attempt.mesh, first_new, o.smooth_iterations);
+        const QualityReport q = check_mesh(attempt.mesh);
+        if (!q.valid)
+          fail(o, fr, acc,
+               fmt::format("{}the general front ({}) gives an invalid mesh: {}", where, g.strategy,
+                           q.problems.empty() ? std::string("?") : q.problems.front()));
+        const auto steps = front3d::label_patterns(quads, g.hexes);
+        for (std::size_t i = 0; i < g.hexes.size(); ++i) {
+          if (steps[i].pattern < 9) ++res.stats.pattern[std::size_t(steps[i].pattern)];
+          if (!o.trace) continue;
+          HexTraceStep t;
+          t.step = step_offset + i;
+          t.layer = g.hex_layer[i];
+          t.pattern = steps[i].pattern < 9 ? kHexPatternNames[steps[i].pattern] : "none";
+          t.front_faces = steps[i].front_faces;
+          t.hex = g.hexes[i];
+          for (Index v : t.hex) t.new_nodes += v >= first_new;
+          t.front_size = steps[i].front_size;
+          o.trace(t);
+        }
+        step_offset += g.hexes.size();
+        acc.nodes = std::move(attempt.mesh.nodes);
+        acc.hexes.insert(acc.hexes.end(), g.hexes.begin(), g.hexes.end());
+        res.stats.layers = std::max(res.stats.layers, g.layers);
+        res.stats.smoothed_nodes += g.optimised;
+        strategies.push_back(g.strategy);
+        continue;
+      }
+      fail(o, fr, acc,
+           fmt::format("{}no sweep direction found ({}); {}", where, search.reason, g.reason));
     }
     if (!search.plan) {
       if (search.mismatch)

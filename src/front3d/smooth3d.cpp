@@ -1,6 +1,8 @@
 // Quality-guarded Laplacian smoothing of the nodes a sweep created (the input surface's nodes
 // never move): a node goes to the mean of its edge neighbours only when the worst scaled
 // Jacobian of its hexes does not drop. Sequential and in node order, so deterministic.
+#include "front3d/smooth3d.hpp"
+
 #include <algorithm>
 #include <vector>
 
@@ -52,3 +54,80 @@ std::size_t smooth_hexes(Mesh& mesh, Index first_free, int iterations) {
 }
 
 }  // namespace ila
+
+namespace ila::front3d {
+
+std::size_t optimise_min_jacobian(std::vector<Vec3>& x, const std::vector<Hex>& hexes,
+                                  Index first_free, const OptimiseOptions& o) {
+  using quality_detail::kHexEdges;
+  const std::size_t n = x.size();
+  if (o.sweeps <= 0 || first_free < 0 || std::size_t(first_free) >= n) return 0;
+  std::vector<std::vector<Index>> hexes_of(n), nbr(n);
+  for (std::size_t h = 0; h < hexes.size(); ++h) {
+    for (Index v : hexes[h])
+      if (v >= first_free) hexes_of[v].push_back(Index(h));
+    for (const auto& e : kHexEdges) {
+      const Index a = hexes[h][e[0]], b = hexes[h][e[1]];
+      if (a >= first_free) nbr[a].push_back(b);
+      if (b >= first_free) nbr[b].push_back(a);
+    }
+  }
+  for (auto& l : nbr) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  // (worst, sum) of the scaled Jacobians of v's hexes.
+  auto quality = [&](Index v) {
+    double w = 2, s = 0;
+    for (Index h : hexes_of[v]) {
+      HexCorners c;
+      for (int i = 0; i < 8; ++i) c[i] = x[hexes[h][i]];
+      const double q = hex_scaled_jacobian(c);
+      w = std::min(w, q);
+      s += q;
+    }
+    return std::pair<double, double>{w, s};
+  };
+  auto better = [](std::pair<double, double> a, std::pair<double, double> b) {
+    return a.first > b.first + 1e-12 || (a.first >= b.first - 1e-12 && a.second > b.second + 1e-12);
+  };
+  std::vector<double> step(n, 0);
+  for (std::size_t v = std::size_t(first_free); v < n; ++v) {
+    double e = 0;
+    for (Index u : nbr[v]) e += norm(x[u] - x[v]);
+    step[v] = nbr[v].empty() ? 0 : o.first_step * e / double(nbr[v].size());
+  }
+  std::vector<int> halved(n, 0);
+  std::size_t moves = 0;
+  const Vec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (int it = 0; it < o.sweeps; ++it)
+    for (std::size_t v = std::size_t(first_free); v < n; ++v) {
+      if (nbr[v].empty() || halved[v] > o.halvings) continue;
+      const Vec3 old = x[v];
+      auto best = quality(Index(v));
+      Vec3 best_x = old;
+      Vec3 lap{};
+      for (Index u : nbr[v]) lap = lap + x[u];
+      lap = (1.0 / double(nbr[v].size())) * lap;
+      std::vector<Vec3> trials = {lap};
+      for (const Vec3& d : dirs) trials.push_back(old + step[v] * d);
+      for (const Vec3& t : trials) {
+        x[v] = t;
+        const auto q = quality(Index(v));
+        if (better(q, best)) {
+          best = q;
+          best_x = t;
+        }
+      }
+      x[v] = best_x;
+      if (best_x == old) {
+        step[v] *= 0.5;
+        ++halved[v];
+      } else {
+        ++moves;
+      }
+    }
+  return moves;
+}
+
+}  // namespace ila::front3d

@@ -4,7 +4,7 @@
 #     quad, odd quad count, self-intersection, a hex mesh, a bad output name): exit 2, one line
 #     "ila: error: FILE: problem" naming the file, no output file;
 #   - an inward surface: exit 0 with a one-line warning, and the mesh is valid;
-#   - surfaces no strategy handles (a sphere, three shells) and a prism whose target cap does
+#   - surfaces no strategy handles (a rhombic dodecahedron, three shells) and a prism whose target cap does
 #     not match its source cap: exit 1, one line "ila: meshing failed: ...", no output file,
 #     --dump-on-failure writes the front.
 set -uo pipefail
@@ -80,10 +80,28 @@ n1.append((0.5, 0.45, 1)) if n1[b][0] == 1 and n1[b][1] == 0 else n1.append((0.4
 p = len(n1) - 1
 q1 += [[a, b, c, p], [a, p, c, d]]
 write("odd.obj", n1, q1)
-# Unsupported: a sphere (a cube's 4 x 4 face grids projected), and three shells.
-ns, qs = merged(((0, 0, 0), (4, 4, 4), 4))
-ns = [tuple(2 + 2 * (x[i] - 2) / math.dist(x, (2, 2, 2)) for i in range(3)) for x in ns]
-write("sphere.obj", ns, qs)
+# Unsupported: a rhombic dodecahedron (12 rhombi; no sweep, not a logical cube, and the
+# general front's inward layers keep its topology), and three shells.
+ax = [(2, 0, 0), (-2, 0, 0), (0, 2, 0), (0, -2, 0), (0, 0, 2), (0, 0, -2)]
+cu = [(x, y, z) for z in (-1, 1) for y in (-1, 1) for x in (-1, 1)]
+nr, qr = [tuple(map(float, p)) for p in ax + cu], []
+for a in range(6):
+    for b in range(a + 1, 6):
+        if a // 2 == b // 2:
+            continue
+        m = [(ax[a][i] + ax[b][i]) / 2 for i in range(3)]
+        t = 3 - a // 2 - b // 2
+        c1 = tuple(m[i] + (1 if i == t else 0) for i in range(3))
+        c2 = tuple(m[i] - (1 if i == t else 0) for i in range(3))
+        f = [a, 6 + cu.index(c1), b, 6 + cu.index(c2)]
+        P = [nr[k] for k in f]
+        d1 = [P[2][i] - P[0][i] for i in range(3)]
+        d2 = [P[3][i] - P[1][i] for i in range(3)]
+        nf = [d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]]
+        if sum(nf[i] * m[i] for i in range(3)) < 0:
+            f = [f[0], f[3], f[2], f[1]]
+        qr.append(f)
+write("rhombic-dodecahedron.obj", nr, qr)
 n3, q3 = [], []
 box((0, 0, 0), (6, 6, 6), 2, nodes=n3, quads=q3)
 box((1, 1, 1), (2, 2, 2), 2, inward=True, nodes=n3, quads=q3)
@@ -121,7 +139,7 @@ CASES=(
   "self-intersecting.obj|2|intersects itself|"
   "good-hex.vtu|2|is a hex mesh|"
   "good.obj|2|unknown hex mesh extension|-o out.obj"
-  "sphere.obj|1|no sweep direction found|--dump-on-failure dump-sphere"
+  "rhombic-dodecahedron.obj|1|is not a logical cube|--dump-on-failure dump-rd"
   "three-shells.obj|1|general 3-D ILA front not yet implemented|"
   "cavity-other-topology.obj|1|inner shell has 6 quads, outer shell 24|"
   "mismatched-caps.obj|1|does not match the source cap|--dump-on-failure dump-caps"

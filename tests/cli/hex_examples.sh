@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `ila hex` on example surfaces built with the project itself, as a user would:
 #   ila quad GEOMETRY -> ila extrude-surface -> ila hex -> meshcheck --boundary SURFACE,
-# plus the two-shell example examples/box-cavity.obj and `ila refine` (1 -> 8) of a hex mesh.
+# plus the two-shell example examples/box-cavity.obj, cube-spheres (general front + mapped core)
+# and `ila refine` (1 -> 8) of a hex mesh.
 # Asserted: every step exits 0; meshcheck says VALID with every input quad kept; `ila check`
 # agrees (verdict, hex count, min/mean scaled Jacobian within 1e-6); the volume is the 2-D area
 # times the height (1e-9 relative); the report's hex count and strategy; the hexes' min scaled
@@ -117,6 +118,40 @@ if "$ILA" hex "$ex/box-cavity.obj" -o "$d/hex.msh" --size 0.5 --report "$d/r.jso
 else
   echo "FAIL box-cavity: ila hex"; cat "$d/hex.txt"; fail=1; failed+=(box-cavity)
 fi
+
+# General 3-D front: a cube-sphere (examples/make_cube_sphere.py, 6 x N x N quads), which no
+# sweep fits: inward ILA layers and a mapped core. Asserted beyond the referee: the strategy
+# names the mapped core, the mesh volume equals the volume the input quads enclose (meshcheck's
+# enclosed_volume of the surface, 1e-9 relative: the hexes' boundary is the input quads), and
+# the output is byte-identical with --threads 1 and 2.
+for n in 4 8; do
+  d=$ILA_TMP/cube-sphere-$n
+  rm -rf "$d"
+  mkdir -p "$d"
+  "$PY" "$ex/make_cube_sphere.py" "$n" "$d/surf.obj" >/dev/null
+  "$PY" "$MESHCHECK" "$d/surf.obj" --json "$d/surf.json" >/dev/null 2>&1
+  if "$ILA" hex "$d/surf.obj" -o "$d/hex.vtu" --report "$d/r.json" --threads 2 >"$d/hex.txt" 2>&1; then
+    referee "cube-sphere-$n" "$d" "$d/surf.obj" "$d/hex.vtu" 0.3 || { fail=1; failed+=("cube-sphere-$n"); }
+    "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=("cube-sphere-$n"); }
+import json, sys
+d = sys.argv[1]
+m, s, r = (json.load(open(f"{d}/{f}.json")) for f in ("m", "surf", "r"))
+errs = []
+if "mapped core" not in r.get("strategy", ""):
+    errs.append(f"strategy {r.get('strategy')!r}")
+if abs(m["volume"] - s["enclosed_volume"]) > 1e-9 * s["enclosed_volume"]:
+    errs.append(f"volume {m['volume']!r} != enclosed {s['enclosed_volume']!r}")
+for e in errs:
+    print(f"FAIL {d}: {e}")
+sys.exit(1 if errs else 0)
+PYEOF
+    "$ILA" hex "$d/surf.obj" -o "$d/again.vtu" --threads 1 -q &&
+      cmp -s "$d/hex.vtu" "$d/again.vtu" ||
+      { echo "FAIL cube-sphere-$n: --threads 1 and 2 differ"; fail=1; failed+=("cube-sphere-$n"); }
+  else
+    echo "FAIL cube-sphere-$n: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("cube-sphere-$n")
+  fi
+done
 
 # ila refine on a hex mesh: 1 -> 8, still valid, boundary quads 1 -> 4. And determinism: the
 # same surface meshed again (with --threads 1) gives a byte-identical file.

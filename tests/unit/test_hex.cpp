@@ -204,12 +204,12 @@ TEST(HexSweep, ClosedSphereHasNoSweep) {
     const Vec3 d = p - Vec3{2, 2, 2};
     p = Vec3{2, 2, 2} + (2.0 / norm(d)) * d;
   }
-  try {
-    mesh_hex(s, unit_fields(1), {});
-    FAIL() << "expected MeshingError";
-  } catch (const MeshingError& e) {
-    EXPECT_NE(std::string(e.what()).find("no sweep direction found"), std::string::npos);
-  }
+  const front3d::Front fr = front3d::build_front(s.nodes, s.quads);
+  EXPECT_FALSE(front3d::find_prismatic_sweep(fr).plan);
+  // The general front closes it instead: inward layers and a mapped core.
+  const HexResult r = mesh_hex(s, unit_fields(1), {});
+  EXPECT_NE(r.stats.strategy.find("mapped core"), std::string::npos) << r.stats.strategy;
+  EXPECT_TRUE(check_mesh(r.mesh).valid);
 }
 
 TEST(HexSweep, MismatchedTargetCapFails) {

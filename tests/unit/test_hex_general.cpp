@@ -1,0 +1,300 @@
+// The general 3-D front (issue 4): logical-cube recognition and the mapped (TFI) core, inward
+// ILA layers with wrapped C1 edges, the cube-sphere through mesh_hex, a clean failure, and a
+// property test on random logical-cube boxes.
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "front3d/general.hpp"
+#include "front3d/layer3d.hpp"
+#include "front3d/mapped.hpp"
+#include "ila/error.hpp"
+#include "ila/hex.hpp"
+#include "ila/quality.hpp"
+
+using namespace ila;
+using namespace ila::front3d;
+
+namespace {
+
+/// Closed surface of the index box [0, n1] x [0, n2] x [0, n3] (structured n_a x n_b grids on
+/// the faces), node (i, j, k) at map(i, j, k); quads counter-clockwise seen from outside.
+template <class Map>
+Mesh lattice_box(int n1, int n2, int n3, Map map) {
+  Mesh m;
+  m.kind = MeshKind::Surface;
+  std::map<std::array<int, 3>, Index> id;
+  const std::array<int, 3> n = {n1, n2, n3};
+  auto node = [&](std::array<int, 3> c) {
+    auto it = id.find(c);
+    if (it != id.end()) return it->second;
+    const Index v = m.add_node(map(c[0], c[1], c[2]));
+    id[c] = v;
+    return v;
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int side : {0, n[axis]})
+      for (int a = 0; a < n[u]; ++a)
+        for (int b = 0; b < n[v]; ++b) {
+          auto p = [&](int da, int db) {
+            std::array<int, 3> c{};
+            c[axis] = side;
+            c[u] = a + da;
+            c[v] = b + db;
+            return node(c);
+          };
+          Quad q = {p(0, 0), p(1, 0), p(1, 1), p(0, 1)};
+          if (side == 0) std::reverse(q.begin(), q.end());
+          m.quads.push_back(q);
+        }
+  }
+  m.normalise_tags();
+  return m;
+}
+
+Mesh unit_box(int n1, int n2, int n3) {
+  return lattice_box(n1, n2, n3, [](int i, int j, int k) {
+    return Vec3{double(i), double(j), double(k)};
+  });
+}
+
+Fields fields_of(double h) {
+  return Fields::constant(h, Box{{-10, -10, -10}, {10, 10, 10}}, 3);
+}
+
+/// The volume mesh of a general-front result on surface s, checked: valid, boundary = input,
+/// volume = enclosed volume.
+QualityReport check_result(const Mesh& s, const GeneralResult& r) {
+  Mesh m;
+  m.kind = MeshKind::Volume;
+  m.nodes = r.nodes;
+  m.quads = s.quads;
+  m.hexes = r.hexes;
+  m.hex_tags.assign(r.hexes.size(), 1);
+  m.normalise_tags();
+  QualityOptions qo;
+  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
+  const QualityReport q = check_mesh(m, qo);
+  std::set<std::array<Index, 4>> in, out;
+  for (Quad f : s.quads) {
+    std::sort(f.begin(), f.end());
+    in.insert(f);
+  }
+  for (Quad f : boundary_faces(r.hexes)) {
+    std::sort(f.begin(), f.end());
+    out.insert(f);
+  }
+  EXPECT_EQ(in, out) << "boundary faces of the hexes are not the input quads";
+  return q;
+}
+
+}  // namespace
+
+TEST(HexGeneral, UnitCubeIsOneHexOfPattern0) {
+  const Mesh s = unit_box(1, 1, 1);
+  std::string why;
+  auto cube = find_logical_cube(s.quads, &why);
+  ASSERT_TRUE(cube) << why;
+  EXPECT_EQ(cube->n, (std::array<int, 3>{1, 1, 1}));
+  const GeneralResult r = general_front(s.nodes, s.quads, fields_of(1), {});
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_EQ(r.hexes.size(), 1u);
+  EXPECT_EQ(r.layers, 0);
+  EXPECT_NEAR(r.min_sj, 1.0, 1e-12);
+  EXPECT_TRUE(check_result(s, r).valid);
+  const HexResult h = mesh_hex(s, fields_of(1), {});
+  EXPECT_EQ(h.stats.pattern[0], 1u);  // all six faces on the front when made
+}
+
+TEST(HexGeneral, TwoByTwoByTwoCubeIsMapped) {
+  const Mesh s = unit_box(2, 2, 2);
+  GeneralOptions o;
+  o.max_layers = 0;
+  const GeneralResult r = general_front(s.nodes, s.quads, fields_of(1), o);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.hexes.size(), 8u);
+  EXPECT_EQ(r.nodes.size(), s.nodes.size() + 1);
+  EXPECT_NEAR(norm(r.nodes.back() - Vec3{1, 1, 1}), 0, 1e-12);  // TFI puts it at the centre
+  EXPECT_NEAR(r.min_sj, 1.0, 1e-12);
+  EXPECT_EQ(r.strategy, "mapped core 2x2x2");
+  EXPECT_TRUE(check_result(s, r).valid);
+}
+
+TEST(HexGeneral, BoxAxesFollowTheChains) {
+  const Mesh s = unit_box(3, 2, 5);
+  auto cube = find_logical_cube(s.quads);
+  ASSERT_TRUE(cube);
+  std::multiset<int> n(cube->n.begin(), cube->n.end());
+  EXPECT_EQ(n, (std::multiset<int>{2, 3, 5}));
+  std::vector<Vec3> x = s.nodes;
+  const auto hexes = mapped_fill(x, *cube);
+  EXPECT_EQ(hexes.size(), 30u);
+  EXPECT_EQ(x.size(), s.nodes.size() + 8);  // (3-1)(2-1)(5-1) interior nodes
+}
+
+TEST(HexGeneral, OneInwardLayerOnA3x3x3CubeWrapsEdgesAndCorners) {
+  const Mesh s = unit_box(3, 3, 3);
+  std::vector<Vec3> x = s.nodes;
+  const LayerResult l = inward_layer(x, s.quads, fields_of(1), {});
+  ASSERT_TRUE(l.ok) << l.reason;
+  EXPECT_EQ(l.hexes.size(), 26u);
+  EXPECT_EQ(l.new_nodes, 8u);
+  EXPECT_EQ(l.wrapped_edges, 12u * 3u);
+  EXPECT_EQ(l.front.size(), 6u);
+  // Faces of the input front per hex: 8 corners (3, pattern 5), 12 edges (2, pattern 6), 6
+  // face centres (1, pattern 7).
+  std::set<std::array<Index, 4>> in;
+  for (Quad f : s.quads) {
+    std::sort(f.begin(), f.end());
+    in.insert(f);
+  }
+  std::map<int, int> per;
+  for (const Hex& h : l.hexes) {
+    int on = 0;
+    for (Quad f : boundary_faces({h})) {
+      std::sort(f.begin(), f.end());
+      on += int(in.count(f));
+    }
+    ++per[on];
+  }
+  EXPECT_EQ(per, (std::map<int, int>{{1, 6}, {2, 12}, {3, 8}}));
+  EXPECT_GT(l.min_sj, 0.9);
+  // The new nodes: the 8 points (1..2)^3, so the core is one perfect hex.
+  for (std::size_t v = s.nodes.size(); v < x.size(); ++v)
+    for (double c : {x[v].x, x[v].y, x[v].z})
+      EXPECT_NEAR(std::min(std::fabs(c - 1), std::fabs(c - 2)), 0, 0.15);
+  auto cube = find_logical_cube(l.front);
+  ASSERT_TRUE(cube);
+  EXPECT_EQ(cube->n, (std::array<int, 3>{1, 1, 1}));
+  // Through the driver with exactly one layer: 26 + 1 hexes.
+  GeneralOptions o;
+  o.max_layers = 1;
+  o.optimise = false;
+  const GeneralResult r = general_front(s.nodes, s.quads, fields_of(1), o);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_TRUE(r.hexes.size() == 27u);
+  EXPECT_TRUE(check_result(s, r).valid);
+}
+
+TEST(HexGeneral, DentedBoxIsANonConvexLogicalCube) {
+  // A 4 x 4 x 4 box whose top face has its 3 x 3 interior nodes pushed 0.8 down: a pocket.
+  const Mesh s = lattice_box(4, 4, 4, [](int i, int j, int k) {
+    const bool pocket = k == 4 && i > 0 && i < 4 && j > 0 && j < 4;
+    return Vec3{double(i), double(j), pocket ? 3.2 : double(k)};
+  });
+  GeneralOptions o;
+  o.max_layers = 0;
+  const GeneralResult r = general_front(s.nodes, s.quads, fields_of(1), o);
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.hexes.size(), 64u);
+  const QualityReport q = check_result(s, r);
+  EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
+  EXPECT_GT(q.scaled_jacobian.min, 0.5);
+}
+
+TEST(HexGeneral, LShapedLogicalCube) {
+  // An L-shaped block as one logical cube: the i-direction bends by 90 degrees around the
+  // z-axis (a quarter annulus of inner radius 1, outer 3, squared off), 6 x 2 x 2 cells.
+  const Mesh s = lattice_box(6, 2, 2, [](int i, int j, int k) {
+    const double t = i / 6.0 * M_PI / 2, r = 3.0 - j;  // (i, j, k) right-handed
+    // Squared-off quarter annulus: project the circle point onto the square of "radius" r.
+    const double c = std::cos(t), sn = std::sin(t), m = std::max(std::fabs(c), std::fabs(sn));
+    return Vec3{r * c / m, r * sn / m, double(k)};
+  });
+  GeneralOptions o;
+  o.max_layers = 0;
+  const GeneralResult r = general_front(s.nodes, s.quads, fields_of(1), o);
+  ASSERT_TRUE(r.ok) << r.reason;
+  const QualityReport q = check_result(s, r);
+  EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
+}
+
+TEST(HexGeneral, CubeSphereThroughMeshHex) {
+  const int n = 4;
+  Mesh s = lattice_box(n, n, n, [n](int i, int j, int k) {
+    Vec3 p{std::tan(M_PI / 4 * (2.0 * i / n - 1)), std::tan(M_PI / 4 * (2.0 * j / n - 1)),
+           std::tan(M_PI / 4 * (2.0 * k / n - 1))};
+    return (1.0 / norm(p)) * p;
+  });
+  const HexResult r = mesh_hex(s, fields_of(0.4), {});
+  QualityOptions qo;
+  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
+  const QualityReport q = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
+  EXPECT_NE(r.stats.strategy.find("mapped core"), std::string::npos) << r.stats.strategy;
+  EXPECT_GE(q.scaled_jacobian.min, 0.3);
+  EXPECT_EQ(boundary_faces(r.mesh.hexes).size(), s.quads.size());
+}
+
+TEST(HexGeneral, RhombicDodecahedronFailsCleanly) {
+  // 12 rhombi, 8 valence-3 and 6 valence-4 nodes: no sweep, not a logical cube.
+  Mesh s;
+  s.kind = MeshKind::Surface;
+  const Vec3 axis[6] = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
+  for (const Vec3& p : axis) s.add_node(p);
+  for (int c = 0; c < 8; ++c)
+    s.add_node({c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0});
+  auto cube_node = [](double x, double y, double z) {
+    return Index(6 + (x > 0 ? 1 : 0) + (y > 0 ? 2 : 0) + (z > 0 ? 4 : 0));
+  };
+  for (int a = 0; a < 6; ++a)
+    for (int b = a + 1; b < 6; ++b) {
+      if (a / 2 == b / 2) continue;  // opposite axis points
+      const Vec3 p = axis[a], q = axis[b];
+      const Vec3 m = 0.5 * (p + q);  // the two cube corners: m +- the third axis
+      const int third = 3 - a / 2 - b / 2;
+      Vec3 d{};
+      (third == 0 ? d.x : third == 1 ? d.y : d.z) = 1;
+      const Vec3 c1 = m + d, c2 = m - d;
+      Quad f = {Index(a), cube_node(c1.x, c1.y, c1.z), Index(b), cube_node(c2.x, c2.y, c2.z)};
+      const Vec3 nf = cross(s.nodes[f[2]] - s.nodes[f[0]], s.nodes[f[3]] - s.nodes[f[1]]);
+      if (dot(nf, m) < 0) std::swap(f[1], f[3]);  // outwards
+      s.quads.push_back(f);
+    }
+  s.normalise_tags();
+  ASSERT_EQ(s.quads.size(), 12u);
+  try {
+    mesh_hex(s, fields_of(1), {});
+    FAIL() << "expected MeshingError";
+  } catch (const MeshingError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("not a logical cube"), std::string::npos) << w;
+    EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+  }
+}
+
+RC_GTEST_PROP(HexGeneralProperties, RandomLogicalCubeBoxesAreMapped, ()) {
+  const int n1 = *rc::gen::inRange(1, 6), n2 = *rc::gen::inRange(1, 6),
+            n3 = *rc::gen::inRange(1, 6);
+  const double a = *rc::gen::element(1.0, 2.0, 3.0), b = *rc::gen::element(1.0, 1.5, 4.0),
+               c = *rc::gen::element(0.5, 1.0, 2.0);
+  // Corners moved by up to 12% of the shortest side: a smooth (trilinear) map of the box that
+  // keeps it convex.
+  std::array<Vec3, 8> corner;
+  const double amp = 0.12 * std::min({a, b, c});
+  for (int k = 0; k < 8; ++k) {
+    const auto d = *rc::gen::container<std::vector<int>>(3, rc::gen::inRange(-100, 101));
+    corner[k] = Vec3{(k & 1 ? a : 0) + amp * d[0] / 100.0, (k & 2 ? b : 0) + amp * d[1] / 100.0,
+                     (k & 4 ? c : 0) + amp * d[2] / 100.0};
+  }
+  const Mesh s = lattice_box(n1, n2, n3, [&](int i, int j, int k) {
+    const double u = double(i) / n1, v = double(j) / n2, w = double(k) / n3;
+    Vec3 p{};
+    for (int q = 0; q < 8; ++q)
+      p = p + ((q & 1 ? u : 1 - u) * (q & 2 ? v : 1 - v) * (q & 4 ? w : 1 - w)) * corner[q];
+    return p;
+  });
+  const GeneralResult r = general_front(s.nodes, s.quads, fields_of(0.7), {});
+  RC_ASSERT(r.ok);
+  const QualityReport q = check_result(s, r);
+  RC_ASSERT(q.valid);
+  RC_ASSERT(std::fabs(q.measure - enclosed_volume(s.nodes, s.quads)) <=
+            1e-9 * std::fabs(q.measure));
+}
