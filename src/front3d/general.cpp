@@ -43,8 +43,11 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       const std::vector<Hex> core = mapped_fill(r.nodes, *cube, o.mapped);
       r.hexes.insert(r.hexes.end(), core.begin(), core.end());
       r.hex_layer.insert(r.hex_layer.end(), core.size(), l);
-      if (o.optimise)
+      if (o.optimise) {
+        relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser.laplacian_passes,
+                        o.optimiser.laplacian_floor);
         r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser);
+      }
       r.min_sj = worst_sj(r.nodes, r.hexes);
       r.layers = l;
       r.core = cube->n;

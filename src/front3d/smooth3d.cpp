@@ -57,6 +57,59 @@ std::size_t smooth_hexes(Mesh& mesh, Index first_free, int iterations) {
 
 namespace ila::front3d {
 
+namespace {
+
+/// Edge neighbours of the nodes >= first_free (sorted, unique); empty lists for the others.
+std::vector<std::vector<Index>> edge_neighbours(std::size_t n, const std::vector<Hex>& hexes,
+                                                Index first_free) {
+  using quality_detail::kHexEdges;
+  std::vector<std::vector<Index>> nbr(n);
+  for (const Hex& h : hexes)
+    for (const auto& e : kHexEdges) {
+      const Index a = h[e[0]], b = h[e[1]];
+      if (a >= first_free) nbr[a].push_back(b);
+      if (b >= first_free) nbr[b].push_back(a);
+    }
+  for (auto& l : nbr) {
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+  }
+  return nbr;
+}
+
+double worst_of(const std::vector<Vec3>& x, const std::vector<Hex>& hexes) {
+  double w = 2;
+  for (const Hex& h : hexes) {
+    HexCorners c;
+    for (int i = 0; i < 8; ++i) c[i] = x[h[i]];
+    w = std::min(w, hex_scaled_jacobian(c));
+  }
+  return w;
+}
+
+}  // namespace
+
+int relax_laplacian(std::vector<Vec3>& x, const std::vector<Hex>& hexes, Index first_free,
+                    int passes, double floor) {
+  if (passes <= 0 || first_free < 0 || std::size_t(first_free) >= x.size()) return 0;
+  const auto nbr = edge_neighbours(x.size(), hexes, first_free);
+  int kept = 0;
+  std::vector<Vec3> next;
+  for (int it = 0; it < passes; ++it) {
+    next = x;
+    for (std::size_t v = std::size_t(first_free); v < x.size(); ++v) {
+      if (nbr[v].empty()) continue;
+      Vec3 c{};
+      for (Index u : nbr[v]) c = c + x[u];
+      next[v] = (1.0 / double(nbr[v].size())) * c;
+    }
+    if (worst_of(next, hexes) <= floor) break;
+    x.swap(next);
+    ++kept;
+  }
+  return kept;
+}
+
 std::size_t optimise_min_jacobian(std::vector<Vec3>& x, const std::vector<Hex>& hexes,
                                   Index first_free, const OptimiseOptions& o) {
   using quality_detail::kHexEdges;

@@ -8,12 +8,21 @@
 
 namespace ila::front3d {
 
-/// Parameters of the ascent.
+/// Parameters of the relaxation and the ascent.
 struct OptimiseOptions {
-  int sweeps = 8;           ///< passes over the free nodes, in node order
-  double first_step = 0.2;  ///< first trial step / the node's mean edge length
-  int halvings = 4;         ///< step halvings after a pass of no improvement at a node
+  int laplacian_passes = 30;      ///< Jacobi Laplacian passes first (0 = none)
+  double laplacian_floor = 0.05;  ///< a pass is kept only when every hex stays above this SJ
+  int sweeps = 8;                 ///< passes over the free nodes, in node order
+  double first_step = 0.2;        ///< first trial step / the node's mean edge length
+  int halvings = 4;               ///< step halvings after a pass of no improvement at a node
 };
+
+/// Relax the nodes >= first_free: Jacobi passes moving each to the mean of its edge neighbours,
+/// a pass kept only while every hex's scaled Jacobian stays above `floor` (a global,
+/// deterministic relaxation: it lets the corners of a mapped core stand out of a curved front,
+/// which no single-node move can). Returns the passes kept.
+int relax_laplacian(std::vector<Vec3>& nodes, const std::vector<Hex>& hexes, Index first_free,
+                    int passes, double floor);
 
 /// Move every node >= first_free, one at a time, to the best of its Laplacian point and six
 /// axis steps when that raises the worst scaled Jacobian of its hexes (ties: raises their sum).

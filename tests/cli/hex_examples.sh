@@ -131,7 +131,7 @@ for n in 4 8; do
   "$PY" "$ex/make_cube_sphere.py" "$n" "$d/surf.obj" >/dev/null
   "$PY" "$MESHCHECK" "$d/surf.obj" --json "$d/surf.json" >/dev/null 2>&1
   if "$ILA" hex "$d/surf.obj" -o "$d/hex.vtu" --report "$d/r.json" --threads 2 >"$d/hex.txt" 2>&1; then
-    referee "cube-sphere-$n" "$d" "$d/surf.obj" "$d/hex.vtu" 0.3 || { fail=1; failed+=("cube-sphere-$n"); }
+    referee "cube-sphere-$n" "$d" "$d/surf.obj" "$d/hex.vtu" 0.7 || { fail=1; failed+=("cube-sphere-$n"); }
     "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=("cube-sphere-$n"); }
 import json, sys
 d = sys.argv[1]

@@ -229,7 +229,7 @@ TEST(HexGeneral, CubeSphereThroughMeshHex) {
   const QualityReport q = check_mesh(r.mesh, qo);
   EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
   EXPECT_NE(r.stats.strategy.find("mapped core"), std::string::npos) << r.stats.strategy;
-  EXPECT_GE(q.scaled_jacobian.min, 0.3);
+  EXPECT_GE(q.scaled_jacobian.min, 0.7);  // measured 0.767
   EXPECT_EQ(boundary_faces(r.mesh.hexes).size(), s.quads.size());
 }
 
