@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -27,6 +28,8 @@ struct HexArgs {
   std::string surface;         ///< input closed quad surface
   std::string out;             ///< output hex mesh
   std::optional<double> size;  ///< --size H
+  std::string size_expr;       ///< --size-expr EXPR (size as an expression in x, y, z)
+  std::string fields;          ///< --fields FILE (size / aspect / priority fields, JSON)
   std::string report;          ///< --report FILE (JSON)
   std::string trace;           ///< --trace FILE (JSON lines)
   std::string dump;            ///< --dump-on-failure DIR
@@ -76,6 +79,46 @@ Box mesh_box(const Mesh& m) {
   return b;
 }
 
+/// Rules of a --fields file refer to surface tags: each tag's quads as closed polylines.
+RuleGeometry surface_rules(const Mesh& m) {
+  std::map<int, RuleGeometry::Entity> by_tag;
+  for (std::size_t f = 0; f < m.quads.size(); ++f) {
+    const int tag = f < m.quad_tags.size() ? m.quad_tags[f] : 0;
+    auto& e = by_tag[tag];
+    e.tag = tag;
+    std::vector<Vec3> line;
+    for (int i = 0; i <= 4; ++i) line.push_back(m.nodes[m.quads[f][i % 4]]);
+    e.lines.push_back(std::move(line));
+  }
+  RuleGeometry g;
+  for (auto& [tag, e] : by_tag) g.entities.push_back(std::move(e));
+  return g;
+}
+
+/// The fields of a run: --fields, then --size / --size-expr on top; an unset size is the
+/// surface's mean edge. Messages name where a bad field came from.
+Fields hex_fields(const HexArgs& a, const Mesh& surface) {
+  FieldsConfig cfg;
+  if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
+  if (a.size)
+    cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
+  else if (!a.size_expr.empty()) {
+    validate_expression(a.size_expr, "--size-expr");
+    cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
+  }
+  try {
+    return Fields::build(cfg, mesh_box(surface), 3, surface_rules(surface), mean_edge(surface));
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    const std::string from = !a.size_expr.empty() && msg.rfind("size", 0) == 0
+                                 ? "--size-expr \"" + a.size_expr + "\""
+                             : !a.fields.empty() ? a.fields
+                                                 : a.surface;
+    if (msg.rfind(from + ": ", 0) == 0) throw;
+    throw InputError(from + ": " + msg);
+  }
+}
+
 }  // namespace
 
 Command add_hex(CLI::App& root, const Common& common) {
@@ -85,7 +128,12 @@ Command add_hex(CLI::App& root, const Common& common) {
   c.sub->add_option("SURFACE", a->surface, "Closed quad surface (.msh, .vtk, .vtu, .obj, .off)")
       ->required();
   c.sub->add_option("-o,--output", a->out, "Output hex mesh (.msh, .vtu, .vtk, .inp)")->required();
-  c.sub->add_option("--size", a->size, "Target element size (layers of two-shell sweeps)");
+  auto* size = c.sub->add_option(
+      "--size", a->size, "Target element size (two-shell sweep layers, general-front layers)");
+  auto* expr = c.sub->add_option("--size-expr", a->size_expr, "Size as an expression in x, y, z");
+  size->excludes(expr);
+  c.sub->add_option("--fields", a->fields,
+                    "JSON file of size / aspect fields (rules: surface tags)");
   c.sub->add_option("--report", a->report, "Write the run report as JSON");
   c.sub->add_option("--trace", a->trace, "Write every hex made (JSON lines)");
   c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
@@ -107,8 +155,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     } catch (const InputError& e) {
       throw InputError(a->surface + ": " + e.what());
     }
-    const Fields fields =
-        Fields::constant(a->size ? *a->size : mean_edge(surface), mesh_box(surface), 3);
+    const Fields fields = hex_fields(*a, surface);
     HexOptions opt;
     opt.threads = common.threads;
     opt.allow_boundary_change = a->allow_change;

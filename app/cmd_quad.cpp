@@ -40,6 +40,8 @@ struct QuadArgs {
   bool no_cleanup = false;                ///< --no-cleanup: skip the topological cleanup
 };
 
+}  // namespace
+
 std::string read_text(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
@@ -49,6 +51,8 @@ std::string read_text(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
+
+namespace {
 
 /// Refuse an output that write_mesh would refuse after the whole run: an unknown extension or
 /// a folder that does not exist (same messages as the writers).

@@ -25,6 +25,9 @@ Command add_hex(CLI::App& root, const Common& common);
 Command add_quad(CLI::App& root, const Common& common);
 Command add_refine(CLI::App& root, const Common& common);
 
+/// Whole text of a file (InputError "PATH: cannot open file" / "PATH: is a directory").
+std::string read_text(const std::string& path);
+
 /// True when stderr is a terminal and --quiet was not given: progress lines are wanted.
 bool progress_wanted(const Common& common);
 

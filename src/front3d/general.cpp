@@ -31,6 +31,7 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
   std::vector<Quad> front = faces;
   std::vector<Hex> hexes;
   std::vector<int> layer_of;
+  std::vector<Vec3> lock;  // per node: the height direction of a first-layer node, else 0
   std::string last_cube_reason, layer_reason;
   int layers = 0;
   for (int l = 0; l <= o.max_layers; ++l) {
@@ -44,9 +45,11 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       r.hexes.insert(r.hexes.end(), core.begin(), core.end());
       r.hex_layer.insert(r.hex_layer.end(), core.size(), l);
       if (o.optimise) {
+        const std::vector<Vec3> none;
+        const std::vector<Vec3>& lk = o.keep_layer_heights ? lock : none;
         relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser.laplacian_passes,
-                        o.optimiser.laplacian_floor);
-        r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser);
+                        o.optimiser.laplacian_floor, lk);
+        r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
       }
       r.min_sj = worst_sj(r.nodes, r.hexes);
       r.layers = l;
@@ -67,6 +70,10 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       break;
     }
     ++layers;
+    if (layers == 1) {  // the boundary layer (section 3.5 (2b): aspect matters near the wall)
+      lock.resize(x.size() - lr.new_nodes);
+      lock.insert(lock.end(), lr.height_dir.begin(), lr.height_dir.end());
+    }
     hexes.insert(hexes.end(), lr.hexes.begin(), lr.hexes.end());
     layer_of.insert(layer_of.end(), lr.hexes.size(), l);
     front = std::move(lr.front);

@@ -17,10 +17,14 @@ namespace ila::front3d {
 
 /// Parameters of the general front.
 struct GeneralOptions {
-  int max_layers = 2;         ///< inward layers tried before the core (0..max_layers)
-  LayerOptions layer;         ///< one layer
-  MappedFillOptions mapped;   ///< the core
-  bool optimise = true;       ///< run the worst-scaled-Jacobian ascent on the new nodes
+  int max_layers = 2;        ///< inward layers tried before the core (0..max_layers)
+  LayerOptions layer;        ///< one layer
+  MappedFillOptions mapped;  ///< the core
+  bool optimise = true;      ///< relax, then run the worst-scaled-Jacobian ascent, on new nodes
+  /// Nodes of the first layer (on the input surface) move only across their height direction
+  /// while optimised, so its heights stay those of the size and aspect fields (section 3.5
+  /// (2b): "priority is given to this information near the boundary"); inner layers relax.
+  bool keep_layer_heights = true;
   OptimiseOptions optimiser;  ///< its parameters
 };
 

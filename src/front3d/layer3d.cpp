@@ -384,6 +384,8 @@ LayerResult inward_layer(std::vector<Vec3>& nodes, const std::vector<Quad>& face
                     "{:.6g})",
                     hexes_volume, inner, outer));
   res.new_nodes = made;
+  for (std::size_t k = 0; k < made; ++k)
+    res.height_dir.push_back(unit3(nodes[first_new + k] - nodes[base[k]]));
   res.ok = true;
   return res;
 }

@@ -31,6 +31,7 @@ struct LayerResult {
   std::vector<Hex> hexes;         ///< the layer's hexes (VTK order), one per wrap group
   std::vector<Quad> front;        ///< the new front, counter-clockwise seen from outside
   std::size_t new_nodes = 0;      ///< nodes appended to the node array
+  std::vector<Vec3> height_dir;   ///< per new node: unit direction from its base front node
   std::size_t wrapped_edges = 0;  ///< front edges wrapped (dihedral < wrap_below)
   double min_sj = 0;              ///< smallest scaled Jacobian of the layer's hexes
 };

@@ -77,6 +77,13 @@ std::vector<std::vector<Index>> edge_neighbours(std::size_t n, const std::vector
   return nbr;
 }
 
+/// Displacement d of node v with its component along lock[v] removed (when v is locked).
+Vec3 locked(const std::vector<Vec3>& lock, std::size_t v, Vec3 d) {
+  if (v >= lock.size()) return d;
+  const Vec3 a = lock[v];
+  return d - dot(d, a) * a;
+}
+
 double worst_of(const std::vector<Vec3>& x, const std::vector<Hex>& hexes) {
   double w = 2;
   for (const Hex& h : hexes) {
@@ -90,7 +97,7 @@ double worst_of(const std::vector<Vec3>& x, const std::vector<Hex>& hexes) {
 }  // namespace
 
 int relax_laplacian(std::vector<Vec3>& x, const std::vector<Hex>& hexes, Index first_free,
-                    int passes, double floor) {
+                    int passes, double floor, const std::vector<Vec3>& lock) {
   if (passes <= 0 || first_free < 0 || std::size_t(first_free) >= x.size()) return 0;
   const auto nbr = edge_neighbours(x.size(), hexes, first_free);
   int kept = 0;
@@ -101,7 +108,7 @@ int relax_laplacian(std::vector<Vec3>& x, const std::vector<Hex>& hexes, Index f
       if (nbr[v].empty()) continue;
       Vec3 c{};
       for (Index u : nbr[v]) c = c + x[u];
-      next[v] = (1.0 / double(nbr[v].size())) * c;
+      next[v] = x[v] + locked(lock, v, (1.0 / double(nbr[v].size())) * c - x[v]);
     }
     if (worst_of(next, hexes) <= floor) break;
     x.swap(next);
@@ -111,7 +118,8 @@ int relax_laplacian(std::vector<Vec3>& x, const std::vector<Hex>& hexes, Index f
 }
 
 std::size_t optimise_min_jacobian(std::vector<Vec3>& x, const std::vector<Hex>& hexes,
-                                  Index first_free, const OptimiseOptions& o) {
+                                  Index first_free, const OptimiseOptions& o,
+                                  const std::vector<Vec3>& lock) {
   using quality_detail::kHexEdges;
   const std::size_t n = x.size();
   if (o.sweeps <= 0 || first_free < 0 || std::size_t(first_free) >= n) return 0;
@@ -162,8 +170,8 @@ std::size_t optimise_min_jacobian(std::vector<Vec3>& x, const std::vector<Hex>& 
       Vec3 lap{};
       for (Index u : nbr[v]) lap = lap + x[u];
       lap = (1.0 / double(nbr[v].size())) * lap;
-      std::vector<Vec3> trials = {lap};
-      for (const Vec3& d : dirs) trials.push_back(old + step[v] * d);
+      std::vector<Vec3> trials = {old + locked(lock, v, lap - old)};
+      for (const Vec3& d : dirs) trials.push_back(old + step[v] * locked(lock, v, d));
       for (const Vec3& t : trials) {
         x[v] = t;
         const auto q = quality(Index(v));

@@ -21,13 +21,17 @@ struct OptimiseOptions {
 /// a pass kept only while every hex's scaled Jacobian stays above `floor` (a global,
 /// deterministic relaxation: it lets the corners of a mapped core stand out of a curved front,
 /// which no single-node move can). Returns the passes kept.
+/// `lock` (empty, or one vector per node): a node with a non-zero unit vector moves only
+/// perpendicular to it (the layer height of an inward-layer node is kept).
 int relax_laplacian(std::vector<Vec3>& nodes, const std::vector<Hex>& hexes, Index first_free,
-                    int passes, double floor);
+                    int passes, double floor, const std::vector<Vec3>& lock = {});
 
 /// Move every node >= first_free, one at a time, to the best of its Laplacian point and six
 /// axis steps when that raises the worst scaled Jacobian of its hexes (ties: raises their sum).
-/// Sequential and in node order, so deterministic. Returns the number of accepted moves.
+/// Sequential and in node order, so deterministic. `lock` as for relax_laplacian. Returns the
+/// number of accepted moves.
 std::size_t optimise_min_jacobian(std::vector<Vec3>& nodes, const std::vector<Hex>& hexes,
-                                  Index first_free, const OptimiseOptions& options = {});
+                                  Index first_free, const OptimiseOptions& options = {},
+                                  const std::vector<Vec3>& lock = {});
 
 }  // namespace ila::front3d

@@ -298,3 +298,32 @@ RC_GTEST_PROP(HexGeneralProperties, RandomLogicalCubeBoxesAreMapped, ()) {
   RC_ASSERT(std::fabs(q.measure - enclosed_volume(s.nodes, s.quads)) <=
             1e-9 * std::fabs(q.measure));
 }
+
+TEST(HexGeneral, LayerHeightFollowsSizeAndAspectFields) {
+  // One inward layer on a cube-sphere (all edges C2: every face extruded): its thickness is
+  // aspect x size (section 3.5 (2b)), measured as the mean radius lost by the new nodes.
+  const int n = 6;
+  const Mesh s = lattice_box(n, n, n, [n](int i, int j, int k) {
+    Vec3 p{std::tan(M_PI / 4 * (2.0 * i / n - 1)), std::tan(M_PI / 4 * (2.0 * j / n - 1)),
+           std::tan(M_PI / 4 * (2.0 * k / n - 1))};
+    return (1.0 / norm(p)) * p;
+  });
+  auto thickness = [&](double size, double aspect) {
+    FieldsConfig cfg;
+    cfg.size = {FieldSpec::Kind::Constant, size, {}, {}};
+    cfg.aspect = {FieldSpec::Kind::Constant, aspect, {}, {}};
+    const Fields f = Fields::build(cfg, Box{{-1, -1, -1}, {1, 1, 1}}, 3, {}, size);
+    std::vector<Vec3> x = s.nodes;
+    const LayerResult l = inward_layer(x, s.quads, f, {});
+    EXPECT_TRUE(l.ok) << l.reason;
+    EXPECT_EQ(l.hexes.size(), s.quads.size());  // no C1 edge: one hex per face
+    EXPECT_EQ(l.wrapped_edges, 0u);
+    double t = 0;
+    for (std::size_t v = s.nodes.size(); v < x.size(); ++v) t += 1 - norm(x[v]);
+    return t / double(x.size() - s.nodes.size());
+  };
+  const double base = thickness(0.25, 1), thin = thickness(0.25, 0.3), small = thickness(0.12, 1);
+  EXPECT_NEAR(base, 0.25, 0.06);
+  EXPECT_NEAR(thin / base, 0.3, 0.1);
+  EXPECT_NEAR(small / base, 0.12 / 0.25, 0.12);
+}
