@@ -376,8 +376,8 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
         fail(o, fr, acc,
              fmt::format("{}sweep found but it cannot be closed: {}", where, search.reason));
       fail(o, fr, acc,
-           fmt::format("{}no sweep direction found ({}); general 3-D ILA front not yet "
-                       "implemented for this surface",
+           fmt::format("{}no sweep direction found ({}); the general 3-D front (inward layers "
+                       "+ mapped core) handles bodies of one shell only",
                        where, search.reason));
     }
     // The first plan whose hexes are all valid wins; the others are tried when one folds.

@@ -140,7 +140,7 @@ CASES=(
   "good-hex.vtu|2|is a hex mesh|"
   "good.obj|2|unknown hex mesh extension|-o out.obj"
   "rhombic-dodecahedron.obj|1|is not a logical cube|--dump-on-failure dump-rd"
-  "three-shells.obj|1|general 3-D ILA front not yet implemented|"
+  "three-shells.obj|1|handles bodies of one shell only|"
   "cavity-other-topology.obj|1|inner shell has 6 quads, outer shell 24|"
   "mismatched-caps.obj|1|does not match the source cap|--dump-on-failure dump-caps"
 )
