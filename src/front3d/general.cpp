@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "front3d/front.hpp"
 #include "ila/quality.hpp"
 
 namespace ila::front3d {
@@ -32,7 +33,7 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
   std::vector<Hex> hexes;
   std::vector<int> layer_of;
   std::vector<Vec3> lock;  // per node: the height direction of a first-layer node, else 0
-  std::string last_cube_reason, layer_reason;
+  std::string last_cube_reason, layer_reason, core_reason;
   int layers = 0;
   for (int l = 0; l <= o.max_layers; ++l) {
     std::string why;
@@ -59,14 +60,34 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
           "{}mapped core {}x{}x{}",
           l == 0 ? std::string() : fmt::format("{} inward ILA layer{} + ", l, l > 1 ? "s" : ""),
           cube->n[0], cube->n[1], cube->n[2]);
+      if (!r.ok)
+        core_reason = fmt::format(
+            "; the mapped core {}x{}x{} after {} layers folds (scaled "
+            "Jacobian {:.3g})",
+            cube->n[0], cube->n[1], cube->n[2], l, r.min_sj);
       if (r.ok && (!best.ok || r.min_sj > best.min_sj + 1e-9)) best = std::move(r);
     } else {
       last_cube_reason = why;
+      // A layer without wrapped edges keeps the front's topology: it cannot become a cube.
+      const Front fr = build_front(x, front);
+      bool wraps = false;
+      for (const auto& d : fr.dihedral)
+        for (double a : d) wraps = wraps || a < o.layer.wrap_below;
+      if (!wraps) {
+        layer_reason = "; no edge to wrap, so inward layers keep that topology";
+        break;
+      }
     }
     if (l == o.max_layers) break;
-    LayerResult lr = inward_layer(x, front, fields, o.layer);
+    // A refused layer is retried with halved start heights (a local regeneration, section 4).
+    LayerResult lr;
+    LayerOptions lo = o.layer;
+    for (int attempt = 0; attempt <= o.layer_retries; ++attempt, lo.height_scale *= 0.5) {
+      lr = inward_layer(x, front, fields, lo);
+      if (lr.ok) break;
+    }
     if (!lr.ok) {
-      layer_reason = fmt::format("inward layer {} not made: {}", l + 1, lr.reason);
+      layer_reason = fmt::format("; inward layer {} not made: {}", l + 1, lr.reason);
       break;
     }
     ++layers;
@@ -79,12 +100,20 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
     front = std::move(lr.front);
   }
   if (best.ok) return best;
-  best.ok = false;
-  best.reason = fmt::format(
-      "general 3-D front: after {} inward layer{} the front ({} faces) is not a logical cube "
-      "({}){}",
-      layers, layers == 1 ? "" : "s", front.size(), last_cube_reason,
-      layer_reason.empty() ? std::string() : "; " + layer_reason);
+  best = GeneralResult{};
+  best.reason =
+      last_cube_reason.empty()
+          ? fmt::format("general 3-D front: {}", core_reason.substr(2))
+          : fmt::format(
+                "general 3-D front: after {} inward layer{} the front ({} faces) is not a "
+                "logical cube ({}){}{}",
+                layers, layers == 1 ? "" : "s", front.size(), last_cube_reason, layer_reason,
+                core_reason);
+  best.nodes = std::move(x);  // what was left, for --dump-on-failure
+  best.hexes = std::move(hexes);
+  best.hex_layer = std::move(layer_of);
+  best.left = std::move(front);
+  best.layers = layers;
   return best;
 }
 

@@ -19,6 +19,7 @@ namespace ila::front3d {
 struct GeneralOptions {
   int max_layers = 2;        ///< inward layers tried before the core (0..max_layers)
   LayerOptions layer;        ///< one layer
+  int layer_retries = 2;     ///< retries of a refused layer, each with halved start heights
   MappedFillOptions mapped;  ///< the core
   bool optimise = true;      ///< relax, then run the worst-scaled-Jacobian ascent, on new nodes
   /// Nodes of the first layer (on the input surface) move only across their height direction
@@ -40,6 +41,7 @@ struct GeneralResult {
   std::size_t optimised = 0;   ///< node moves accepted by the optimiser
   double min_sj = 0;           ///< worst scaled Jacobian of the result
   std::string strategy;        ///< e.g. "2 inward ILA layers + mapped core 4x4x4"
+  std::vector<Quad> left;      ///< on failure: the front that was left (after the layers)
 };
 
 /// Mesh the volume inside the closed front `faces` (one shell, counter-clockwise seen from

@@ -368,7 +368,12 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
         strategies.push_back(g.strategy);
         continue;
       }
-      fail(o, fr, acc,
+      // The state that was left: the layers made (partial mesh) and the remaining front.
+      Mesh partial = acc;
+      partial.nodes = g.nodes;
+      partial.hexes.insert(partial.hexes.end(), g.hexes.begin(), g.hexes.end());
+      partial.hex_tags.assign(partial.hexes.size(), 1);
+      fail(o, front3d::build_front(g.nodes, g.left), partial,
            fmt::format("{}no sweep direction found ({}); {}", where, search.reason, g.reason));
     }
     if (!search.plan) {

@@ -220,7 +220,16 @@ LayerResult inward_layer(std::vector<Vec3>& nodes, const std::vector<Quad>& face
     fm.t1 = unit3(e - dot(e, fm.n) * fm.n);
     fm.t2 = cross(fm.n, fm.t1);
     const Vec3 p = nodes[v];
-    height[k] = fields.aspect(p) * fields.size(p);
+    // Start height: aspect x size (section 3.5 (2)), at most half the local radius of
+    // curvature (a convex front offset by more folds over itself), times height_scale.
+    double radius = INFINITY;
+    for (Index u : adj[v]) {
+      Vec3 nu{};
+      for (Index f : faces_at[u]) nu = nu - fr.area[f] * fr.normal[f];
+      const double angle = std::acos(std::clamp(dot(fm.n, unit3(nu)), -1.0, 1.0));
+      if (angle > 1e-9) radius = std::min(radius, norm(nodes[u] - p) / angle);
+    }
+    height[k] = opt.height_scale * std::min(fields.aspect(p) * fields.size(p), 0.5 * radius);
     const Index r = cls.find(v);
     Vec3 x = p;
     int members = 0;

@@ -22,6 +22,7 @@ struct LayerOptions {
   int placement_sweeps = 2;    ///< passes of the fuzzy placement over the layer's new nodes
   double min_sj = 0.05;        ///< a layer hex below this scaled Jacobian refuses the layer
   double search_extent = 0.6;  ///< half-size of the search grid / the node's mean hex edge
+  double height_scale = 1;     ///< factor on the start heights (retries of a refused layer)
 };
 
 /// One layer made (or why not).
