@@ -47,7 +47,8 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       r.hex_layer.insert(r.hex_layer.end(), core.size(), l);
       if (o.optimise) {
         const std::vector<Vec3> none;
-        const std::vector<Vec3>& lk = o.keep_layer_heights ? lock : none;
+        // The first layer keeps its heights when a second one separates it from the core.
+        const std::vector<Vec3>& lk = o.keep_layer_heights && l >= 2 ? lock : none;
         relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser.laplacian_passes,
                         o.optimiser.laplacian_floor, lk);
         r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);

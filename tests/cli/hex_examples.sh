@@ -119,20 +119,29 @@ else
   echo "FAIL box-cavity: ila hex"; cat "$d/hex.txt"; fail=1; failed+=(box-cavity)
 fi
 
-# General 3-D front: a cube-sphere (examples/make_cube_sphere.py, 6 x N x N quads), which no
-# sweep fits: inward ILA layers and a mapped core. Asserted beyond the referee: the strategy
+# General 3-D front: cube-spheres and smooth deformations of them (examples/make_cube_sphere.py,
+# 6 x N x N quads), which no sweep fits: inward ILA layers and a mapped core. Asserted beyond the referee: the strategy
 # names the mapped core, the mesh volume equals the volume the input quads enclose (meshcheck's
 # enclosed_volume of the surface, 1e-9 relative: the hexes' boundary is the input quads), and
 # the output is byte-identical with --threads 1 and 2.
-for n in 4 8; do
-  d=$ILA_TMP/cube-sphere-$n
+# name | N | shape (make_cube_sphere.py) | MIN scaled Jacobian (measured 2026-12-15 minus ~0.05)
+GENERAL=(
+  "cube-sphere-4|4|sphere|0.7"
+  "cube-sphere-8|8|sphere|0.7"
+  "flat-ellipsoid-8|8|ellipsoid|0.42"
+  "rounded-box-8|8|rounded-box|0.48"
+  "peanut-8|8|peanut|0.64"
+)
+for entry in "${GENERAL[@]}"; do
+  IFS='|' read -r name n shape min <<<"$entry"
+  d=$ILA_TMP/$name
   rm -rf "$d"
   mkdir -p "$d"
-  "$PY" "$ex/make_cube_sphere.py" "$n" "$d/surf.obj" >/dev/null
+  "$PY" "$ex/make_cube_sphere.py" "$n" "$d/surf.obj" 1 "$shape" >/dev/null
   "$PY" "$MESHCHECK" "$d/surf.obj" --json "$d/surf.json" >/dev/null 2>&1
   if "$ILA" hex "$d/surf.obj" -o "$d/hex.vtu" --report "$d/r.json" --threads 2 >"$d/hex.txt" 2>&1; then
-    referee "cube-sphere-$n" "$d" "$d/surf.obj" "$d/hex.vtu" 0.7 || { fail=1; failed+=("cube-sphere-$n"); }
-    "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=("cube-sphere-$n"); }
+    referee "$name" "$d" "$d/surf.obj" "$d/hex.vtu" "$min" || { fail=1; failed+=("$name"); }
+    "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=("$name"); }
 import json, sys
 d = sys.argv[1]
 m, s, r = (json.load(open(f"{d}/{f}.json")) for f in ("m", "surf", "r"))
@@ -147,9 +156,9 @@ sys.exit(1 if errs else 0)
 PYEOF
     "$ILA" hex "$d/surf.obj" -o "$d/again.vtu" --threads 1 -q &&
       cmp -s "$d/hex.vtu" "$d/again.vtu" ||
-      { echo "FAIL cube-sphere-$n: --threads 1 and 2 differ"; fail=1; failed+=("cube-sphere-$n"); }
+      { echo "FAIL $name: --threads 1 and 2 differ"; fail=1; failed+=("$name"); }
   else
-    echo "FAIL cube-sphere-$n: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("cube-sphere-$n")
+    echo "FAIL $name: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("$name")
   fi
 done
 
