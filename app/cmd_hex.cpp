@@ -1,5 +1,6 @@
 // ila hex SURFACE -o OUT: all-hex mesh of the volume bounded by a closed all-quad surface (3-D
-// ILA; this version: directional sweeps of prismatic and two-shell surfaces, see README).
+// ILA: directional sweeps of prismatic and two-shell surfaces, else the general front of
+// inward layers + a mapped core; see README).
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -1,8 +1,10 @@
 // 3-D ILA: all-hex meshing of the volume bounded by a closed all-quad surface (paper sections
-// 3.1-3.4, 3-D). This first version finishes prismatic surfaces by a directional sweep (the
-// creation priority "as water fills a vase", section 3.5 (2)) and two-shell surfaces (a cavity
-// whose surface has the quad topology of the outer one) by layers between the shells. The input
-// quads are kept unchanged as the boundary faces of the hex mesh.
+// 3.1-3.5, 3-D). Prismatic surfaces are finished by a directional sweep (the creation priority
+// "as water fills a vase", section 3.5 (2)) and two-shell surfaces (a cavity whose surface has
+// the quad topology of the outer one) by layers between the shells; one-shell surfaces no sweep
+// fits by the general front: inward ILA layers (boundary-inward priority) closed by a mapped
+// core once the front is a logical cube (docs/algorithm.md). The input quads are kept unchanged
+// as the boundary faces of the hex mesh.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -68,7 +70,8 @@ inline constexpr const char* kHexPatternNames[9] = {"0", "1", "2", "2a", "3", "4
 std::size_t prepare_hex_surface(Mesh& surface, const std::function<void(const std::string&)>& warn);
 
 /// Mesh the volume bounded by `surface` with hexes. `fields` gives the target size (layers of
-/// the two-shell sweep). Throws InputError for an invalid surface and MeshingError (with the
+/// the two-shell sweep, heights of the general front's layers) and aspect (height/width of the
+/// general front's first layer). Throws InputError for an invalid surface and MeshingError (with the
 /// reason) when no implemented strategy applies or the result would be invalid.
 HexResult mesh_hex(const Mesh& surface, const Fields& fields, const HexOptions& options);
 
