@@ -36,6 +36,7 @@ struct HexArgs {
   std::string dump;            ///< --dump-on-failure DIR
   bool allow_change = false;   ///< --allow-boundary-change
   int smooth = 0;              ///< --smooth N
+  int inward_layers = 2;       ///< --inward-layers N (general front)
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -140,6 +141,10 @@ Command add_hex(CLI::App& root, const Common& common) {
   c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
   c.sub->add_option("--smooth", a->smooth, "Quality-guarded smoothing passes (default 0)")
       ->check(CLI::Range(0, 1000));
+  c.sub
+      ->add_option("--inward-layers", a->inward_layers,
+                   "General front: inward ILA layers tried before the mapped core (default 2)")
+      ->check(CLI::Range(0, 8));
   c.sub->add_flag("--allow-boundary-change", a->allow_change,
                   "Allow changing input quads (accepted; this version never changes them)");
   c.run = [a, &common]() -> int {
@@ -161,6 +166,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     opt.threads = common.threads;
     opt.allow_boundary_change = a->allow_change;
     opt.smooth_iterations = a->smooth;
+    opt.inward_layers = a->inward_layers;
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {

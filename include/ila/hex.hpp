@@ -35,6 +35,8 @@ struct HexOptions {
   int threads = 0;        ///< worker threads (0 = all); the output does not depend on it
   bool allow_boundary_change = false;  ///< may change input quads (not used yet: never changed)
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes over the new nodes (0 = off)
+  int inward_layers = 2;      ///< general front: inward ILA layers tried before the mapped core
+  bool relax_general = true;  ///< general front: relax + min-SJ ascent of its new nodes
   std::function<void(const HexTraceStep&)> trace;  ///< called after every hex when set
   std::function<void(double fraction)> progress;   ///< called now and then with hexes done
   std::function<void(const std::string&)> warn;    ///< one-line warnings (an inward surface)
@@ -71,8 +73,8 @@ std::size_t prepare_hex_surface(Mesh& surface, const std::function<void(const st
 
 /// Mesh the volume bounded by `surface` with hexes. `fields` gives the target size (layers of
 /// the two-shell sweep, heights of the general front's layers) and aspect (height/width of the
-/// general front's first layer). Throws InputError for an invalid surface and MeshingError (with the
-/// reason) when no implemented strategy applies or the result would be invalid.
+/// general front's first layer). Throws InputError for an invalid surface and MeshingError (with
+/// the reason) when no implemented strategy applies or the result would be invalid.
 HexResult mesh_hex(const Mesh& surface, const Fields& fields, const HexOptions& options);
 
 /// Quality-guarded Laplacian smoothing of the nodes >= first_free of a hex mesh: a move to the

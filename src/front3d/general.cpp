@@ -49,8 +49,11 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
         const std::vector<Vec3> none;
         // The first layer keeps its heights when a second one separates it from the core.
         const std::vector<Vec3>& lk = o.keep_layer_heights && l >= 2 ? lock : none;
-        relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser.laplacian_passes,
-                        o.optimiser.laplacian_floor, lk);
+        // Jacobi relaxation spreads about one cell per pass: at least 3 passes per core cell.
+        const int passes = std::max(o.optimiser.laplacian_passes,
+                                    3 * std::max({cube->n[0], cube->n[1], cube->n[2]}));
+        relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), passes, o.optimiser.laplacian_floor,
+                        lk);
         r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
       }
       r.min_sj = worst_sj(r.nodes, r.hexes);

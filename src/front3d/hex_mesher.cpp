@@ -329,6 +329,8 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     if (!search.plan && bf.shells == 1) {
       // No sweep: the general front (inward ILA layers + a mapped core).
       front3d::GeneralOptions go;
+      go.max_layers = std::max(0, o.inward_layers);
+      go.optimise = o.relax_general;
       const front3d::GeneralResult g = front3d::general_front(acc.nodes, quads, fields, go);
       if (g.ok) {
         HexResult attempt;
