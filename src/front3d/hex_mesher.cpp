@@ -349,6 +349,14 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
                fmt::format("{}the general front ({}) gives an invalid mesh: {}", where, g.strategy,
                            q.problems.empty() ? std::string("?") : q.problems.front()));
         const auto steps = front3d::label_patterns(quads, g.hexes);
+        // Trace: the input face a hex stands on (first one, kNone off the surface) and the
+        // nodes it is the first hex of.
+        std::map<std::array<Index, 4>, Index> input_face;
+        std::vector<char> known(g.nodes.size(), 0);
+        for (std::size_t f = 0; f < quads.size(); ++f) {
+          input_face.emplace(front3d::quad_key(quads[f]), ids[f]);
+          for (Index v : quads[f]) known[v] = 1;
+        }
         for (std::size_t i = 0; i < g.hexes.size(); ++i) {
           if (steps[i].pattern < 9) ++res.stats.pattern[std::size_t(steps[i].pattern)];
           if (!o.trace) continue;
@@ -358,7 +366,15 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
           t.pattern = steps[i].pattern < 9 ? kHexPatternNames[steps[i].pattern] : "none";
           t.front_faces = steps[i].front_faces;
           t.hex = g.hexes[i];
-          for (Index v : t.hex) t.new_nodes += v >= first_new;
+          for (int k = 0; k < 6 && t.face == kNone; ++k) {
+            const auto it = input_face.find(face_key(t.hex, k));
+            if (it != input_face.end()) t.face = it->second;
+          }
+          for (Index v : t.hex)
+            if (!known[v]) {
+              known[v] = 1;
+              ++t.new_nodes;
+            }
           t.front_size = steps[i].front_size;
           o.trace(t);
         }
