@@ -1,8 +1,10 @@
 // 3-D ILA: all-hex meshing of the volume bounded by a closed all-quad surface (paper sections
-// 3.1-3.4, 3-D). This first version finishes prismatic surfaces by a directional sweep (the
-// creation priority "as water fills a vase", section 3.5 (2)) and two-shell surfaces (a cavity
-// whose surface has the quad topology of the outer one) by layers between the shells. The input
-// quads are kept unchanged as the boundary faces of the hex mesh.
+// 3.1-3.5, 3-D). Prismatic surfaces are finished by a directional sweep (the creation priority
+// "as water fills a vase", section 3.5 (2)) and two-shell surfaces (a cavity whose surface has
+// the quad topology of the outer one) by layers between the shells; one-shell surfaces no sweep
+// fits by the general front: inward ILA layers (boundary-inward priority) closed by a mapped
+// core once the front is a logical cube (docs/algorithm.md). The input quads are kept unchanged
+// as the boundary faces of the hex mesh.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -33,6 +35,8 @@ struct HexOptions {
   int threads = 0;        ///< worker threads (0 = all); the output does not depend on it
   bool allow_boundary_change = false;  ///< may change input quads (not used yet: never changed)
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes over the new nodes (0 = off)
+  int inward_layers = 2;      ///< general front: inward ILA layers tried before the mapped core
+  bool relax_general = true;  ///< general front: relax + min-SJ ascent of its new nodes
   std::function<void(const HexTraceStep&)> trace;  ///< called after every hex when set
   std::function<void(double fraction)> progress;   ///< called now and then with hexes done
   std::function<void(const std::string&)> warn;    ///< one-line warnings (an inward surface)
@@ -68,8 +72,9 @@ inline constexpr const char* kHexPatternNames[9] = {"0", "1", "2", "2a", "3", "4
 std::size_t prepare_hex_surface(Mesh& surface, const std::function<void(const std::string&)>& warn);
 
 /// Mesh the volume bounded by `surface` with hexes. `fields` gives the target size (layers of
-/// the two-shell sweep). Throws InputError for an invalid surface and MeshingError (with the
-/// reason) when no implemented strategy applies or the result would be invalid.
+/// the two-shell sweep, heights of the general front's layers) and aspect (height/width of the
+/// general front's first layer). Throws InputError for an invalid surface and MeshingError (with
+/// the reason) when no implemented strategy applies or the result would be invalid.
 HexResult mesh_hex(const Mesh& surface, const Fields& fields, const HexOptions& options);
 
 /// Quality-guarded Laplacian smoothing of the nodes >= first_free of a hex mesh: a move to the

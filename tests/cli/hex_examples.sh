@@ -3,8 +3,9 @@
 #   ila quad GEOMETRY -> ila extrude-surface -> ila hex -> meshcheck --boundary SURFACE,
 # plus the two-shell example examples/box-cavity.obj, two rings meshed by the rotational sweep (a
 # torus: the disk's boundary revolved by `ila extrude-surface --revolve-axis`; a perturbed ring
-# from examples/make_ring.py) and `ila refine` (1 -> 8)
-# of hex meshes (the cylinder and the subway station, the paper's Figure 13 (e) -> (f)).
+# from examples/make_ring.py), cube-spheres and their deformations (general front + mapped core)
+# and `ila refine` (1 -> 8) of hex meshes (the cylinder and the subway station, the paper's
+# Figure 13 (e) -> (f)).
 # Asserted: every step exits 0; meshcheck says VALID with every input quad kept; `ila check`
 # agrees (verdict, hex count, min/mean scaled Jacobian within 1e-6); the volume is the 2-D area
 # times the height (1e-9 relative); the report's hex count and strategy; the hexes' min scaled
@@ -174,6 +175,49 @@ if "$PY" "$ex/make_ring.py" 36 20 "$d/surf.obj"; then
 else
   echo "FAIL perturbed-ring: make_ring.py"; fail=1; failed+=(perturbed-ring)
 fi
+
+# General 3-D front: cube-spheres and smooth deformations of them (examples/make_cube_sphere.py,
+# 6 x N x N quads), which no sweep fits: inward ILA layers and a mapped core. Asserted beyond the referee: the strategy
+# names the mapped core, the mesh volume equals the volume the input quads enclose (meshcheck's
+# enclosed_volume of the surface, 1e-9 relative: the hexes' boundary is the input quads), and
+# the output is byte-identical with --threads 1 and 2.
+# name | N | shape (make_cube_sphere.py) | MIN scaled Jacobian (measured 2026-12-15 minus ~0.05)
+GENERAL=(
+  "cube-sphere-4|4|sphere|0.7"
+  "cube-sphere-8|8|sphere|0.7"
+  "flat-ellipsoid-8|8|ellipsoid|0.42"
+  "rounded-box-8|8|rounded-box|0.48"
+  "peanut-8|8|peanut|0.64"
+)
+for entry in "${GENERAL[@]}"; do
+  IFS='|' read -r name n shape min <<<"$entry"
+  d=$ILA_TMP/$name
+  rm -rf "$d"
+  mkdir -p "$d"
+  "$PY" "$ex/make_cube_sphere.py" "$n" "$d/surf.obj" 1 "$shape" >/dev/null
+  "$PY" "$MESHCHECK" "$d/surf.obj" --json "$d/surf.json" >/dev/null 2>&1
+  if "$ILA" hex "$d/surf.obj" -o "$d/hex.vtu" --report "$d/r.json" --threads 2 >"$d/hex.txt" 2>&1; then
+    referee "$name" "$d" "$d/surf.obj" "$d/hex.vtu" "$min" || { fail=1; failed+=("$name"); }
+    "$PY" - "$d" <<'PYEOF' || { fail=1; failed+=("$name"); }
+import json, sys
+d = sys.argv[1]
+m, s, r = (json.load(open(f"{d}/{f}.json")) for f in ("m", "surf", "r"))
+errs = []
+if "mapped core" not in r.get("strategy", ""):
+    errs.append(f"strategy {r.get('strategy')!r}")
+if abs(m["volume"] - s["enclosed_volume"]) > 1e-9 * s["enclosed_volume"]:
+    errs.append(f"volume {m['volume']!r} != enclosed {s['enclosed_volume']!r}")
+for e in errs:
+    print(f"FAIL {d}: {e}")
+sys.exit(1 if errs else 0)
+PYEOF
+    "$ILA" hex "$d/surf.obj" -o "$d/again.vtu" --threads 1 -q &&
+      cmp -s "$d/hex.vtu" "$d/again.vtu" ||
+      { echo "FAIL $name: --threads 1 and 2 differ"; fail=1; failed+=("$name"); }
+  else
+    echo "FAIL $name: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("$name")
+  fi
+done
 
 # ila refine on hex meshes: 1 -> 8, still valid, boundary quads 1 -> 4, same volume (the subway
 # station's coarse mesh refined as in the paper's Figure 13 (f)). And determinism: the cylinder
