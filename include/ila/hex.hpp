@@ -65,9 +65,10 @@ struct HexResult {
 /// Names of the nine patterns in HexStats::pattern order.
 inline constexpr const char* kHexPatternNames[9] = {"0", "1", "2", "2a", "3", "4", "5", "6", "7"};
 
-/// Check that `surface` can bound a hex mesh: closed, edge- and vertex-manifold, consistently
-/// oriented, no degenerate quad, an even number of quads, not self-intersecting. A surface (or a
-/// shell of it) facing inwards is flipped in place, and warn() says so. Throws InputError with
+/// Check that `surface` can bound a hex mesh: closed, edge- and vertex-manifold, orientable, no
+/// degenerate quad, an even number of quads, not self-intersecting. Quads whose orientation
+/// disagrees with their sheet's (patches meshed one by one, as Gmsh writes them) and shells
+/// facing inwards are flipped in place, and warn() says so. Throws InputError with
 /// a one-line reason (no file name: the caller adds it). Returns the number of flipped quads.
 std::size_t prepare_hex_surface(Mesh& surface, const std::function<void(const std::string&)>& warn);
 

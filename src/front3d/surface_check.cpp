@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <unordered_map>
 
 #include "front3d/front.hpp"
@@ -218,6 +219,61 @@ Index find_degenerate_quad(const std::vector<Vec3>& nodes, const std::vector<Qua
   return kNone;
 }
 
+std::size_t make_coherent(std::vector<Quad>& quads) {
+  // Each undirected edge with the (at most two, the surface is manifold here) faces using it and
+  // the direction each runs it in.
+  struct Use {
+    Index face;
+    bool forward;  ///< runs the edge from its lower to its higher node
+  };
+  std::map<std::pair<Index, Index>, std::vector<Use>> edges;
+  for (std::size_t f = 0; f < quads.size(); ++f)
+    for (int i = 0; i < 4; ++i) {
+      const Index a = quads[f][i], b = quads[f][(i + 1) % 4];
+      edges[{std::min(a, b), std::max(a, b)}].push_back({Index(f), a < b});
+    }
+  std::vector<std::vector<std::pair<Index, bool>>> next(quads.size());  // (face, same direction)
+  for (const auto& [e, uses] : edges)
+    if (uses.size() == 2) {
+      const bool same = uses[0].forward == uses[1].forward;
+      next[uses[0].face].push_back({uses[1].face, same});
+      next[uses[1].face].push_back({uses[0].face, same});
+    }
+  // Breadth-first over each sheet: a neighbour running a shared edge the same way must be
+  // flipped relative to its parent.
+  std::vector<int> flip(quads.size(), -1);
+  std::size_t flipped = 0;
+  for (std::size_t root = 0; root < quads.size(); ++root) {
+    if (flip[root] >= 0) continue;
+    flip[root] = 0;
+    std::vector<Index> queue{Index(root)};
+    std::size_t against = 0;  // quads of the sheet disagreeing with the root
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      const Index f = queue[k];
+      for (const auto& [g, same] : next[f]) {
+        const int want = flip[f] ^ int(same);
+        if (flip[g] < 0) {
+          flip[g] = want;
+          against += std::size_t(want);
+          queue.push_back(g);
+        } else if (flip[g] != want) {
+          throw InputError(fmt::format(
+              "surface is not orientable: quads {} and {} cannot be oriented consistently", f, g));
+        }
+      }
+    }
+    // The majority's orientation wins (fewest quads changed; a tie keeps the root's).
+    if (2 * against > queue.size())
+      for (Index f : queue) flip[f] ^= 1;
+  }
+  for (std::size_t f = 0; f < quads.size(); ++f)
+    if (flip[f] == 1) {
+      std::swap(quads[f][1], quads[f][3]);
+      ++flipped;
+    }
+  return flipped;
+}
+
 }  // namespace ila::front3d
 
 namespace ila {
@@ -251,10 +307,16 @@ std::size_t prepare_hex_surface(Mesh& s, const std::function<void(const std::str
   if (t.nonmanifold_vertices > 0)
     throw InputError(fmt::format("surface is not manifold: {} vertices where separate sheets touch",
                                  t.nonmanifold_vertices));
-  if (t.misoriented_edges > 0)
-    throw InputError(fmt::format(
-        "surface is not consistently oriented: {} edges are used twice in the same direction",
-        t.misoriented_edges));
+  std::size_t flipped = 0;
+  if (t.misoriented_edges > 0) {
+    // Surfaces assembled from patches meshed one by one (Gmsh orients each surface by its own
+    // normal) run some edges twice the same way: make every connected sheet coherent with its
+    // majority; the outward step below then fixes the sign of each shell.
+    flipped = make_coherent(s.quads);
+    if (warn)
+      warn(fmt::format("surface orientation made consistent: {} of {} quads flipped", flipped,
+                       s.quads.size()));
+  }
   if (!t.even())
     throw InputError(fmt::format(
         "surface has an odd number of quads ({}); a closed quad surface bounds an all-hex mesh "
@@ -268,7 +330,7 @@ std::size_t prepare_hex_surface(Mesh& s, const std::function<void(const std::str
   const Front fr = build_front(s.nodes, s.quads);
   std::vector<std::vector<Quad>> shells(std::size_t(fr.shells));
   for (std::size_t f = 0; f < s.quads.size(); ++f) shells[fr.shell[f]].push_back(s.quads[f]);
-  std::size_t flipped = 0;
+  std::size_t outward = 0;
   for (int a = 0; a < fr.shells; ++a) {
     int depth = 0;
     const Vec3 probe = s.nodes[shells[a][0][0]];
@@ -279,13 +341,13 @@ std::size_t prepare_hex_surface(Mesh& s, const std::function<void(const std::str
     for (std::size_t f = 0; f < s.quads.size(); ++f)
       if (fr.shell[f] == a) {
         std::swap(s.quads[f][1], s.quads[f][3]);
-        ++flipped;
+        ++outward;
       }
   }
-  if (flipped > 0 && warn)
-    warn(fmt::format("surface faces inwards: {} of {} quads flipped to face outwards", flipped,
+  if (outward > 0 && warn)
+    warn(fmt::format("surface faces inwards: {} of {} quads flipped to face outwards", outward,
                      s.quads.size()));
-  return flipped;
+  return flipped + outward;
 }
 
 }  // namespace ila

@@ -22,6 +22,12 @@ bool triangles_intersect(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>
 std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<Vec3>& nodes,
                                                               const std::vector<Quad>& quads);
 
+/// Flip quads (reverse their node order) so that every edge shared by two quads is run in
+/// opposite directions by them: each connected sheet takes the orientation of the majority of its
+/// quads (a tie: of its lowest-numbered quad). Returns the number of quads flipped; InputError when
+/// a sheet is not orientable. The surface must be closed and edge-manifold.
+std::size_t make_coherent(std::vector<Quad>& quads);
+
 /// True when point p is inside the closed surface made of quads (ray casting, parity).
 bool point_inside(Vec3 p, const std::vector<Vec3>& nodes, const std::vector<Quad>& quads);
 

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # `ila hex` on bad and unsupported surfaces, generated here as tiny OBJ files:
-#   - invalid input (open, non-manifold edge / vertex, inconsistent orientation, degenerate
+#   - invalid input (open, non-manifold edge / vertex, degenerate
 #     quad, odd quad count, self-intersection, a hex mesh, a bad output name): exit 2, one line
 #     "ila: error: FILE: problem" naming the file, no output file;
-#   - an inward surface: exit 0 with a one-line warning, and the mesh is valid;
+#   - an inward surface and one with a quad reversed: exit 0 with a one-line warning each, and
+#     the mesh is valid;
 #   - `ila extrude-surface --revolve-axis` with bad arguments: exit 2, one line;
 #   - surfaces no strategy handles (a rhombic dodecahedron, three shells, rings whose meridians
 #     differ in edge count or are odd) and a prism whose target cap does not match its source cap:
@@ -161,7 +162,6 @@ CASES=(
   "open.obj|2|surface is not closed: 6 edges are used by one quad only|"
   "nonmanifold-edge.obj|2|edges are used by more than two quads|"
   "nonmanifold-vertex.obj|2|vertices where separate sheets touch|"
-  "flipped-one.obj|2|not consistently oriented|"
   "degenerate.obj|2|is degenerate|"
   "odd.obj|2|odd number of quads (7)|"
   "mixed.obj|2|contains 4 faces with 3 vertices|"
@@ -243,5 +243,15 @@ if [ $rc != 0 ] || [ "$(wc -l <stderr.txt)" != 1 ] || ! grep -q "flipped" stderr
   echo "FAIL inward.obj: exit $rc"; cat stderr.txt; fail=1
 else
   echo "ok   inward.obj -> 0: $(cat stderr.txt)"
+fi
+# One quad reversed: made consistent with its sheet, with a one-line warning, then meshed.
+"$ILA" hex flipped-one.obj -o flipped.vtu -q 2>stderr.txt
+rc=$?
+if [ $rc != 0 ] || [ "$(wc -l <stderr.txt)" != 1 ] ||
+  ! grep -q "orientation made consistent: 1 of" stderr.txt ||
+  ! "$PY" "$MESHCHECK" flipped.vtu --boundary flipped-one.obj >/dev/null 2>&1; then
+  echo "FAIL flipped-one.obj: exit $rc"; cat stderr.txt; fail=1
+else
+  echo "ok   flipped-one.obj -> 0: $(cat stderr.txt)"
 fi
 exit $fail

@@ -112,10 +112,43 @@ TEST(HexValidation, NonManifoldVertex) {
   EXPECT_NE(input_error(merge(box(1), b)).find("vertices"), std::string::npos);
 }
 
-TEST(HexValidation, InconsistentOrientation) {
-  Mesh b = box(2);
-  std::swap(b.quads[3][1], b.quads[3][3]);
-  EXPECT_NE(input_error(b).find("consistently oriented"), std::string::npos);
+TEST(HexValidation, InconsistentOrientationIsMadeCoherent) {
+  // One quad reversed, and a whole side reversed (as when patches are meshed one by one): the
+  // quads are flipped back with a warning, and the surface is then coherent and outward.
+  for (int variant = 0; variant < 2; ++variant) {
+    Mesh b = box(2);
+    const Mesh want = b;
+    std::vector<std::size_t> reversed{3};
+    if (variant == 1) reversed = {0, 1, 2, 3};  // box(2)'s first side (4 quads)
+    for (std::size_t f : reversed) std::swap(b.quads[f][1], b.quads[f][3]);
+    std::vector<std::string> warnings;
+    EXPECT_EQ(prepare_hex_surface(b, [&](const std::string& w) { warnings.push_back(w); }),
+              reversed.size());
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("orientation made consistent"), std::string::npos);
+    EXPECT_EQ(b.quads, want.quads);
+    EXPECT_TRUE(surface_topology(b.nodes, b.quads).oriented());
+  }
+}
+
+TEST(HexValidation, NonOrientableSheetIsRefused) {
+  // A Klein bottle's quad grid (4 x 4, one direction glued with a reflection): no coherent
+  // orientation exists. make_coherent is topological, so the coordinates do not matter.
+  std::vector<Quad> q;
+  const int n = 4;
+  auto id = [&](int i, int j) {
+    if (j == n) i = (n - i) % n, j = 0;  // glued with a flip
+    return Index((i % n) + n * (j % n));
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      q.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  try {
+    front3d::make_coherent(q);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not orientable"), std::string::npos) << e.what();
+  }
 }
 
 TEST(HexValidation, DegenerateQuad) {

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# `ila hex` on closed quad surfaces the project did not make, as a new user would get them from
+# Gmsh 4.8 (`gmsh -2` on a .geo; with the built-in kernel each surface patch of an extrusion is
+# oriented by its own normal, so those surfaces are not coherent and ila flips quads with a
+# warning):
+#   - the skin of a recombined disk extruded in layers (the issue's example: prismatic);
+#   - the skin of an annulus (bearing ring) extruded in layers, with Blossom quads;
+#   - a transfinite box, every face a structured grid (a logical cube: the mapped core).
+# Asserted: exit 0 with the orientation warning where expected (else a silent stderr); meshcheck VALID with every input quad kept; the
+# mesh volume equals the volume the surface encloses (1e-9 relative); min scaled Jacobian >= MIN
+# (0.5 for the prismatic ones, 0.3 otherwise; the issue's bounds).
+set -uo pipefail
+: "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
+PY=${PYTHON:-/usr/bin/python3}
+if ! command -v gmsh >/dev/null 2>&1; then
+  echo "SKIP: no gmsh on PATH"
+  exit 0
+fi
+rm -rf "$ILA_TMP"
+mkdir -p "$ILA_TMP"
+cd "$ILA_TMP" || exit 1
+
+cat >disk.geo <<'EOF'
+r = 5; h = 1.0;
+Point(1) = {0, 0, 0, h}; Point(2) = {r, 0, 0, h}; Point(3) = {0, r, 0, h};
+Point(4) = {-r, 0, 0, h}; Point(5) = {0, -r, 0, h};
+Circle(1) = {2, 1, 3}; Circle(2) = {3, 1, 4}; Circle(3) = {4, 1, 5}; Circle(4) = {5, 1, 2};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+Mesh.RecombineAll = 1;
+Mesh.RecombinationAlgorithm = 1;
+out[] = Extrude {0, 0, 6} { Surface{1}; Layers{6}; Recombine; };
+Physical Surface("skin") = {1, out[0], out[2], out[3], out[4], out[5]};
+EOF
+cat >annulus.geo <<'EOF'
+SetFactory("OpenCASCADE");
+Disk(1) = {0, 0, 0, 4};
+Disk(2) = {0, 0, 0, 2};
+BooleanDifference(3) = { Surface{1}; Delete; }{ Surface{2}; Delete; };
+Mesh.MeshSizeMin = 0.5; Mesh.MeshSizeMax = 0.5;
+Mesh.RecombineAll = 1;
+Mesh.RecombinationAlgorithm = 1;
+out[] = Extrude {0, 0, 2} { Surface{3}; Layers{4}; Recombine; };
+Physical Surface("skin") = {3, out[0], out[2], out[3]};
+EOF
+cat >box.geo <<'EOF'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 3, 2, 1};
+Transfinite Curve{:} = 5;
+Transfinite Surface{:};
+Recombine Surface{:};
+Physical Surface("skin") = {1, 2, 3, 4, 5, 6};
+EOF
+
+fail=0
+# name | MIN scaled Jacobian | orientation warning expected (OpenCASCADE orients a box's faces
+# outward, the built-in kernel's extrusions do not)
+for entry in "disk|0.5|1" "annulus|0.5|1" "box|0.3|0"; do
+  IFS='|' read -r name min warn <<<"$entry"
+  if ! gmsh -2 "$name.geo" -o "$name-surf.msh" -format msh41 >"$name-gmsh.txt" 2>&1; then
+    echo "FAIL $name: gmsh"; tail -3 "$name-gmsh.txt"; fail=1; continue
+  fi
+  "$PY" "$MESHCHECK" "$name-surf.msh" --json "$name-surf.json" >/dev/null 2>&1
+  "$ILA" hex "$name-surf.msh" -o "$name-hex.vtu" --report "$name-r.json" -q 2>"$name-err.txt"
+  rc=$?
+  "$PY" "$MESHCHECK" "$name-hex.vtu" --boundary "$name-surf.msh" --json "$name-m.json" \
+    >/dev/null 2>&1
+  "$PY" - "$name" "$rc" "$min" "$warn" <<'PYEOF' || fail=1
+import json, sys
+name, rc, min_sj, warn = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), sys.argv[4] == "1"
+errs = []
+err = open(f"{name}-err.txt").read()
+if rc != 0:
+    errs.append(f"ila hex exited {rc}: {err.strip()}")
+else:
+    if warn and "orientation made consistent" not in err:
+        errs.append(f"no orientation warning (stderr: {err.strip()!r})")
+    if not warn and err.strip():
+        errs.append(f"unexpected stderr: {err.strip()!r}")
+    m = json.load(open(f"{name}-m.json"))
+    s = json.load(open(f"{name}-surf.json"))
+    kept = str(m.get("boundary_quads_kept"))
+    if not m.get("valid"):
+        errs.append(f"meshcheck: {m.get('problems')}")
+    if "/" not in kept or kept.split("/")[0] != kept.split("/")[1]:
+        errs.append(f"boundary quads kept: {kept}")
+    want = abs(s.get("enclosed_volume") or 0)
+    if not want or abs(m["volume"] - want) > 1e-9 * want:
+        errs.append(f"volume {m.get('volume')!r} is not the enclosed {want!r}")
+    sj = m["scaled_jacobian"]["min"]
+    if sj < min_sj:
+        errs.append(f"min scaled Jacobian {sj:.3f} < {min_sj}")
+    r = json.load(open(f"{name}-r.json"))
+for e in errs:
+    print(f"FAIL {name}: {e}")
+if not errs:
+    print(f"ok   {name}: {m['elements']} hexes, {kept} quads kept, SJ min {sj:.3f} mean "
+          f"{m['scaled_jacobian']['mean']:.3f}, {r.get('strategy')}; {err.strip()}")
+sys.exit(1 if errs else 0)
+PYEOF
+done
+exit $fail
