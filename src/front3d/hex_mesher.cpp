@@ -415,8 +415,49 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     } else {
       search.reason = fmt::format("a body with {} cavities", bf.shells - 1);
     }
-    if (!search.plan && !ring && bf.shells == 1) {
-      // No sweep: the general front (inward ILA layers + a mapped core).
+    std::string why;
+    bool done = false;
+    // The first plan whose hexes are all valid wins; the others are tried when one folds.
+    std::vector<const SweepPlan*> plans;
+    if (search.plan) plans.push_back(&*search.plan);
+    for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
+    const std::size_t rings = ring ? ring->plans.size() : 0;
+    const bool plans_tried = !plans.empty() || rings > 0;
+    for (std::size_t k = 0; k < plans.size() + rings; ++k) {
+      HexResult attempt;
+      attempt.mesh.kind = MeshKind::Volume;
+      attempt.mesh.nodes = acc.nodes;
+      attempt.mesh.quads = quads;
+      attempt.mesh.normalise_tags();
+      std::vector<HexTraceStep> steps;
+      const std::string w = k < plans.size()
+                                ? sweep_hexes(bf, *plans[k], o, attempt, steps)
+                                : ring_hexes(bf, ring->plans[k - plans.size()], o, attempt, steps);
+      if (!w.empty()) {
+        if (why.empty()) why = w;  // the likelier plan's reason
+        continue;
+      }
+      if (o.trace)
+        for (HexTraceStep& t : steps) {
+          t.step += step_offset;
+          if (t.face != kNone) t.face = ids[t.face];
+          o.trace(t);
+        }
+      step_offset += attempt.mesh.hexes.size();
+      acc.nodes = std::move(attempt.mesh.nodes);
+      acc.hexes.insert(acc.hexes.end(), attempt.mesh.hexes.begin(), attempt.mesh.hexes.end());
+      const HexStats& st = attempt.stats;
+      res.stats.layers = std::max(res.stats.layers, st.layers);
+      res.stats.source_faces += st.source_faces;
+      res.stats.smoothed_nodes += st.smoothed_nodes;
+      for (std::size_t i = 0; i < st.pattern.size(); ++i) res.stats.pattern[i] += st.pattern[i];
+      strategies.push_back(st.strategy);
+      done = true;
+      break;
+    }
+    if (!done && ring && !ring->reason.empty()) why += "; " + ring->reason;
+    if (!done && bf.shells == 1) {
+      // No sweep, or every sweep folded: the general front (inward ILA layers + a mapped core).
       front3d::GeneralOptions go;
       go.max_layers = std::max(0, o.inward_layers);
       go.optimise = o.relax_general;
@@ -480,8 +521,10 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       partial.nodes = g.nodes;
       partial.hexes.insert(partial.hexes.end(), g.hexes.begin(), g.hexes.end());
       partial.hex_tags.assign(partial.hexes.size(), 1);
+      const std::string sweeps =
+          plans_tried ? why : fmt::format("no sweep direction found ({})", search.reason);
       fail(o, front3d::build_front(g.nodes, g.left), partial,
-           fmt::format("{}no sweep direction found ({}); {}", where, search.reason, g.reason));
+           fmt::format("{}{}; {}", where, sweeps, g.reason));
     }
     if (!search.plan && !ring) {
       if (search.mismatch)
@@ -492,46 +535,6 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
                        "+ mapped core) handles bodies of one shell only",
                        where, search.reason));
     }
-    // The first plan whose hexes are all valid wins; the others are tried when one folds.
-    std::vector<const SweepPlan*> plans;
-    if (search.plan) plans.push_back(&*search.plan);
-    for (const SweepPlan& p : search.alternatives) plans.push_back(&p);
-    std::string why;
-    bool done = false;
-    const std::size_t rings = ring ? ring->plans.size() : 0;
-    for (std::size_t k = 0; k < plans.size() + rings; ++k) {
-      HexResult attempt;
-      attempt.mesh.kind = MeshKind::Volume;
-      attempt.mesh.nodes = acc.nodes;
-      attempt.mesh.quads = quads;
-      attempt.mesh.normalise_tags();
-      std::vector<HexTraceStep> steps;
-      const std::string w = k < plans.size()
-                                ? sweep_hexes(bf, *plans[k], o, attempt, steps)
-                                : ring_hexes(bf, ring->plans[k - plans.size()], o, attempt, steps);
-      if (!w.empty()) {
-        if (why.empty()) why = w;  // the likelier plan's reason
-        continue;
-      }
-      if (o.trace)
-        for (HexTraceStep& t : steps) {
-          t.step += step_offset;
-          if (t.face != kNone) t.face = ids[t.face];
-          o.trace(t);
-        }
-      step_offset += attempt.mesh.hexes.size();
-      acc.nodes = std::move(attempt.mesh.nodes);
-      acc.hexes.insert(acc.hexes.end(), attempt.mesh.hexes.begin(), attempt.mesh.hexes.end());
-      const HexStats& st = attempt.stats;
-      res.stats.layers = std::max(res.stats.layers, st.layers);
-      res.stats.source_faces += st.source_faces;
-      res.stats.smoothed_nodes += st.smoothed_nodes;
-      for (std::size_t i = 0; i < st.pattern.size(); ++i) res.stats.pattern[i] += st.pattern[i];
-      strategies.push_back(st.strategy);
-      done = true;
-      break;
-    }
-    if (!done && ring && !ring->reason.empty()) why += "; " + ring->reason;
     if (!done) fail(o, fr, acc, where + why);
   }
   acc.hex_tags.assign(acc.hexes.size(), 1);
