@@ -7,23 +7,10 @@
 #include <algorithm>
 
 #include "front3d/front.hpp"
+#include "front3d/smooth3d.hpp"
 #include "ila/quality.hpp"
 
 namespace ila::front3d {
-
-namespace {
-
-double worst_sj(const std::vector<Vec3>& x, const std::vector<Hex>& hexes) {
-  double w = 2;
-  for (const Hex& h : hexes) {
-    HexCorners c;
-    for (int i = 0; i < 8; ++i) c[i] = x[h[i]];
-    w = std::min(w, hex_scaled_jacobian(c));
-  }
-  return w;
-}
-
-}  // namespace
 
 GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Quad>& faces,
                             const Fields& fields, const GeneralOptions& o) {
@@ -56,7 +43,7 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
                         lk);
         r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
       }
-      r.min_sj = worst_sj(r.nodes, r.hexes);
+      r.min_sj = worst_of(r.nodes, r.hexes);
       r.layers = l;
       r.core = cube->n;
       r.ok = r.min_sj > 0;

@@ -84,6 +84,8 @@ Vec3 locked(const std::vector<Vec3>& lock, std::size_t v, Vec3 d) {
   return d - dot(d, a) * a;
 }
 
+}  // namespace
+
 double worst_of(const std::vector<Vec3>& x, const std::vector<Hex>& hexes) {
   double w = 2;
   for (const Hex& h : hexes) {
@@ -93,8 +95,6 @@ double worst_of(const std::vector<Vec3>& x, const std::vector<Hex>& hexes) {
   }
   return w;
 }
-
-}  // namespace
 
 int relax_laplacian(std::vector<Vec3>& x, const std::vector<Hex>& hexes, Index first_free,
                     int passes, double floor, const std::vector<Vec3>& lock) {

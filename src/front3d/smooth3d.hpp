@@ -17,6 +17,9 @@ struct OptimiseOptions {
   int halvings = 4;               ///< step halvings after a pass of no improvement at a node
 };
 
+/// Smallest scaled Jacobian of the hexes at node positions x (2 for no hexes).
+double worst_of(const std::vector<Vec3>& x, const std::vector<Hex>& hexes);
+
 /// Relax the nodes >= first_free: Jacobi passes moving each to the mean of its edge neighbours,
 /// a pass kept only while every hex's scaled Jacobian stays above `floor` (a global,
 /// deterministic relaxation: it lets the corners of a mapped core stand out of a curved front,
