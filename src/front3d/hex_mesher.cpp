@@ -145,6 +145,55 @@ Mesh front_mesh(const Front& fr) {
   throw MeshingError(why);
 }
 
+/// Where a hex of a sweep stands, for its trace line.
+struct HexPlace {
+  std::size_t step;        ///< index of the hex in its sweep
+  Index face;              ///< source face (kNone inside a ring's cross-section)
+  int layer;               ///< layer (ring: slice)
+  std::size_t front_size;  ///< faces on the front after the hex
+};
+
+/// Add hex h (faces on the front before it: `on`) to res.mesh: its pattern counted, its new
+/// nodes marked known, and its trace line when tracing. Shared by the straight and ring sweeps.
+void add_hex(const Hex& h, const std::array<bool, 6>& on, const HexPlace& at,
+             std::vector<char>& known, const HexOptions& o, HexResult& res,
+             std::vector<HexTraceStep>& steps) {
+  int fresh = 0;
+  for (Index v : h)
+    if (!known[v]) {
+      known[v] = 1;
+      ++fresh;
+    }
+  const int p = pattern_index(on);
+  if (p < 9) ++res.stats.pattern[p];
+  res.mesh.hexes.push_back(h);
+  res.mesh.hex_tags.push_back(1);
+  if (o.trace) {
+    HexTraceStep t;
+    t.step = at.step;
+    t.face = at.face;
+    t.layer = at.layer;
+    t.pattern = p < 9 ? kHexPatternNames[p] : "none";
+    t.front_faces = int(std::count(on.begin(), on.end(), true));
+    t.new_nodes = fresh;
+    t.hex = h;
+    t.front_size = at.front_size;
+    steps.push_back(std::move(t));
+  }
+}
+
+/// The end of a sweep: optional smoothing of the nodes from first_new, then refuse an invalid
+/// (folded: a sweep between badly matched caps can fold) result. "" when valid.
+std::string finish_sweep(Index first_new, const HexOptions& o, HexResult& res) {
+  if (o.smooth_iterations > 0)
+    res.stats.smoothed_nodes = smooth_hexes(res.mesh, first_new, o.smooth_iterations);
+  const QualityReport q = check_mesh(res.mesh);
+  if (!q.valid)
+    return fmt::format("the sweep ({}) gives an invalid mesh: {}", res.stats.strategy,
+                       q.problems.empty() ? std::string("?") : q.problems.front());
+  return "";
+}
+
 /// Build the hexes of one plan into res.mesh (which holds the surface), layer by layer from the
 /// source ("as water fills a vase"), face by face; trace steps go to `steps`. Returns "" on
 /// success, else why the plan's hexes are not a valid mesh.
@@ -190,28 +239,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
         else
           front.insert(key);
       }
-      int fresh = 0;
-      for (Index v : h)
-        if (!known[v]) {
-          known[v] = 1;
-          ++fresh;
-        }
-      const int p = pattern_index(on);
-      if (p < 9) ++res.stats.pattern[p];
-      mesh.hexes.push_back(h);
-      mesh.hex_tags.push_back(1);
-      if (o.trace) {
-        HexTraceStep t;
-        t.step = step;
-        t.face = f;
-        t.layer = k;
-        t.pattern = p < 9 ? kHexPatternNames[p] : "none";
-        t.front_faces = int(std::count(on.begin(), on.end(), true));
-        t.new_nodes = fresh;
-        t.hex = h;
-        t.front_size = front.size();
-        steps.push_back(std::move(t));
-      }
+      add_hex(h, on, {step, f, k, front.size()}, known, o, res, steps);
       ++step;
     }
     if (o.progress) o.progress(double(k + 1) / plan.layers);
@@ -228,14 +256,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
                         front3d::direction_name(plan.direction), plan.layers);
   if (!front.empty())
     return fmt::format("internal: {} faces left on the front after the sweep", front.size());
-  if (o.smooth_iterations > 0)
-    res.stats.smoothed_nodes = smooth_hexes(mesh, first_new, o.smooth_iterations);
-  // A sweep between badly matched caps can fold: refuse an inverted result.
-  const QualityReport q = check_mesh(mesh);
-  if (!q.valid)
-    return fmt::format("the sweep ({}) gives an invalid mesh: {}", res.stats.strategy,
-                       q.problems.empty() ? std::string("?") : q.problems.front());
-  return "";
+  return finish_sweep(first_new, o, res);
 }
 
 /// Build the hexes of a ring sweep (front3d/ring_sweep.hpp) into res.mesh, slice by slice. The
@@ -277,28 +298,7 @@ std::string ring_hexes(const Front& fr, const front3d::RingPlan& plan, const Hex
       else if (--it->second == 0)
         front.erase(it);
     }
-    int fresh = 0;
-    for (Index v : h)
-      if (!known[v]) {
-        known[v] = 1;
-        ++fresh;
-      }
-    const int p = pattern_index(on);
-    if (p < 9) ++res.stats.pattern[p];
-    mesh.hexes.push_back(h);
-    mesh.hex_tags.push_back(1);
-    if (o.trace) {
-      HexTraceStep t;
-      t.step = step;
-      t.face = rhex.face;
-      t.layer = rhex.slice;
-      t.pattern = p < 9 ? kHexPatternNames[p] : "none";
-      t.front_faces = int(std::count(on.begin(), on.end(), true));
-      t.new_nodes = fresh;
-      t.hex = h;
-      t.front_size = front.size();
-      steps.push_back(std::move(t));
-    }
+    add_hex(h, on, {step, rhex.face, rhex.slice, front.size()}, known, o, res, steps);
     if (o.progress && (step + 1) % rh.disk_quads == 0) o.progress(double(rhex.slice + 1) / slices);
   }
   mesh.normalise_tags();
@@ -309,13 +309,7 @@ std::string ring_hexes(const Front& fr, const front3d::RingPlan& plan, const Hex
                   slices, plan.meridian[0].size(), rh.disk_quads);
   if (!front.empty())
     return fmt::format("internal: {} faces left on the front after the ring sweep", front.size());
-  if (o.smooth_iterations > 0)
-    res.stats.smoothed_nodes = smooth_hexes(mesh, first_new, o.smooth_iterations);
-  const QualityReport q = check_mesh(mesh);
-  if (!q.valid)
-    return fmt::format("the sweep ({}) gives an invalid mesh: {}", res.stats.strategy,
-                       q.problems.empty() ? std::string("?") : q.problems.front());
-  return "";
+  return finish_sweep(first_new, o, res);
 }
 
 }  // namespace
