@@ -135,7 +135,7 @@ std::optional<LogicalCube> find_logical_cube(const std::vector<Quad>& faces, std
   }
   LogicalCube cube;
   for (int ax = 0; ax < 3; ++ax) cube.n[ax] = int(chain[ax].size()) - 1;
-  const auto [n1, n2, n3] = cube.n;
+  const int n1 = cube.n[0], n2 = cube.n[1], n3 = cube.n[2];
   const std::size_t expect_faces =
       2 * (std::size_t(n1) * n2 + std::size_t(n2) * n3 + std::size_t(n1) * n3);
   if (expect_faces != faces.size())
@@ -212,7 +212,7 @@ std::optional<LogicalCube> find_logical_cube(const std::vector<Quad>& faces, std
 
 std::vector<Hex> mapped_fill(std::vector<Vec3>& x, LogicalCube& cube,
                              const MappedFillOptions& options) {
-  const auto [n1, n2, n3] = cube.n;
+  const int n1 = cube.n[0], n2 = cube.n[1], n3 = cube.n[2];
   auto P = [&](int i, int j, int k) { return x[cube.at(i, j, k)]; };
   // Arc-length fractions along the 12 edge chains: frac[axis][e][t], e = the other two
   // indices at 0 or n (e = lo-lo, hi-lo, lo-hi, hi-hi).
