@@ -11,12 +11,6 @@ namespace ila::front3d {
 
 namespace {
 
-std::uint64_t undirected(Index a, Index b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (std::uint64_t{lo} << 32) | hi;
-}
-
 /// Interior dihedral angle (degrees) between faces f and g across their common edge: 180 minus
 /// the angle between the outward normals when g bends towards the inside (convex edge), 180 plus
 /// it when g bends outwards (re-entrant edge).
@@ -54,8 +48,8 @@ Front build_front(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads
   e.reserve(4 * n);
   for (std::size_t f = 0; f < n; ++f)
     for (int i = 0; i < 4; ++i)
-      e.emplace_back(undirected(quads[f][kQuadEdges[i][0]], quads[f][kQuadEdges[i][1]]), Index(f),
-                     i);
+      e.emplace_back(undirected_edge(quads[f][kQuadEdges[i][0]], quads[f][kQuadEdges[i][1]]),
+                     Index(f), i);
   std::sort(e.begin(), e.end());
   for (std::size_t i = 0; i + 1 < e.size(); ++i) {
     if (std::get<0>(e[i]) != std::get<0>(e[i + 1])) continue;

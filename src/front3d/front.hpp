@@ -3,14 +3,23 @@
 // division category (section 3.3, Table 1 shared with 2-D), and the local information collected
 // around a patch (section 3.2, Figure 3: sizes of surfaces and angles of adjacent surfaces).
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "front2d/categories.hpp"
 #include "ila/mesh.hpp"
 
 namespace ila::front3d {
+
+/// Key of the undirected edge {a, b} (lower id in the high half): the same for both directions.
+inline std::uint64_t undirected_edge(Index a, Index b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (std::uint64_t{lo} << 32) | hi;
+}
 
 /// The four edges of a quad: edge i joins corner i and corner (i + 1) % 4.
 inline constexpr int kQuadEdges[4][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};

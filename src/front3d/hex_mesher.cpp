@@ -212,11 +212,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   // bottom is (p0 p3 p2 p1) and its top the same nodes one layer up.
   std::unordered_set<std::array<Index, 4>, FaceHash> front;
   const Index first_new = Index(mesh.nodes.size());
-  for (const Quad& q : fr.faces) {
-    std::array<Index, 4> k = q;
-    std::sort(k.begin(), k.end());
-    front.insert(k);
-  }
+  for (const Quad& q : fr.faces) front.insert(front3d::quad_key(q));
   std::vector<char> known(mesh.nodes.size(), 0);
   for (const Quad& q : fr.faces)
     for (Index v : q) known[v] = 1;
@@ -230,15 +226,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
         h[i] = layer.at(k, bottom[i]);
         h[i + 4] = layer.at(k + 1, bottom[i]);
       }
-      std::array<bool, 6> on{};
-      for (int i = 0; i < 6; ++i) on[i] = front.count(face_key(h, i)) > 0;
-      for (int i = 0; i < 6; ++i) {
-        const auto key = face_key(h, i);
-        if (on[i])
-          front.erase(key);
-        else
-          front.insert(key);
-      }
+      const std::array<bool, 6> on = front3d::toggle_faces(front, h);
       add_hex(h, on, {step, f, k, front.size()}, known, o, res, steps);
       ++step;
     }
@@ -274,11 +262,7 @@ std::string ring_hexes(const Front& fr, const front3d::RingPlan& plan, const Hex
   if (!rh.why.empty()) return rh.why;
   mesh.nodes.insert(mesh.nodes.end(), rh.nodes.begin(), rh.nodes.end());
   std::unordered_map<std::array<Index, 4>, int, FaceHash> front;
-  for (const Quad& q : fr.faces) {
-    std::array<Index, 4> k = q;
-    std::sort(k.begin(), k.end());
-    ++front[k];
-  }
+  for (const Quad& q : fr.faces) ++front[front3d::quad_key(q)];
   for (const front3d::RingHex& h : rh.hexes)
     if (h.slice == 0) front[face_key(h.hex, 0)] += 2;
   std::vector<char> known(mesh.nodes.size(), 0);

@@ -10,15 +10,11 @@
 #include <functional>
 #include <unordered_map>
 
+#include "front3d/front.hpp"
+
 namespace ila::front3d {
 
 namespace {
-
-std::uint64_t edge_key(Index a, Index b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (std::uint64_t{lo} << 32) | hi;
-}
 
 /// Incidence of a quad front: faces per node and per undirected edge.
 struct Incidence {
@@ -35,7 +31,7 @@ Incidence incidence(const std::vector<Quad>& faces) {
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (int i = 0; i < 4; ++i) {
       in.faces_of[faces[f][i]].push_back(Index(f));
-      in.edges[edge_key(faces[f][i], faces[f][(i + 1) % 4])].push_back(Index(f));
+      in.edges[undirected_edge(faces[f][i], faces[f][(i + 1) % 4])].push_back(Index(f));
     }
   return in;
 }
@@ -48,7 +44,7 @@ int position(const Quad& q, Index v) {
 
 /// The fourth corner of the face holding p with q and r as p's two neighbours, or kNone.
 Index fourth(const std::vector<Quad>& faces, const Incidence& in, Index p, Index q, Index r) {
-  const auto it = in.edges.find(edge_key(p, q));
+  const auto it = in.edges.find(undirected_edge(p, q));
   if (it == in.edges.end()) return kNone;
   for (Index f : it->second) {
     const Quad& g = faces[f];
@@ -63,7 +59,7 @@ Index fourth(const std::vector<Quad>& faces, const Incidence& in, Index p, Index
 /// that shares no face with the edge (prev, cur). kNone when not unique.
 Index straight_on(const std::vector<Quad>& faces, const Incidence& in, Index prev, Index cur) {
   std::vector<Index> side;  // neighbours of cur in the faces of edge (prev, cur)
-  const auto it = in.edges.find(edge_key(prev, cur));
+  const auto it = in.edges.find(undirected_edge(prev, cur));
   if (it == in.edges.end()) return kNone;
   for (Index f : it->second) {
     const Quad& g = faces[f];

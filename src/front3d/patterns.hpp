@@ -68,6 +68,22 @@ inline std::array<Index, 4> quad_key(const Quad& q) {
   return k;
 }
 
+/// Make hex h against the front set: returns which of its faces were on the front (the input of
+/// pattern_index); those leave the front, the others join it.
+inline std::array<bool, 6> toggle_faces(std::unordered_set<std::array<Index, 4>, FaceHash>& front,
+                                        const Hex& h) {
+  std::array<bool, 6> on{};
+  for (int i = 0; i < 6; ++i) on[i] = front.count(face_key(h, i)) > 0;
+  for (int i = 0; i < 6; ++i) {
+    const auto key = face_key(h, i);
+    if (on[i])
+      front.erase(key);
+    else
+      front.insert(key);
+  }
+  return on;
+}
+
 /// One hex made in order from a front: its pattern (HexStats::pattern index, 8 = none), the
 /// number of its faces on the front and the front size after it.
 struct PatternStep {
@@ -85,15 +101,7 @@ inline std::vector<PatternStep> label_patterns(const std::vector<Quad>& faces,
   std::vector<PatternStep> out;
   out.reserve(hexes.size());
   for (const Hex& h : hexes) {
-    std::array<bool, 6> on{};
-    for (int i = 0; i < 6; ++i) on[i] = front.count(face_key(h, i)) > 0;
-    for (int i = 0; i < 6; ++i) {
-      const auto key = face_key(h, i);
-      if (on[i])
-        front.erase(key);
-      else
-        front.insert(key);
-    }
+    const std::array<bool, 6> on = toggle_faces(front, h);
     PatternStep s;
     s.pattern = pattern_index(on);
     s.front_faces = int(std::count(on.begin(), on.end(), true));
