@@ -143,6 +143,10 @@ nlohmann::json quality_json(const QualityReport& r) {
 
 void write_state(const std::string& dir, const Mesh& partial,
                  const std::vector<std::vector<Vec2>>& front) {
+  // A user names a folder to inspect; making it is what they expect (like `mkdir -p`).
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the dump folder: " + ec.message());
   write_mesh(partial, dir + "/partial.vtu");
   Mesh f;
   f.kind = MeshKind::Planar;
@@ -218,10 +222,14 @@ Command add_quad(CLI::App& root, const Common& common) {
     if (progress_wanted(common))
       opt.progress = [](double f) { std::fprintf(stderr, "\rila quad: %3.0f%%", 100 * f); };
     if (!a->dump.empty())
-      opt.on_failure = [dir = a->dump](const Mesh& m, const std::vector<std::vector<Vec2>>& f) {
+      opt.on_failure = [dir = a->dump, &trace_text, traced = !a->trace.empty()](
+                           const Mesh& m, const std::vector<std::vector<Vec2>>& f) {
         write_state(dir, m, f);
-        std::fprintf(stderr, "ila: state written to %s/partial.vtu and %s/front.vtk\n", dir.c_str(),
-                     dir.c_str());
+        // The steps up to the failure are what one replays to see it: kept beside the state
+        // (the --trace file itself is written only by a run that succeeds).
+        if (traced) write_file_atomic(dir + "/trace.jsonl", trace_text);
+        std::fprintf(stderr, "ila: state written to %s/partial.vtu and %s/front.vtk%s\n",
+                     dir.c_str(), dir.c_str(), traced ? " (steps in trace.jsonl)" : "");
       };
     QuadResult result = mesh_quad(domain, fields, opt);
     if (opt.progress) std::fprintf(stderr, "\r               \r");

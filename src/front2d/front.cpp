@@ -103,6 +103,8 @@ std::string Front::validate() const {
     if (!grid_.contains(f)) return "front segment " + std::to_string(f) + " not in bucket grid";
     if (x.node == v_[x.next].node && loop_length(f) > 2)
       return "zero-length front segment at vertex " + std::to_string(f);
+    if (x.prev != x.next && v_[x.prev].node == v_[x.next].node && loop_length(f) > 2)
+      return "spike (out and back along one edge) at front vertex " + std::to_string(f);
   }
   return {};
 }

@@ -11,6 +11,31 @@ void remove_loop(Front& front, Index f) {
   } while (g != f && front[g].alive);
 }
 
+int remove_spikes(Front& front, const std::vector<Index>& around, std::vector<Index>& touched) {
+  std::vector<Index> todo;
+  for (Index f : around)
+    if (front[f].alive) todo.insert(todo.end(), {front[f].prev, f, front[f].next});
+  int removed = 0;
+  while (!todo.empty()) {
+    const Index v = todo.back();
+    todo.pop_back();
+    if (!front[v].alive) continue;
+    const Index p = front[v].prev, n = front[v].next;
+    // A loop of 2 is the closure's business (try_small_loop); a loop of 3 through two nodes
+    // cannot occur (it would need a zero-length segment).
+    if (p == n || front[p].node != front[n].node || front[n].next == p) continue;
+    // p -> v -> n -> nn becomes p -> nn (p and n stand on the same node).
+    const Index nn = front[n].next;
+    front.kill(v);
+    front.kill(n);
+    front.link(p, nn);
+    ++removed;
+    todo.insert(todo.end(), {front[p].prev, p, nn});
+    touched.insert(touched.end(), {front[p].prev, p, nn});
+  }
+  return removed;
+}
+
 Quad apply_plan(Front& front, const LocalInfo& li, const Plan& plan, NewNodes nn,
                 std::vector<Index>& touched) {
   const Index p2 = li.at(-2), p1 = li.at(-1), v = li.at(0), n1 = li.at(1), n2 = li.at(2);

@@ -22,4 +22,12 @@ Quad apply_plan(Front& front, const LocalInfo& li, const Plan& plan, NewNodes no
 /// Remove a whole loop of 2 segments over the same two nodes (the two sides of one edge).
 void remove_loop(Front& front, Index f);
 
+/// Remove the spikes at and next to the front vertices `around`: a vertex v inside a longer loop
+/// with prev(v) and next(v) on the same node (x -> v -> x) runs along one edge out and back, so
+/// both sides of that edge are already meshed (a sub-loop of 4 sewn shut inside a pinched loop
+/// leaves one). Left in, v reads as a 0 degree notch and its ends as 360 degree C4 corners, and
+/// a pattern 3 there builds outside the region. Appends the vertices whose angles changed to
+/// `touched`; returns the number of spikes removed.
+int remove_spikes(Front& front, const std::vector<Index>& around, std::vector<Index>& touched);
+
 }  // namespace ila::front2d

@@ -254,6 +254,7 @@ class QuadMesher {
     }
     std::vector<Index> touched;
     const Quad q = front2d::apply_plan(*front_, li, plan, nn, touched);
+    front2d::remove_spikes(*front_, std::vector<Index>(touched), touched);
     add_quad(q);
     ++stats_.steps;
     ++stats_.pattern[front2d::pattern_number(plan.kind)];
@@ -389,7 +390,10 @@ class QuadMesher {
     F.link(p1, n2);
     F.set_node(p1, a);
     ++stats_.collapses;
-    for (Index t : {F[p1].prev, p1, n2}) push(t);
+    std::vector<Index> touched{F[p1].prev, p1, n2};
+    front2d::remove_spikes(F, std::vector<Index>(touched), touched);
+    for (Index t : touched)
+      if (F[t].alive) push(t);
     if (opt_.trace) {
       TraceStep s;
       s.step = ++stats_.steps;
@@ -754,6 +758,31 @@ class QuadMesher {
         const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
         if (geom::segments_conflict(a, b, c, d) && !(a == d && b == c))
           fail(domain_.source + ": front crosses itself near " + where(a) + " after step " +
+               std::to_string(stats_.steps));
+      }
+    }
+    // The unmeshed region is on the left of every front segment: a point just left of the
+    // middle of each loop's first segment has winding number 1 over all loops (an orphan
+    // clockwise loop - a hole whose surroundings were filled over it - has 0; the area balance
+    // below cannot see that, the overlap and the orphan cancel).
+    {
+      const auto loops = front_loops();
+      for (const auto& fv : loops) {
+        const Vec2 a = front_->pos(fv[0]), b = front_->pos((*front_)[fv[0]].next);
+        const Vec2 p = 0.5 * (a + b) + 1e-6 * perp(b - a);
+        int wind = 0;
+        for (const auto& gv : loops)
+          for (Index g : gv) {
+            const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
+            if (c.y <= p.y) {
+              if (d.y > p.y && cross(d - c, p - c) > 0) ++wind;
+            } else if (d.y <= p.y && cross(d - c, p - c) < 0) {
+              --wind;
+            }
+          }
+        if (wind != 1)
+          fail(domain_.source + ": the front does not bound the unmeshed region (winding " +
+               std::to_string(wind) + " left of the segment at " + where(a) + ") after step " +
                std::to_string(stats_.steps));
       }
     }

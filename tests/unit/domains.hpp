@@ -61,4 +61,25 @@ inline Domain2D plate_with_hole(double L, double r, double s) {
   return d;
 }
 
+/// The property tests' random domain: a star-shaped polygon with corners at radii
+/// 6 + 0.5 * radii[i] around the origin, and 0-2 holes (circles of radius 1.2, 12 segments).
+inline Domain2D star_with_holes(const std::vector<int>& radii, int holes, double h) {
+  Domain2D d;
+  d.source = "random";
+  std::vector<Vec2> outer;
+  const std::size_t n = radii.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * double(i) / double(n);
+    const double r = 6.0 + double(radii[i]) * 0.5;  // 6 .. 10
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  d.loops.push_back(polygon_loop(outer, h, 1));
+  for (int k = 0; k < holes; ++k) {
+    const double a = 2 * M_PI * k / std::max(1, holes);
+    const Vec2 c = holes == 1 ? Vec2{0, 0} : Vec2{2.8 * std::cos(a), 2.8 * std::sin(a)};
+    d.loops.push_back(circle_loop(c, 1.2, 12, true, 100 + k));
+  }
+  return d;
+}
+
 }  // namespace ila::shapes

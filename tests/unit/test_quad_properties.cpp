@@ -16,26 +16,6 @@ using namespace ila;
 
 namespace {
 
-/// A random star-shaped outer polygon around the origin with 0-2 small circular holes near it.
-Domain2D random_domain(const std::vector<int>& radii, int holes, double h) {
-  Domain2D d;
-  d.source = "random";
-  std::vector<Vec2> outer;
-  const std::size_t n = radii.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = 2 * M_PI * double(i) / double(n);
-    const double r = 6.0 + double(radii[i]) * 0.5;  // 6 .. 10
-    outer.push_back({r * std::cos(a), r * std::sin(a)});
-  }
-  d.loops.push_back(shapes::polygon_loop(outer, h, 1));
-  for (int k = 0; k < holes; ++k) {
-    const double a = 2 * M_PI * k / std::max(1, holes);
-    const Vec2 c = holes == 1 ? Vec2{0, 0} : Vec2{2.8 * std::cos(a), 2.8 * std::sin(a)};
-    d.loops.push_back(shapes::circle_loop(c, 1.2, 12, true, 100 + k));
-  }
-  return d;
-}
-
 /// Checks: every quad strictly valid, each edge used at most twice, total area = domain area.
 void check_valid(const Domain2D& d, const Mesh& m) {
   double area = 0;
@@ -57,7 +37,7 @@ RC_GTEST_PROP(QuadProperties, RandomDomainsGiveValidAllQuadMeshes, ()) {
                                                            rc::gen::inRange(0, 9));
   const int holes = *rc::gen::inRange(0, 3);
   const double h = *rc::gen::element(0.6, 0.8, 1.0);
-  const Domain2D d = random_domain(radii, holes, h);
+  const Domain2D d = shapes::star_with_holes(radii, holes, h);
   QuadOptions opt;
   try {
     const auto r = mesh_quad(d, Fields::constant(h, bounding_box(d), 2), opt);

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "domains.hpp"
+#include "fuzzy/quad_shape.hpp"
 #include "ila/domain.hpp"
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
@@ -58,6 +60,31 @@ TEST(QuadRegression, FuzzTriangleWithTriangleHoleOverlap) {
     SUCCEED() << "a clean failure is allowed: " << e.what();
     std::fprintf(stderr, "meshing failed: %s\n", e.what());
   }
+}
+
+/// Found by QuadProperties.RandomDomainsGiveValidAllQuadMeshes (random seed, 2026-12-15): a
+/// 5-corner star with a central hole at h = 1. Sewing a 4-segment sub-loop of a loop pinched at
+/// one node left a spike (x -> v -> x) in the front; its ends read as 300 degree C4 corners and
+/// pattern 3 built outward, past the outer boundary, until the step bound; the subdivision
+/// closure then left an inverted quad ("...smoothing cannot untangle"). Spikes are now removed
+/// as they appear (front2d::remove_spikes) and the validator refuses them.
+TEST(QuadRegression, SewnSubLoopLeftSpikeInPinchedLoop) {
+  const Domain2D d = shapes::star_with_holes({0, 1, 1, 2, 0}, 1, 1.0);
+  QuadOptions opt;
+  opt.validate = true;  // the winding and spike checks run between steps
+  const QuadResult r = mesh_quad(d, Fields::constant(1.0, bounding_box(d), 2), opt);
+  EXPECT_FALSE(r.stats.subdivision_closure) << "the ILA front itself must finish here";
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  double worst = 1;
+  for (const Quad& q : r.mesh.quads)
+    worst = std::min(
+        worst, fuzzy::quad_scaled_jacobian(
+                   {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
+                    xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
+  EXPECT_GT(worst, 0.3);
 }
 
 }  // namespace
