@@ -38,6 +38,7 @@ struct QuadArgs {
   std::size_t max_elements = 20'000'000;  ///< --max-elements N
   bool validate = false;                  ///< --validate: run validators between steps
   bool no_cleanup = false;                ///< --no-cleanup: skip the topological cleanup
+  bool no_fallback = false;               ///< --no-fallback: fail where the ILA front sticks
 };
 
 }  // namespace
@@ -180,6 +181,9 @@ Command add_quad(CLI::App& root, const Common& common) {
   c.sub->add_option("--trace", a->trace, "Write every step (JSON lines) for replay/animation");
   c.sub->add_option("--dump-on-failure", a->dump, "Folder for the state of a run that fails");
   c.sub->add_option("--max-elements", a->max_elements, "Refuse runs estimated above this");
+  c.sub->add_flag("--no-fallback", a->no_fallback,
+                  "Fail where the ILA front gets stuck instead of finishing by the last-resort "
+                  "subdivision closure (to inspect the stuck state with --dump-on-failure)");
   c.sub->add_flag("--no-cleanup", a->no_cleanup,
                   "Skip the topological cleanup (doublets, collapses, splits, edge swaps)");
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
@@ -203,6 +207,7 @@ Command add_quad(CLI::App& root, const Common& common) {
     opt.threads = common.threads;
     opt.validate = a->validate;
     opt.cleanup = !a->no_cleanup;
+    opt.fallback = !a->no_fallback;
     opt.max_elements = a->max_elements;
     std::string trace_text;
     if (!a->trace.empty())

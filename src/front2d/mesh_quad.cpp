@@ -62,7 +62,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
     // its own pieces fail.
     QuadOptions first = options;
-    first.on_failure = nullptr;
+    if (options.fallback) first.on_failure = nullptr;  // else the stuck front is the state to dump
     try {
       o = front2d::run_front(domain, fields, first);
     } catch (const MeshingError& e) {
@@ -70,8 +70,17 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
       // Last resort: ILA at twice the size on every other boundary vertex, leftovers
       // triangulated, everything split (see subdivide_coarse).
-      aligned = front2d::align_for_coarsening(domain);
+      // 4-segment holes get a frame of 8 quads first (every other vertex of 4 is no polygon).
+      const front2d::FramedHoles framed = front2d::frame_small_holes(domain);
+      aligned = front2d::align_for_coarsening(framed.domain);
       const Domain2D coarse = front2d::coarsen(aligned);
+      // Every other vertex of a 4-segment loop is 2 points, no polygon: the coarse pass would
+      // mesh over that hole (or outward from it) and fail later with a confusing message.
+      for (const auto& l : coarse.loops)
+        if (l.points.size() < 3)
+          throw MeshingError(std::string(e.what()) +
+                             "; the subdivision closure cannot coarsen a loop of " +
+                             std::to_string(2 * l.points.size()) + " segments");
       const Outcome c = front2d::run_front(coarse, fields, first, 2.0, true);
       if (std::getenv("ILA_DEBUG")) {
         double a = 0;
@@ -83,6 +92,8 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       }
       try {
         o = front2d::subdivide_coarse(aligned, c);
+        front2d::unframe(framed, domain, o);
+        for (const auto& f : framed.frames) aligned.loops[f.loop] = domain.loops[f.loop];
       } catch (const MeshingError& e2) {
         if (options.on_failure) {
           Outcome partial = c;

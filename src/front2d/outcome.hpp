@@ -31,6 +31,28 @@ Outcome run_front(const Domain2D& domain, const Fields& fields, const QuadOption
 /// their shape.
 Domain2D align_for_coarsening(const Domain2D& domain);
 
+/// The 4-segment holes of a domain, each wrapped in a frame of eight quads (the 3 x 3 grid minus
+/// its centre cell), for the coarse pass: every other vertex of a 4-segment loop is 2 points
+/// (no polygon), but of the frame's outer ring of 12 it is a hexagon.
+struct FramedHoles {
+  Domain2D domain;  ///< the input with each framed hole replaced by its ring (12 segments)
+  /// One frame: which loop, its 16 grid nodes (u fastest; the 4 inner ones are the hole's).
+  struct Frame {
+    std::size_t loop = 0;             ///< index of the hole loop
+    std::array<Vec2, 16> node;        ///< grid node (u, v) at 4 v + u
+    std::array<int, 16> hole_vertex;  ///< vertex of the hole loop, or -1
+  };
+  std::vector<Frame> frames;  ///< one per framed hole
+};
+
+/// Frame every 4-segment hole that has room (its ring, scaled 3, 2.2 or 1.6 times about the
+/// hole's centre, crosses no loop and its quads are valid); holes without room stay as they are.
+FramedHoles frame_small_holes(const Domain2D& domain);
+
+/// Put the framed holes back into an outcome of framed.domain: the hole vertices become nodes,
+/// the frame quads are added, and the framed loops' boundary is the original holes' again.
+void unframe(const FramedHoles& framed, const Domain2D& original, Outcome& o);
+
 /// Every other vertex of each loop (0, 2, 4, ...): the boundary of the coarse pass.
 Domain2D coarsen(const Domain2D& domain);
 

@@ -8,6 +8,7 @@
 #include "front2d/closure.hpp"
 #include "front2d/outcome.hpp"
 #include "fuzzy/quad_shape.hpp"
+#include "geometry/predicates.hpp"
 #include "geometry/triangulate.hpp"
 #include "ila/error.hpp"
 
@@ -159,6 +160,126 @@ Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse) {
   out.stats.subdivision_closure = true;
   out.stats.closures += tris.size();
   return out;
+}
+
+namespace {
+
+/// Grid nodes of the ring of a frame, clockwise (the region lies outside the frame).
+constexpr int kRing[12] = {0, 4, 8, 12, 13, 14, 15, 11, 7, 3, 2, 1};
+
+/// The frame of a 4-segment hole (clockwise) scaled by k about its centre.
+FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, double k) {
+  FramedHoles::Frame f;
+  f.loop = loop;
+  const std::array<int, 4> rid = {0, 3, 2, 1};  // the hole counter-clockwise
+  std::array<Vec2, 4> r;
+  for (int i = 0; i < 4; ++i) r[std::size_t(i)] = hole[std::size_t(rid[std::size_t(i)])];
+  const Vec2 c = 0.25 * (r[0] + r[1] + r[2] + r[3]);
+  std::array<Vec2, 4> q;
+  for (int i = 0; i < 4; ++i) q[std::size_t(i)] = c + k * (r[std::size_t(i)] - c);
+  for (int v = 0; v < 4; ++v)
+    for (int u = 0; u < 4; ++u) {
+      const double s = u / 3.0, t = v / 3.0;
+      f.node[std::size_t(4 * v + u)] =
+          (1 - s) * (1 - t) * q[0] + s * (1 - t) * q[1] + s * t * q[2] + (1 - s) * t * q[3];
+      f.hole_vertex[std::size_t(4 * v + u)] = -1;
+    }
+  const int inner[4] = {5, 6, 10, 9};  // grid (1,1) (2,1) (2,2) (1,2)
+  for (int i = 0; i < 4; ++i) {
+    f.node[std::size_t(inner[i])] = r[std::size_t(i)];
+    f.hole_vertex[std::size_t(inner[i])] = rid[std::size_t(i)];
+  }
+  return f;
+}
+
+/// The frame's 8 quads (grid node indices, counter-clockwise).
+std::vector<std::array<int, 4>> frame_quads() {
+  std::vector<std::array<int, 4>> qs;
+  for (int v = 0; v < 3; ++v)
+    for (int u = 0; u < 3; ++u)
+      if (u != 1 || v != 1) qs.push_back({4 * v + u, 4 * v + u + 1, 4 * v + u + 5, 4 * v + u + 4});
+  return qs;
+}
+
+bool inside_loop(const std::vector<Vec2>& poly, Vec2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      in = !in;
+  return in;
+}
+
+}  // namespace
+
+FramedHoles frame_small_holes(const Domain2D& domain) {
+  FramedHoles out;
+  out.domain = domain;
+  std::vector<std::vector<Vec2>> rings;  // rings placed so far (closed polylines)
+  for (std::size_t l = 1; l < domain.loops.size(); ++l) {
+    const auto& hole = domain.loops[l].points;
+    if (hole.size() != 4 || signed_area(hole) >= 0) continue;
+    for (const double k : {3.0, 2.2, 1.6}) {
+      const auto f = make_frame(hole, l, k);
+      bool ok = true;
+      for (const auto& q : frame_quads())
+        ok &= fuzzy::quad_scaled_jacobian({f.node[std::size_t(q[0])], f.node[std::size_t(q[1])],
+                                           f.node[std::size_t(q[2])], f.node[std::size_t(q[3])]}) >
+              0.2;
+      std::vector<Vec2> ring;
+      for (int g : kRing) ring.push_back(f.node[std::size_t(g)]);
+      // The ring must lie in the region: inside the outer loop, outside every other hole and
+      // frame, crossing none of their segments.
+      for (const Vec2& p : ring) ok &= inside_loop(domain.loops[0].points, p);
+      std::vector<const std::vector<Vec2>*> others;
+      for (std::size_t m = 0; m < domain.loops.size(); ++m)
+        if (m != l) others.push_back(&domain.loops[m].points);
+      for (const auto& r : rings) others.push_back(&r);
+      for (const auto* o : others) {
+        if (!ok) break;
+        if (o != &domain.loops[0].points)
+          for (const Vec2& p : *o) ok &= !inside_loop(ring, p);
+        for (std::size_t i = 0; i < o->size() && ok; ++i)
+          for (std::size_t j = 0; j < 12 && ok; ++j)
+            ok &= !geom::segments_intersect((*o)[i], (*o)[(i + 1) % o->size()], ring[j],
+                                            ring[(j + 1) % 12]);
+      }
+      if (!ok) continue;
+      BoundaryLoop b;
+      for (const Vec2& p : ring)
+        b.points.push_back(p), b.curve_tags.push_back(domain.loops[l].curve_tags[0]);
+      out.domain.loops[l] = std::move(b);
+      out.frames.push_back(f);
+      rings.push_back(std::move(ring));
+      break;
+    }
+  }
+  return out;
+}
+
+void unframe(const FramedHoles& framed, const Domain2D& original, Outcome& o) {
+  for (const auto& f : framed.frames) {
+    // The ring's nodes are the outcome's boundary nodes of that loop (same positions; the loop
+    // may have been rotated to start elsewhere).
+    std::array<Index, 16> id;
+    id.fill(kNone);
+    for (Index n : o.boundary[f.loop])
+      for (int g : kRing)
+        if (o.nodes[std::size_t(n)] == f.node[std::size_t(g)]) id[std::size_t(g)] = n;
+    std::vector<Index> hole(4, kNone);
+    for (int g = 0; g < 16; ++g)
+      if (f.hole_vertex[std::size_t(g)] >= 0) {
+        o.nodes.push_back(f.node[std::size_t(g)]);
+        id[std::size_t(g)] = Index(o.nodes.size() - 1);
+        hole[std::size_t(f.hole_vertex[std::size_t(g)])] = id[std::size_t(g)];
+      }
+    for (Index n : id)
+      if (n == kNone) throw MeshingError(original.source + ": a hole frame lost its ring");
+    for (const auto& q : frame_quads())
+      o.quads.push_back({id[std::size_t(q[0])], id[std::size_t(q[1])], id[std::size_t(q[2])],
+                         id[std::size_t(q[3])]});
+    o.boundary[f.loop] = std::move(hole);
+  }
 }
 
 }  // namespace ila::front2d

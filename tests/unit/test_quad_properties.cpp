@@ -4,12 +4,17 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 
 #include "domains.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "ila/error.hpp"
+#include "ila/fields.hpp"
 #include "ila/quad.hpp"
 
 using namespace ila;
@@ -72,4 +77,134 @@ TEST(QuadProperties, SameOutputForOneAndTwoThreads) {
   const auto a = mesh_quad(d, f, one), b = mesh_quad(d, f, two);
   ASSERT_EQ(a.mesh.quads, b.mesh.quads);
   for (std::size_t i = 0; i < a.mesh.nodes.size(); ++i) ASSERT_EQ(a.mesh.nodes[i], b.mesh.nodes[i]);
+}
+
+namespace {
+
+/// Distance from p to segment ab.
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double t = std::clamp(dot(p - a, d) / std::max(dot(d, d), 1e-300), 0.0, 1.0);
+  return norm(p - (a + t * d));
+}
+
+/// True when every point of `pts` is inside the polygon `poly` at least `margin` from its sides.
+bool well_inside(const std::vector<Vec2>& pts, const std::vector<Vec2>& poly, double margin) {
+  for (const Vec2& p : pts) {
+    bool in = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+      const Vec2 a = poly[i], b = poly[j];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
+        in = !in;
+      if (point_segment_distance(p, a, b) < margin) return false;
+    }
+    if (!in) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// Wider random domains than the star above: jittered corner angles, radii 4-10, up to four holes
+// (circles or squares, 6-16 segments) anywhere they fit, and a size field graded along x (up to
+// 2x across the domain) to which the boundary segments are only roughly matched.
+RC_GTEST_PROP(QuadProperties, RandomGradedDomainsWithHolesGiveValidAllQuadMeshes, ()) {
+  const int n = *rc::gen::inRange(3, 17);
+  const auto radii = *rc::gen::container<std::vector<int>>(std::size_t(n), rc::gen::inRange(0, 13));
+  const auto jitter =
+      *rc::gen::container<std::vector<int>>(std::size_t(n), rc::gen::inRange(-3, 4));
+  const double h = *rc::gen::element(0.4, 0.6, 0.8, 1.0);
+  const double grade = *rc::gen::element(0.0, 0.5, 1.0);
+  auto size_at = [&](Vec2 p) { return h * (1 + grade * (p.x + 10) / 20); };
+  std::vector<Vec2> outer;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * (i + 0.1 * jitter[std::size_t(i)]) / n;
+    const double r = 4.0 + 0.5 * radii[std::size_t(i)];
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  Domain2D d;
+  d.source = "random-graded";
+  {
+    // Each side split at the field's size at its midpoint (polygon_loop evens the total).
+    BoundaryLoop loop;
+    int total = 0;
+    std::vector<int> k(outer.size());
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const Vec2 a = outer[i], b = outer[(i + 1) % outer.size()];
+      k[i] = std::max(1, int(std::lround(norm(b - a) / size_at(0.5 * (a + b)))));
+      total += k[i];
+    }
+    if (total % 2) ++k[0];
+    for (std::size_t i = 0; i < outer.size(); ++i)
+      for (int j = 0; j < k[i]; ++j) {
+        const double t = double(j) / k[i];
+        loop.points.push_back((1 - t) * outer[i] + t * outer[(i + 1) % outer.size()]);
+        loop.curve_tags.push_back(1 + int(i));
+      }
+    d.loops.push_back(std::move(loop));
+  }
+  const int holes = *rc::gen::inRange(0, 7);    // tries; those that do not fit are dropped
+  std::vector<std::pair<Vec2, double>> placed;  // centre, radius of the holes kept
+  for (int k = 0; k < holes; ++k) {
+    const Vec2 c{0.5 * *rc::gen::inRange(-7, 8), 0.5 * *rc::gen::inRange(-7, 8)};
+    const double r = 0.5 + 0.25 * *rc::gen::inRange(0, 7);
+    const int m = 2 * *rc::gen::inRange(3, 9);
+    const bool square = *rc::gen::arbitrary<bool>();
+    bool fits = true;
+    for (const auto& [c2, r2] : placed) fits &= norm(c - c2) > 1.5 * (r + r2) + h;
+    BoundaryLoop hole;
+    if (square) {
+      const int side = m / 4 > 0 ? m / 4 : 1;  // m = 4 * side + (m % 4): squares get 4 * side
+      const Vec2 corner[4] = {{c.x + r, c.y - r},
+                              {c.x - r, c.y - r},
+                              {c.x - r, c.y + r},
+                              {c.x + r, c.y + r}};  // clockwise
+      for (int s = 0; s < 4; ++s)
+        for (int j = 0; j < side; ++j) {
+          const double t = double(j) / side;
+          hole.points.push_back((1 - t) * corner[s] + t * corner[(s + 1) % 4]);
+          hole.curve_tags.push_back(100 + k);
+        }
+    } else {
+      hole = shapes::circle_loop(c, r, m, true, 100 + k);
+    }
+    fits &= well_inside(hole.points, outer, size_at(c));
+    if (!fits) continue;
+    placed.push_back({c, r});
+    d.loops.push_back(std::move(hole));
+  }
+  RC_TAG(placed.size());
+  FieldsConfig cfg;
+  cfg.size.kind = FieldSpec::Kind::Expression;
+  cfg.size.expression = std::to_string(h) + "*(1+" + std::to_string(grade) + "*(x+10)/20)";
+  const Box box = bounding_box(d);
+  const Fields f = Fields::build(cfg, box, 2, RuleGeometry{}, h);
+  if (const char* dump = std::getenv("ILA_PROPERTY_DUMP")) {
+    // Debug aid: the domain as the JSON polygon format (every boundary point a corner), to
+    // replay a counterexample through the CLI with --size-expr.
+    std::ofstream o(dump);
+    o.precision(17);
+    auto pts = [&o](const BoundaryLoop& l) {
+      o << "[";
+      for (std::size_t i = 0; i < l.points.size(); ++i)
+        o << (i ? "," : "") << "[" << l.points[i].x << "," << l.points[i].y << "]";
+      o << "]";
+    };
+    o << "{\"outer\":";
+    pts(d.loops[0]);
+    o << ",\"holes\":[";
+    for (std::size_t l = 1; l < d.loops.size(); ++l) {
+      if (l > 1) o << ",";
+      pts(d.loops[l]);
+    }
+    o << "]}\n";
+    std::fprintf(stderr, "size expression: %s\n", cfg.size.expression.c_str());
+  }
+  QuadOptions opt;
+  try {
+    const auto r = mesh_quad(d, f, opt);
+    check_valid(d, r.mesh);
+  } catch (const MeshingError& e) {
+    RC_FAIL(std::string("meshing failed: ") + e.what());
+  }
 }

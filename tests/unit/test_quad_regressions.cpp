@@ -87,4 +87,46 @@ TEST(QuadRegression, SewnSubLoopLeftSpikeInPinchedLoop) {
   EXPECT_GT(worst, 0.3);
 }
 
+/// Found by QuadProperties.RandomGradedDomainsWithHolesGiveValidAllQuadMeshes (seed 3,
+/// 2026-12-15): an 8-corner polygon with a 4-segment square hole and a 14-segment circular one,
+/// size 1 + (x + 10) / 20. The front leaves a thin 22-segment ribbon around the square hole that
+/// 12 regenerations do not clear, and the subdivision closure failed ("an open hole loop near
+/// (62.7, -86.7) lies in no open region"): every other vertex of the 4-segment hole is 2 points,
+/// so the coarse pass meshed over the hole and then outward. The last resort now frames such
+/// holes with 8 quads first (front2d::frame_small_holes) and finishes. Still weak: the ILA front
+/// itself gets stuck here (the ribbon), so the mesh is the last resort's (min SJ ~0.15).
+/// Replay: `ila quad F.json -o out.vtk --size-expr "1+(x+10)/20" --no-fallback --dump-on-failure D`.
+TEST(QuadRegression, GradedRibbonAroundFourSegmentHole) {
+  const std::string json =
+      "{\"outer\":[[4.37566464179,-1.050504137352],[4.338176701783,0.170494849626],[4.300688761777,"
+      "1.391493836603],[4.26320082177,2.61249282358],[2.598491138597,3.250986252585],[0.933781455"
+      "424,3.889479681591],[-0.57810640172,3.650020169504],[-2.089994258864,3.410560657416],[-3.3"
+      "12101028181,2.695223910586],[-4.534207797498,1.979887163756],[-5.756314566815,1.2645504169"
+      "25],[-6.978421336132,0.549213670095],[-6.143960120771,-0.249348156258],[-5.30949890541,-1."
+      "047909982611],[-4.475037690048,-1.846471808963],[-3.640576474687,-2.645033635316],[-3.3560"
+      "07371076,-3.963529757008],[-3.071438267465,-5.282025878701],[-2.786869163854,-6.6005220003"
+      "93],[-2.502300060242,-7.919018122086],[-2.217730956631,-9.237514243778],[-0.735067887977,-"
+      "8.606660939982],[0.747595180678,-7.975807636187],[2.230258249332,-7.344954332391],[3.71292"
+      "1317987,-6.714101028596],[5.195584386641,-6.0832477248],[4.922277805024,-4.405666528984],["
+      "4.648971223407,-2.728085333168]],\"holes\":[[[0.75,-1.75],[-0.75,-1.75],[-0.75,-0.25],[0.75,"
+      "-0.25]],[[3,-3],[2.950484433951,-3.216941869559],[2.811744900929,-3.390915741234],[2.61126"
+      "0466978,-3.487463956091],[2.388739533022,-3.487463956091],[2.188255099071,-3.390915741234]"
+      ",[2.049515566049,-3.216941869559],[2,-3],[2.049515566049,-2.783058130441],[2.188255099071,"
+      "-2.609084258766],[2.388739533022,-2.512536043909],[2.611260466978,-2.512536043909],[2.8117"
+      "44900929,-2.609084258766],[2.950484433951,-2.783058130441]]]}";
+  const auto path = std::filesystem::temp_directory_path() / "graded_ribbon.json";
+  std::ofstream(path) << json;
+  auto size = [](Vec2 p) { return 1.0 + (p.x + 10) / 20; };
+  const Domain2D d = read_geometry_2d(path.string(), size);
+  std::filesystem::remove(path);
+  FieldsConfig cfg;
+  cfg.size.kind = FieldSpec::Kind::Expression;
+  cfg.size.expression = "1+(x+10)/20";
+  const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 1.0);
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(mesh_quad(d, f, QuadOptions{}).mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+}
+
 }  // namespace
