@@ -106,8 +106,9 @@ bool well_inside(const std::vector<Vec2>& pts, const std::vector<Vec2>& poly, do
 }  // namespace
 
 // Wider random domains than the star above: jittered corner angles, radii 4-10, up to four holes
-// (circles or squares, 6-16 segments) anywhere they fit, and a size field graded along x (up to
-// 2x across the domain) to which the boundary segments are only roughly matched.
+// (circles or squares, split at 0.8-1.2 times the local size, >= 4 segments) anywhere they fit, and
+// a size field graded along x (up to 2x across the domain) to which the boundary segments are only
+// roughly matched.
 RC_GTEST_PROP(QuadProperties, RandomGradedDomainsWithHolesGiveValidAllQuadMeshes, ()) {
   const int n = *rc::gen::inRange(3, 17);
   const auto radii = *rc::gen::container<std::vector<int>>(std::size_t(n), rc::gen::inRange(0, 13));
@@ -148,13 +149,16 @@ RC_GTEST_PROP(QuadProperties, RandomGradedDomainsWithHolesGiveValidAllQuadMeshes
   for (int k = 0; k < holes; ++k) {
     const Vec2 c{0.5 * *rc::gen::inRange(-7, 8), 0.5 * *rc::gen::inRange(-7, 8)};
     const double r = 0.5 + 0.25 * *rc::gen::inRange(0, 7);
-    const int m = 2 * *rc::gen::inRange(3, 9);
+    // Holes split at about the local size, as a CAD discretisation would (4 segments at least:
+    // small holes get 4, the case the last resort must frame).
+    const double hs = size_at(c) * (0.8 + 0.1 * *rc::gen::inRange(0, 5));
+    const int m = std::max(4, 2 * int(std::lround(M_PI * r / hs)));
     const bool square = *rc::gen::arbitrary<bool>();
     bool fits = true;
     for (const auto& [c2, r2] : placed) fits &= norm(c - c2) > 1.5 * (r + r2) + h;
     BoundaryLoop hole;
     if (square) {
-      const int side = m / 4 > 0 ? m / 4 : 1;  // m = 4 * side + (m % 4): squares get 4 * side
+      const int side = std::max(1, int(std::lround(2 * r / hs)));
       const Vec2 corner[4] = {{c.x + r, c.y - r},
                               {c.x - r, c.y - r},
                               {c.x - r, c.y + r},
