@@ -11,6 +11,7 @@
 #include "front2d/categories.hpp"
 #include "front2d/closure.hpp"
 #include "front2d/front.hpp"
+#include "front2d/front_update.hpp"
 #include "front2d/local_info.hpp"
 #include "front2d/outcome.hpp"
 #include "front2d/patterns.hpp"
@@ -246,6 +247,74 @@ TEST(SubdivisionClosure, KeepsTheBoundaryAndTilesTheDomain) {
   for (std::size_t l = 0; l < d.loops.size(); ++l)
     for (std::size_t i = 0; i < d.loops[l].points.size(); ++i)
       EXPECT_EQ(out.nodes[std::size_t(out.boundary[l][i])], d.loops[l].points[i]);
+}
+
+TEST(FrontUpdate, SpikesAreRemoved) {
+  // A loop 0 1 2 3 4 3' 5 running out from node 3 to node 4 and back (the sub-loop sewn shut):
+  // the spike 3 -> 4 -> 3 goes, the loop 0 1 2 3 5 stays, and the validator saw it before.
+  std::vector<Vec2> nodes = {{0, 0}, {3, 0}, {3, 2}, {1.5, 2}, {1.5, 3}, {0, 2}};
+  front2d::Front f(nodes, geom::Rect{{-5, -5}, {5, 5}}, 1.0);
+  const Index first = f.add_loop({0, 1, 2, 3, 4, 3, 5}, 0);
+  EXPECT_NE(f.validate().find("spike"), std::string::npos) << f.validate();
+  std::vector<Index> around;
+  for (Index v = 0; v < f.capacity(); ++v) around.push_back(v);
+  std::vector<Index> touched;
+  EXPECT_EQ(front2d::remove_spikes(f, around, touched), 1);
+  EXPECT_EQ(f.validate(), "");
+  EXPECT_EQ(f.size(), 5u);
+  EXPECT_EQ(f.loop_length(first), 5u);
+  for (Index v = 0; v < f.capacity(); ++v)
+    if (f[v].alive) {
+      EXPECT_NE(f[v].node, 4);
+    }
+  // A plain loop of 2 is left to the closure.
+  std::vector<Vec2> two = {{0, 0}, {1, 0}};
+  front2d::Front g(two, geom::Rect{{-5, -5}, {5, 5}}, 1.0);
+  g.add_loop({0, 1}, 0);
+  touched.clear();
+  EXPECT_EQ(front2d::remove_spikes(g, {0, 1}, touched), 0);
+}
+
+TEST(SubdivisionClosure, FourSegmentHolesGetAFrame) {
+  // Every other vertex of a 4-segment hole is 2 points: the hole is wrapped in 8 quads and
+  // the frame's ring (12 segments) stands in for it; unframe puts the hole back.
+  Domain2D d;
+  d.source = "framed";
+  d.loops.push_back(shapes::polygon_loop({{0, 0}, {8, 0}, {8, 8}, {0, 8}}, 1.0, 1));
+  d.loops.push_back(shapes::polygon_loop({{4.5, 3.5}, {3.5, 3.5}, {3.5, 4.5}, {4.5, 4.5}}, 1.0, 5));
+  ASSERT_EQ(d.loops[1].points.size(), 4u);
+  const front2d::FramedHoles fr = front2d::frame_small_holes(d);
+  ASSERT_EQ(fr.frames.size(), 1u);
+  EXPECT_EQ(fr.domain.loops[1].points.size(), 12u);
+  EXPECT_LT(signed_area(fr.domain.loops[1].points), 0);             // still a hole (clockwise)
+  EXPECT_NEAR(domain_area(fr.domain), domain_area(d) - 8.0, 1e-9);  // the ring is 3 x 3
+  // An outcome of the framed domain with no quads: unframe adds the 8 frame quads (area 8) and
+  // the hole's 4 nodes, and makes loop 1 the hole again.
+  front2d::Outcome o;
+  for (const auto& l : fr.domain.loops) {
+    o.boundary.emplace_back();
+    for (const Vec2& p : l.points) {
+      o.nodes.push_back(p);
+      o.boundary.back().push_back(Index(o.nodes.size() - 1));
+    }
+  }
+  front2d::unframe(fr, d, o);
+  ASSERT_EQ(o.quads.size(), 8u);
+  double area = 0;
+  for (const Quad& q : o.quads) {
+    const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
+                                   o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
+    EXPECT_GT(fuzzy::quad_scaled_jacobian(p), 0.9);
+    area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
+  }
+  EXPECT_NEAR(area, 8.0, 1e-9);
+  ASSERT_EQ(o.boundary[1].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(o.nodes[std::size_t(o.boundary[1][i])], d.loops[1].points[i]);
+  // No room (the hole next to the outer boundary): no frame.
+  Domain2D tight = d;
+  tight.loops[1] = shapes::polygon_loop({{1.2, 0.2}, {0.2, 0.2}, {0.2, 1.2}, {1.2, 1.2}}, 1.0, 5);
+  EXPECT_TRUE(front2d::frame_small_holes(tight).frames.empty());
 }
 
 TEST(Refine, QuadsIntoFourHexesIntoEight) {
