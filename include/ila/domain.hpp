@@ -33,6 +33,9 @@ struct Domain2D {
 
 /// Signed area of a closed polygon (> 0 counter-clockwise).
 double signed_area(const std::vector<Vec2>& pts);
+/// Crossing-number test: true when p is inside the closed polygon (either orientation; a point
+/// on the boundary may go either way).
+bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);
 /// Area enclosed by a domain: outer area minus hole areas.
 double domain_area(const Domain2D& d);
 

@@ -427,15 +427,7 @@ std::vector<std::size_t> enclosing_regions(const std::vector<std::vector<Vec2>>&
   const std::size_t none = loops.size();
   std::vector<double> area;
   for (const auto& l : loops) area.push_back(signed_area(l));
-  auto inside = [&](std::size_t r, Vec2 q) {  // crossing-number test
-    const auto& p = loops[r];
-    bool in = false;
-    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
-      if ((p[i].y > q.y) != (p[j].y > q.y) &&
-          q.x < (p[j].x - p[i].x) * (q.y - p[i].y) / (p[j].y - p[i].y) + p[i].x)
-        in = !in;
-    return in;
-  };
+  auto inside = [&](std::size_t r, Vec2 q) { return point_in_polygon(loops[r], q); };
   std::vector<std::size_t> owner(loops.size(), none);
   for (std::size_t h = 0; h < loops.size(); ++h) {
     if (area[h] >= 0) continue;

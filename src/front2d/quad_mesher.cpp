@@ -457,14 +457,7 @@ class QuadMesher {
       if (std::find(fv.begin(), fv.end(), s) != fv.end()) continue;
       const Vec2 p = front_->pos(s);
       if (std::find(poly.begin(), poly.end(), p) != poly.end()) continue;
-      // Crossing-number test.
-      bool in = false;
-      for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        const Vec2 a = poly[i], b = poly[j];
-        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
-          in = !in;
-      }
-      if (in) return false;
+      if (point_in_polygon(poly, p)) return false;
     }
     return true;
   }

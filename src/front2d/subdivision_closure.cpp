@@ -201,15 +201,6 @@ std::vector<std::array<int, 4>> frame_quads() {
   return qs;
 }
 
-bool inside_loop(const std::vector<Vec2>& poly, Vec2 p) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-      in = !in;
-  return in;
-}
-
 }  // namespace
 
 FramedHoles frame_small_holes(const Domain2D& domain) {
@@ -230,7 +221,7 @@ FramedHoles frame_small_holes(const Domain2D& domain) {
       for (int g : kRing) ring.push_back(f.node[std::size_t(g)]);
       // The ring must lie in the region: inside the outer loop, outside every other hole and
       // frame, crossing none of their segments.
-      for (const Vec2& p : ring) ok &= inside_loop(domain.loops[0].points, p);
+      for (const Vec2& p : ring) ok &= point_in_polygon(domain.loops[0].points, p);
       std::vector<const std::vector<Vec2>*> others;
       for (std::size_t m = 0; m < domain.loops.size(); ++m)
         if (m != l) others.push_back(&domain.loops[m].points);
@@ -238,7 +229,7 @@ FramedHoles frame_small_holes(const Domain2D& domain) {
       for (const auto* o : others) {
         if (!ok) break;
         if (o != &domain.loops[0].points)
-          for (const Vec2& p : *o) ok &= !inside_loop(ring, p);
+          for (const Vec2& p : *o) ok &= !point_in_polygon(ring, p);
         for (std::size_t i = 0; i < o->size() && ok; ++i)
           for (std::size_t j = 0; j < 12 && ok; ++j)
             ok &= !geom::segments_intersect((*o)[i], (*o)[(i + 1) % o->size()], ring[j],

@@ -13,6 +13,15 @@ double signed_area(const std::vector<Vec2>& pts) {
   return 0.5 * a;
 }
 
+bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 a = poly[i], b = poly[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
 double domain_area(const Domain2D& d) {
   double a = 0;
   for (const auto& l : d.loops) a += signed_area(l.points);  // holes are clockwise: negative
