@@ -37,6 +37,7 @@ struct HexArgs {
   bool allow_change = false;   ///< --allow-boundary-change
   int smooth = 0;              ///< --smooth N
   int inward_layers = 2;       ///< --inward-layers N (general front)
+  bool validate = false;       ///< --validate: replay every hex against the front (debug)
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -145,6 +146,8 @@ Command add_hex(CLI::App& root, const Common& common) {
       ->add_option("--inward-layers", a->inward_layers,
                    "General front: inward ILA layers tried before the mapped core (default 2)")
       ->check(CLI::Range(0, 8));
+  c.sub->add_flag("--validate", a->validate,
+                  "Replay every hex against the front: no crossing, no node inside (slow)");
   c.sub->add_flag("--allow-boundary-change", a->allow_change,
                   "Allow changing input quads (accepted; this version never changes them)");
   c.run = [a, &common]() -> int {
@@ -167,6 +170,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     opt.allow_boundary_change = a->allow_change;
     opt.smooth_iterations = a->smooth;
     opt.inward_layers = a->inward_layers;
+    opt.validate = a->validate;
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {

@@ -37,6 +37,10 @@ struct HexOptions {
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes over the new nodes (0 = off)
   int inward_layers = 2;      ///< general front: inward ILA layers tried before the mapped core
   bool relax_general = true;  ///< general front: relax + min-SJ ascent of its new nodes
+  /// Debug: replay the finished mesh hex by hex against the front (front3d/overlap.hpp: every
+  /// hex touches the front only where it shares nodes, no front node inside it); a conflict is
+  /// a MeshingError. Slow (about the cost of the meshing itself on sweeps).
+  bool validate = false;
   std::function<void(const HexTraceStep&)> trace;  ///< called after every hex when set
   std::function<void(double fraction)> progress;   ///< called now and then with hexes done
   std::function<void(const std::string&)> warn;    ///< one-line warnings (an inward surface)

@@ -15,6 +15,7 @@
 
 #include "front3d/front.hpp"
 #include "front3d/general.hpp"
+#include "front3d/overlap.hpp"
 #include "front3d/patterns.hpp"
 #include "front3d/ring_sweep.hpp"
 #include "front3d/surface_check.hpp"
@@ -516,6 +517,23 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     if (!done) fail(o, fr, acc, where + why);
   }
   acc.hex_tags.assign(acc.hexes.size(), 1);
+  if (o.validate) {
+    // Debug replay (front3d/overlap.hpp): the input surface as the front, every hex in the order
+    // it was made checked against the front as it stands, then made; the front must end empty.
+    front3d::FrontGuard guard(acc.nodes, surf.quads);
+    for (std::size_t h = 0; h < acc.hexes.size(); ++h) {
+      if (const auto c = guard.hex_conflicts(acc.hexes[h]))
+        fail(o, front3d::build_front(acc.nodes, guard.faces()), acc,
+             c->kind == front3d::HexConflict::Kind::Crosses
+                 ? fmt::format("validate: hex {} crosses the front face ({})", h,
+                               fmt::join(c->face, " "))
+                 : fmt::format("validate: hex {} holds front node {}", h, c->node));
+      guard.add_hex(acc.hexes[h]);
+    }
+    if (guard.size() != 0)
+      fail(o, front3d::build_front(acc.nodes, guard.faces()), acc,
+           fmt::format("validate: {} faces left on the front after the last hex", guard.size()));
+  }
   res.stats.strategy = strategies.size() == 1 ? strategies[0]
                                               : fmt::format("{} bodies: {}", strategies.size(),
                                                             fmt::join(strategies, "; "));

@@ -20,6 +20,7 @@
 #include "front3d/layer3d.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +28,7 @@
 #include <numeric>
 
 #include "front3d/front.hpp"
+#include "front3d/overlap.hpp"
 #include "front3d/patterns.hpp"
 #include "front3d/surface_check.hpp"
 #include "fuzzy/quad_shape.hpp"
@@ -376,6 +378,21 @@ LayerResult inward_layer(std::vector<Vec3>& nodes, const std::vector<Quad>& face
   if (res.min_sj < opt.min_sj)
     return refuse(fmt::format("a hex of the layer has scaled Jacobian {:.3g} < {:.3g}", res.min_sj,
                               opt.min_sj));
+  // Every hex against the front as it stands (section 4's intersection check; overlap.hpp): the
+  // old front, then the hexes before it in the layer, touching only where they share nodes. The
+  // checks below see the new front only, not a hex that pokes through the old front or folds
+  // onto a neighbour across a shared node.
+  if (opt.check_overlap) {
+    FrontGuard guard(nodes, faces);
+    for (std::size_t h = 0; h < res.hexes.size(); ++h) {
+      if (const auto c = guard.hex_conflicts(res.hexes[h]))
+        return refuse(c->kind == HexConflict::Kind::Crosses
+                          ? fmt::format("hex {} of the layer crosses the front face ({})", h,
+                                        fmt::join(c->face, " "))
+                          : fmt::format("hex {} of the layer holds front node {}", h, c->node));
+      guard.add_hex(res.hexes[h]);
+    }
+  }
   if (const auto hit = find_self_intersection(nodes, res.front))
     return refuse(
         fmt::format("the new front intersects itself (faces {} and {})", hit->first, hit->second));

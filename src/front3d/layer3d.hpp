@@ -23,6 +23,9 @@ struct LayerOptions {
   double min_sj = 0.05;        ///< a layer hex below this scaled Jacobian refuses the layer
   double search_extent = 0.6;  ///< half-size of the search grid / the node's mean hex edge
   double height_scale = 1;     ///< factor on the start heights (retries of a refused layer)
+  /// Check every hex against the front as it stands (front3d/overlap.hpp) and refuse the layer
+  /// on a conflict; off only to show what the guard catches (tests).
+  bool check_overlap = true;
 };
 
 /// One layer made (or why not).
@@ -39,8 +42,10 @@ struct LayerResult {
 
 /// Make one inward layer on the closed front `faces` over `nodes`. On success the new nodes are
 /// appended to `nodes`; on failure `nodes` is left as it was. The layer is refused when a hex
-/// would be degenerate or inverted (scaled Jacobian < min_sj), when the new front intersects
-/// itself (bucket grid + triangle tests), or when the hexes and the new front do not add up to
+/// would be degenerate or inverted (scaled Jacobian < min_sj), when a hex conflicts with the
+/// front as it stands (the old front and the layer's hexes before it: a crossing or a front node
+/// inside, exact predicates; check_overlap), when the new front intersects itself (bucket grid +
+/// triangle tests), or when the hexes and the new front do not add up to
 /// the old front's enclosed volume (an overlap).
 LayerResult inward_layer(std::vector<Vec3>& nodes, const std::vector<Quad>& faces,
                          const Fields& fields, const LayerOptions& options);

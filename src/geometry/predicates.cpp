@@ -33,8 +33,10 @@ inline void two_sum(double a, double b, double& x, double& y) {
 
 /// Sign of an exact sum of terms: accumulate into a non-overlapping expansion (grow-expansion)
 /// and return the sign of its most significant non-zero component.
+/// The expansion has at most n components, so the buffer holds every caller's terms (orient3d:
+/// 96).
 int exact_sign(const double* terms, int n) {
-  std::array<double, 64> e{};
+  std::array<double, 128> e{};
   int m = 0;
   for (int i = 0; i < n; ++i) {
     double q = terms[i];
@@ -84,6 +86,62 @@ int orient2d(Vec2 a, Vec2 b, Vec2 c) {
       terms[n++] = -x;
       terms[n++] = -y;
     }
+  return exact_sign(terms, n);
+}
+
+namespace {
+
+/// Appends the exact value of a * b * c as 4 terms: a * b = x + y exactly, then x * c and
+/// y * c exactly (two_product each).
+inline void triple_product(double a, double b, double c, double sign, double* terms, int& n) {
+  double x, y, hi, lo;
+  two_product(a, b, x, y);
+  two_product(x, c, hi, lo);
+  terms[n++] = sign * hi;
+  terms[n++] = sign * lo;
+  two_product(y, c, hi, lo);
+  terms[n++] = sign * hi;
+  terms[n++] = sign * lo;
+}
+
+/// Appends the exact terms of det[p; q; r] (rows) times sign: six triple products.
+void det3_terms(Vec3 p, Vec3 q, Vec3 r, double sign, double* terms, int& n) {
+  triple_product(p.x, q.y, r.z, sign, terms, n);
+  triple_product(p.y, q.z, r.x, sign, terms, n);
+  triple_product(p.z, q.x, r.y, sign, terms, n);
+  triple_product(p.z, q.y, r.x, -sign, terms, n);
+  triple_product(p.x, q.z, r.y, -sign, terms, n);
+  triple_product(p.y, q.x, r.z, -sign, terms, n);
+}
+
+}  // namespace
+
+int orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  // Filter (Shewchuk's orient3d, o3derrboundA) on det[a - d; b - d; c - d], which is
+  // -det[b - a, c - a, d - a]: the differences are rounded once, the bound covers the rest.
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+  const double bound = (7.0 + 56.0 * kEps) * kEps * permanent;
+  if (det > bound) return -1;
+  if (-det > bound) return 1;
+  // Exact: the 4 x 4 determinant [a 1; b 1; c 1; d 1] (= det[b - a, c - a, d - a] up to the
+  // sign below) expanded along its column of ones into four 3 x 3 minors of the raw
+  // coordinates, so no difference is rounded: 24 triple products, 96 exact terms.
+  double terms[96];
+  int n = 0;
+  det3_terms(b, c, d, 1, terms, n);
+  det3_terms(a, c, d, -1, terms, n);
+  det3_terms(a, b, d, 1, terms, n);
+  det3_terms(a, b, c, -1, terms, n);
   return exact_sign(terms, n);
 }
 
