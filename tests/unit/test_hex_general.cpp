@@ -11,9 +11,11 @@
 #include <set>
 #include <string>
 
+#include "front3d/front.hpp"
 #include "front3d/general.hpp"
 #include "front3d/layer3d.hpp"
 #include "front3d/mapped.hpp"
+#include "front3d/sweep.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
@@ -231,6 +233,44 @@ TEST(HexGeneral, CubeSphereThroughMeshHex) {
   EXPECT_NE(r.stats.strategy.find("mapped core"), std::string::npos) << r.stats.strategy;
   EXPECT_GE(q.scaled_jacobian.min, 0.7);  // measured 0.767
   EXPECT_EQ(boundary_faces(r.mesh.hexes).size(), s.quads.size());
+}
+
+TEST(HexGeneral, FoldedSweepFallsBackToTheGeneralFront) {
+  // A 3 x 3 x 2 box whose top cap's interior node (1, 1) is dented to z = 1 and shifted by
+  // (0.3, 0.3): the sweep detector finds the prismatic sweep along +z (flat source cap, straight
+  // side columns), but the straight blend below the shifted node inverts a hex, so mesh_hex
+  // tries the general front (hex_mesher.cpp: "every sweep folded"), whose relaxed mapped core
+  // is valid (measured min scaled Jacobian 0.287). Shifted by 0.5 both fold: a clean
+  // MeshingError naming both.
+  auto dented = [](double shift) {
+    return lattice_box(3, 3, 2, [shift](int i, int j, int k) {
+      if (k == 2 && i == 1 && j == 1) return Vec3{1 + shift, 1 + shift, 1};
+      return Vec3{double(i), double(j), double(k)};
+    });
+  };
+  const Mesh s = dented(0.3);
+  const SweepSearch search = find_prismatic_sweep(build_front(s.nodes, s.quads));
+  ASSERT_TRUE(search.plan) << search.reason;
+  EXPECT_TRUE(search.alternatives.empty());
+  HexOptions o;
+  o.validate = true;  // and the whole-mesh replay through the front guard accepts it
+  const HexResult r = mesh_hex(s, fields_of(1), o);
+  EXPECT_EQ(r.stats.strategy, "mapped core 3x2x3");
+  QualityOptions qo;
+  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
+  const QualityReport q = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
+  EXPECT_GT(q.scaled_jacobian.min, 0.25);
+  EXPECT_EQ(r.mesh.hexes.size(), 18u);
+  EXPECT_EQ(boundary_faces(r.mesh.hexes).size(), s.quads.size());
+  try {
+    mesh_hex(dented(0.5), fields_of(1), {});
+    ADD_FAILURE() << "expected a MeshingError";
+  } catch (const MeshingError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the sweep (directional sweep"), std::string::npos) << what;
+    EXPECT_NE(what.find("general 3-D front"), std::string::npos) << what;
+  }
 }
 
 TEST(HexGeneral, RhombicDodecahedronFailsCleanly) {
