@@ -92,9 +92,11 @@ std::vector<Quad> hex_surface(const Hex& h) {
   return out;
 }
 
-/// A thin lens: the cube-sphere of n x n x n quads (the gnomonic cube projected on the unit
-/// sphere) flattened to half-thickness c along z; quads counter-clockwise seen from outside.
-Mesh lens(int n, double c) {
+/// The cube-sphere of 6 n x n quads (examples/make_cube_sphere.py: the cube's grids projected
+/// equiangularly on the unit sphere), each node p then moved to shape(p); quads
+/// counter-clockwise seen from outside.
+template <class Shape>
+Mesh cube_sphere(int n, Shape shape) {
   Mesh m;
   m.kind = MeshKind::Surface;
   std::map<std::array<int, 3>, Index> id;
@@ -103,8 +105,7 @@ Mesh lens(int n, double c) {
     if (it != id.end()) return it->second;
     Vec3 p{std::tan(M_PI / 4 * (2.0 * g[0] / n - 1)), std::tan(M_PI / 4 * (2.0 * g[1] / n - 1)),
            std::tan(M_PI / 4 * (2.0 * g[2] / n - 1))};
-    p = (1.0 / norm(p)) * p;
-    return id[g] = m.add_node({p.x, p.y, c * p.z});
+    return id[g] = m.add_node(shape((1.0 / norm(p)) * p));
   };
   for (int axis = 0; axis < 3; ++axis) {
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -125,6 +126,11 @@ Mesh lens(int n, double c) {
   }
   m.normalise_tags();
   return m;
+}
+
+/// A lens: the cube-sphere flattened to half-thickness c along z.
+Mesh lens(int n, double c) {
+  return cube_sphere(n, [c](Vec3 p) { return Vec3{p.x, p.y, c * p.z}; });
 }
 
 }  // namespace
@@ -424,4 +430,51 @@ TEST(FrontGuard, MeshHexValidateReplaysSweepsAndLayers) {
   EXPECT_EQ(plain.mesh.nodes, checked.mesh.nodes);
   EXPECT_NE(checked.stats.strategy.find("inward ILA layer"), std::string::npos)
       << checked.stats.strategy;
+}
+
+TEST(FrontGuard, GuardRefusesALayerTheOldChecksAccepted) {
+  // The peanut of examples/make_cube_sphere.py (2 long, waist pinched by 0.7) at size 0.6: the
+  // first layer at full height passes the scaled-Jacobian, new-front and volume checks, but its
+  // hex 72 crosses a face of an earlier hex of the same layer (the new-front test skips
+  // triangles sharing a node; the hexes' own faces are never compared). The guard refuses it,
+  // the retry at half height passes, and the general front's result differs: min scaled
+  // Jacobian 0.693 instead of 0.684 (both valid after the optimiser).
+  const Mesh s = cube_sphere(4, [](Vec3 p) {
+    const double g = 1 - 0.7 * std::exp(-p.x * p.x / 0.1);
+    return Vec3{2 * p.x, g * p.y, g * p.z};
+  });
+  const Fields f = Fields::constant(0.6, Box{{-3, -3, -3}, {3, 3, 3}}, 3);
+  LayerOptions lo;
+  std::vector<Vec3> x = s.nodes;
+  const LayerResult refused = inward_layer(x, s.quads, f, lo);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.reason.find("hex 72 of the layer crosses the front face"), std::string::npos)
+      << refused.reason;
+  lo.check_overlap = false;
+  const LayerResult unguarded = inward_layer(x, s.quads, f, lo);
+  ASSERT_TRUE(unguarded.ok) << unguarded.reason;  // what the old checks let through
+  x.resize(s.nodes.size());
+  lo.check_overlap = true;
+  lo.height_scale = 0.5;
+  EXPECT_TRUE(inward_layer(x, s.quads, f, lo).ok);
+  GeneralOptions go;
+  const GeneralResult with = general_front(s.nodes, s.quads, f, go);
+  go.layer.check_overlap = false;
+  const GeneralResult without = general_front(s.nodes, s.quads, f, go);
+  ASSERT_TRUE(with.ok) << with.reason;
+  ASSERT_TRUE(without.ok) << without.reason;
+  EXPECT_EQ(with.strategy, "1 inward ILA layer + mapped core 4x4x4");
+  EXPECT_NE(with.nodes, without.nodes);
+  EXPECT_GT(with.min_sj, 0.69);
+  Mesh m;
+  m.kind = MeshKind::Volume;
+  m.nodes = with.nodes;
+  m.quads = s.quads;
+  m.hexes = with.hexes;
+  m.hex_tags.assign(m.hexes.size(), 1);
+  m.normalise_tags();
+  QualityOptions qo;
+  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
+  const QualityReport q = check_mesh(m, qo);
+  EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
 }
