@@ -112,8 +112,29 @@ bool triangles_conflict(const std::array<Vec3, 3>& a, const std::array<Index, 3>
         sa[i] = j;
         ++shared;
       }
-  if (shared == 0) return triangles_meet_exact(a, b);
   if (shared == 3) return true;
+  // Plane rejection first (most pairs the bucket grid hands over are apart): when the corners of
+  // one triangle that are not common lie strictly on one side of the other's plane, the
+  // triangles can meet only at common corners (Moeller's test, with exact signs).
+  if (shared <= 1) {
+    auto one_side = [](const std::array<Vec3, 3>& t, const std::array<Vec3, 3>& u,
+                       const int* common) {
+      int pos = 0, neg = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (common[k] >= 0) continue;
+        const int o = orient3d(t[0], t[1], t[2], u[k]);
+        pos += o > 0;
+        neg += o < 0;
+      }
+      const int others = 3 - (common[0] >= 0) - (common[1] >= 0) - (common[2] >= 0);
+      return pos == others || neg == others;
+    };
+    int sb[3] = {-1, -1, -1};  // sb[j]: corner of a equal to corner j of b
+    for (int i = 0; i < 3; ++i)
+      if (sa[i] >= 0) sb[sa[i]] = i;
+    if (one_side(a, b, sb) || one_side(b, a, sa)) return false;
+  }
+  if (shared == 0) return triangles_meet_exact(a, b);
   if (degenerate(a[0], a[1], a[2]) || degenerate(b[0], b[1], b[2])) return false;
   if (shared == 1) {
     // With common corner v, the triangles meet elsewhere iff the edge of one opposite v meets

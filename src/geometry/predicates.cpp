@@ -34,9 +34,9 @@ inline void two_sum(double a, double b, double& x, double& y) {
 /// Sign of an exact sum of terms: accumulate into a non-overlapping expansion (grow-expansion)
 /// and return the sign of its most significant non-zero component.
 /// The expansion has at most n components, so the buffer holds every caller's terms (orient3d:
-/// 96).
+/// at most 192).
 int exact_sign(const double* terms, int n) {
-  std::array<double, 128> e{};
+  std::array<double, 192> e{};
   int m = 0;
   for (int i = 0; i < n; ++i) {
     double q = terms[i];
@@ -91,8 +91,8 @@ int orient2d(Vec2 a, Vec2 b, Vec2 c) {
 
 namespace {
 
-/// Appends the exact value of a * b * c as 4 terms: a * b = x + y exactly, then x * c and
-/// y * c exactly (two_product each).
+/// Appends the exact value of sign * a * b * c as 4 terms: a * b = x + y exactly, then x * c
+/// and y * c exactly (two_product each).
 inline void triple_product(double a, double b, double c, double sign, double* terms, int& n) {
   double x, y, hi, lo;
   two_product(a, b, x, y);
@@ -102,16 +102,6 @@ inline void triple_product(double a, double b, double c, double sign, double* te
   two_product(y, c, hi, lo);
   terms[n++] = sign * hi;
   terms[n++] = sign * lo;
-}
-
-/// Appends the exact terms of det[p; q; r] (rows) times sign: six triple products.
-void det3_terms(Vec3 p, Vec3 q, Vec3 r, double sign, double* terms, int& n) {
-  triple_product(p.x, q.y, r.z, sign, terms, n);
-  triple_product(p.y, q.z, r.x, sign, terms, n);
-  triple_product(p.z, q.x, r.y, sign, terms, n);
-  triple_product(p.z, q.y, r.x, -sign, terms, n);
-  triple_product(p.x, q.z, r.y, -sign, terms, n);
-  triple_product(p.y, q.x, r.z, -sign, terms, n);
 }
 
 }  // namespace
@@ -133,15 +123,32 @@ int orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   const double bound = (7.0 + 56.0 * kEps) * kEps * permanent;
   if (det > bound) return -1;
   if (-det > bound) return 1;
-  // Exact: the 4 x 4 determinant [a 1; b 1; c 1; d 1] (= det[b - a, c - a, d - a] up to the
-  // sign below) expanded along its column of ones into four 3 x 3 minors of the raw
-  // coordinates, so no difference is rounded: 24 triple products, 96 exact terms.
-  double terms[96];
+  // Exact: each difference split into rounded value + error (two_diff), then det[u; v; w]
+  // (u = b - a, v = c - a, w = d - a) expanded into its six triple products over the parts;
+  // zero parts are skipped, so exactly representable differences (the usual case on meshes)
+  // cost 24 terms, and at most 192.
+  double u[3][2], v[3][2], w[3][2];
+  const double pa[3] = {a.x, a.y, a.z}, pb[3] = {b.x, b.y, b.z}, pc[3] = {c.x, c.y, c.z},
+               pd[3] = {d.x, d.y, d.z};
+  for (int i = 0; i < 3; ++i) {
+    two_diff(pb[i], pa[i], u[i][0], u[i][1]);
+    two_diff(pc[i], pa[i], v[i][0], v[i][1]);
+    two_diff(pd[i], pa[i], w[i][0], w[i][1]);
+  }
+  // (i, j, k, sign): det = sum of sign * u_i v_j w_k over the permutations of (x, y, z).
+  static constexpr int kPerm[6][4] = {{0, 1, 2, 1},  {1, 2, 0, 1},  {2, 0, 1, 1},
+                                      {0, 2, 1, -1}, {1, 0, 2, -1}, {2, 1, 0, -1}};
+  double terms[192];
   int n = 0;
-  det3_terms(b, c, d, 1, terms, n);
-  det3_terms(a, c, d, -1, terms, n);
-  det3_terms(a, b, d, 1, terms, n);
-  det3_terms(a, b, c, -1, terms, n);
+  for (const auto& p : kPerm)
+    for (int x = 0; x < 2; ++x) {
+      if (u[p[0]][x] == 0) continue;
+      for (int y = 0; y < 2; ++y) {
+        if (v[p[1]][y] == 0) continue;
+        for (int z = 0; z < 2; ++z)
+          if (w[p[2]][z] != 0) triple_product(u[p[0]][x], v[p[1]][y], w[p[2]][z], p[3], terms, n);
+      }
+    }
   return exact_sign(terms, n);
 }
 
