@@ -211,9 +211,11 @@ for e in errs:
     print(f"FAIL {d}: {e}")
 sys.exit(1 if errs else 0)
 PYEOF
-    "$ILA" hex "$d/surf.obj" -o "$d/again.vtu" --threads 1 -q &&
+    # Again with 1 thread and the debug replay through the front guard (--validate): the same
+    # bytes, and every hex touches the front only where it shares nodes.
+    "$ILA" hex "$d/surf.obj" -o "$d/again.vtu" --threads 1 -q --validate &&
       cmp -s "$d/hex.vtu" "$d/again.vtu" ||
-      { echo "FAIL $name: --threads 1 and 2 differ"; fail=1; failed+=("$name"); }
+      { echo "FAIL $name: --threads 1 --validate and --threads 2 differ"; fail=1; failed+=("$name"); }
   else
     echo "FAIL $name: ila hex"; cat "$d/hex.txt"; fail=1; failed+=("$name")
   fi
@@ -221,10 +223,11 @@ done
 
 # ila refine on hex meshes: 1 -> 8, still valid, boundary quads 1 -> 4, same volume (the subway
 # station's coarse mesh refined as in the paper's Figure 13 (f)). And determinism: the cylinder
-# meshed again (with --threads 1) gives a byte-identical file.
+# meshed again (with --threads 1, and the sweep replayed through the front guard: --validate)
+# gives a byte-identical file.
 d=$ILA_TMP/cylinder
 if [ -f "$d/hex.vtu" ]; then
-  "$ILA" hex "$d/surf.vtu" -o "$d/again.vtu" --threads 1 -q &&
+  "$ILA" hex "$d/surf.vtu" -o "$d/again.vtu" --threads 1 -q --validate &&
     cmp -s "$d/hex.vtu" "$d/again.vtu" && echo "  deterministic: yes" ||
     { echo "FAIL determinism: $d/hex.vtu and $d/again.vtu differ"; fail=1; }
 fi
