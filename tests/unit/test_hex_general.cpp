@@ -219,8 +219,8 @@ TEST(HexGeneral, LShapedLogicalCube) {
 }
 
 TEST(HexGeneral, CubeSphereThroughMeshHex) {
-  const int n = 4;
-  Mesh s = lattice_box(n, n, n, [n](int i, int j, int k) {
+  constexpr int n = 4;  // constexpr: read in the lambda without a capture (clang 14 and gcc agree)
+  Mesh s = lattice_box(n, n, n, [](int i, int j, int k) {
     Vec3 p{std::tan(M_PI / 4 * (2.0 * i / n - 1)), std::tan(M_PI / 4 * (2.0 * j / n - 1)),
            std::tan(M_PI / 4 * (2.0 * k / n - 1))};
     return (1.0 / norm(p)) * p;
@@ -342,8 +342,8 @@ RC_GTEST_PROP(HexGeneralProperties, RandomLogicalCubeBoxesAreMapped, ()) {
 TEST(HexGeneral, LayerHeightFollowsSizeAndAspectFields) {
   // One inward layer on a cube-sphere (all edges C2: every face extruded): its thickness is
   // aspect x size (section 3.5 (2b)), measured as the mean radius lost by the new nodes.
-  const int n = 6;
-  const Mesh s = lattice_box(n, n, n, [n](int i, int j, int k) {
+  constexpr int n = 6;
+  const Mesh s = lattice_box(n, n, n, [](int i, int j, int k) {
     Vec3 p{std::tan(M_PI / 4 * (2.0 * i / n - 1)), std::tan(M_PI / 4 * (2.0 * j / n - 1)),
            std::tan(M_PI / 4 * (2.0 * k / n - 1))};
     return (1.0 / norm(p)) * p;
