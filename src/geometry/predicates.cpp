@@ -33,8 +33,10 @@ inline void two_sum(double a, double b, double& x, double& y) {
 
 /// Sign of an exact sum of terms: accumulate into a non-overlapping expansion (grow-expansion)
 /// and return the sign of its most significant non-zero component.
+/// The expansion has at most n components, so the buffer holds every caller's terms (orient3d:
+/// at most 192).
 int exact_sign(const double* terms, int n) {
-  std::array<double, 64> e{};
+  std::array<double, 192> e{};
   int m = 0;
   for (int i = 0; i < n; ++i) {
     double q = terms[i];
@@ -83,6 +85,69 @@ int orient2d(Vec2 a, Vec2 b, Vec2 c) {
       two_product(r[0][i], r[1][j], x, y);
       terms[n++] = -x;
       terms[n++] = -y;
+    }
+  return exact_sign(terms, n);
+}
+
+namespace {
+
+/// Appends the exact value of sign * a * b * c as 4 terms: a * b = x + y exactly, then x * c
+/// and y * c exactly (two_product each).
+inline void triple_product(double a, double b, double c, double sign, double* terms, int& n) {
+  double x, y, hi, lo;
+  two_product(a, b, x, y);
+  two_product(x, c, hi, lo);
+  terms[n++] = sign * hi;
+  terms[n++] = sign * lo;
+  two_product(y, c, hi, lo);
+  terms[n++] = sign * hi;
+  terms[n++] = sign * lo;
+}
+
+}  // namespace
+
+int orient3d(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+  // Filter (Shewchuk's orient3d, o3derrboundA) on det[a - d; b - d; c - d], which is
+  // -det[b - a, c - a, d - a]: the differences are rounded once, the bound covers the rest.
+  const double adx = a.x - d.x, bdx = b.x - d.x, cdx = c.x - d.x;
+  const double ady = a.y - d.y, bdy = b.y - d.y, cdy = c.y - d.y;
+  const double adz = a.z - d.z, bdz = b.z - d.z, cdz = c.z - d.z;
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
+                           (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
+                           (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
+  constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+  const double bound = (7.0 + 56.0 * kEps) * kEps * permanent;
+  if (det > bound) return -1;
+  if (-det > bound) return 1;
+  // Exact: each difference split into rounded value + error (two_diff), then det[u; v; w]
+  // (u = b - a, v = c - a, w = d - a) expanded into its six triple products over the parts;
+  // zero parts are skipped, so exactly representable differences (the usual case on meshes)
+  // cost 24 terms, and at most 192.
+  double u[3][2], v[3][2], w[3][2];
+  const double pa[3] = {a.x, a.y, a.z}, pb[3] = {b.x, b.y, b.z}, pc[3] = {c.x, c.y, c.z},
+               pd[3] = {d.x, d.y, d.z};
+  for (int i = 0; i < 3; ++i) {
+    two_diff(pb[i], pa[i], u[i][0], u[i][1]);
+    two_diff(pc[i], pa[i], v[i][0], v[i][1]);
+    two_diff(pd[i], pa[i], w[i][0], w[i][1]);
+  }
+  // (i, j, k, sign): det = sum of sign * u_i v_j w_k over the permutations of (x, y, z).
+  static constexpr int kPerm[6][4] = {{0, 1, 2, 1},  {1, 2, 0, 1},  {2, 0, 1, 1},
+                                      {0, 2, 1, -1}, {1, 0, 2, -1}, {2, 1, 0, -1}};
+  double terms[192];
+  int n = 0;
+  for (const auto& p : kPerm)
+    for (int x = 0; x < 2; ++x) {
+      if (u[p[0]][x] == 0) continue;
+      for (int y = 0; y < 2; ++y) {
+        if (v[p[1]][y] == 0) continue;
+        for (int z = 0; z < 2; ++z)
+          if (w[p[2]][z] != 0) triple_product(u[p[0]][x], v[p[1]][y], w[p[2]][z], p[3], terms, n);
+      }
     }
   return exact_sign(terms, n);
 }
