@@ -15,6 +15,7 @@
 #include "front2d/front_update.hpp"
 #include "front2d/outcome.hpp"
 #include "front2d/rebuild.hpp"
+#include "front2d/validate.hpp"
 #include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
@@ -738,64 +739,9 @@ class QuadMesher {
   }
 
   void validate() {
-    const std::string problem = front_->validate();
-    if (!problem.empty()) fail(domain_.source + ": front invalid: " + problem);
-    // No two front segments cross (they may share end nodes).
-    std::vector<Index> near;
-    for (Index f = 0; f < front_->capacity(); ++f) {
-      if (!(*front_)[f].alive) continue;
-      const Vec2 a = front_->pos(f), b = front_->pos((*front_)[f].next);
-      front_->query(geom::Rect::of(a, b), near);
-      for (Index g : near) {
-        if (g <= f || !(*front_)[g].alive) continue;
-        const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
-        if (geom::segments_conflict(a, b, c, d) && !(a == d && b == c))
-          fail(domain_.source + ": front crosses itself near " + where(a) + " after step " +
-               std::to_string(stats_.steps));
-      }
-    }
-    // The unmeshed region is on the left of every front segment: a point just left of the
-    // middle of each loop's first segment has winding number 1 over all loops (an orphan
-    // clockwise loop - a hole whose surroundings were filled over it - has 0; the area balance
-    // below cannot see that, the overlap and the orphan cancel).
-    {
-      const auto loops = front_loops();
-      for (const auto& fv : loops) {
-        const Vec2 a = front_->pos(fv[0]), b = front_->pos((*front_)[fv[0]].next);
-        const Vec2 p = 0.5 * (a + b) + 1e-6 * perp(b - a);
-        int wind = 0;
-        for (const auto& gv : loops)
-          for (Index g : gv) {
-            const Vec2 c = front_->pos(g), d = front_->pos((*front_)[g].next);
-            if (c.y <= p.y) {
-              if (d.y > p.y && cross(d - c, p - c) > 0) ++wind;
-            } else if (d.y <= p.y && cross(d - c, p - c) < 0) {
-              --wind;
-            }
-          }
-        if (wind != 1)
-          fail(domain_.source + ": the front does not bound the unmeshed region (winding " +
-               std::to_string(wind) + " left of the segment at " + where(a) + ") after step " +
-               std::to_string(stats_.steps));
-      }
-    }
-    // The front bounds exactly what is not meshed: loop areas + quad areas = domain area.
-    double area = 0;
-    for (const Quad& q : quads_)
-      area += 0.5 * cross(nodes_[std::size_t(q[2])] - nodes_[std::size_t(q[0])],
-                          nodes_[std::size_t(q[3])] - nodes_[std::size_t(q[1])]);
-    for (const auto& fv : front_loops()) area += signed_area(positions(fv));
-    const double want = domain_area(domain_);
-    if (std::fabs(area - want) > 1e-9 * std::fabs(want))
-      fail(domain_.source + ": front and elements do not tile the domain (area " +
-           std::to_string(area) + " != " + std::to_string(want) + ") after step " +
-           std::to_string(stats_.steps));
-    if (quads_.empty()) return;
-    const Quad& q = quads_.back();
-    const std::array<Vec2, 4> p = {nodes_[std::size_t(q[0])], nodes_[std::size_t(q[1])],
-                                   nodes_[std::size_t(q[2])], nodes_[std::size_t(q[3])]};
-    if (fuzzy::quad_scaled_jacobian(p) <= 0)
-      fail(domain_.source + ": inverted element made near " + where(p[0]));
+    const std::string problem = front2d::check_state(*front_, nodes_, quads_, domain_area(domain_));
+    if (!problem.empty())
+      fail(domain_.source + ": " + problem + " after step " + std::to_string(stats_.steps));
   }
 
   /// What the run made; with `leftover`, the front loops still open (node ids).
