@@ -71,17 +71,22 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
     std::size_t m = 0;
     for (std::size_t k = 0; k < values.size(); ++k)
       if (values[k] > 0) order[m++] = std::uint32_t(k);
-    std::sort(order.begin(), order.begin() + std::ptrdiff_t(m),
-              [&](std::uint32_t a, std::uint32_t b) {
-                return values[a] != values[b] ? values[a] > values[b] : a < b;
-              });
+    // Candidates in descending order of score (ties: lowest index) from a heap: the best is
+    // usually feasible, so this is O(n) where sorting them all was O(n log n) and serial (a
+    // third of a 201 x 201 search on 2 threads). The order popped is the sorted order exactly.
+    auto worse = [&](std::uint32_t a, std::uint32_t b) {
+      return values[a] != values[b] ? values[a] < values[b] : a > b;
+    };
+    std::make_heap(order.begin(), order.begin() + std::ptrdiff_t(m), worse);
     std::optional<Placement> here;
-    for (std::size_t i = 0; i < m; ++i) {
-      const Vec2 p = point(order[i]);
+    for (std::size_t left = m; left > 0; --left) {
+      const std::uint32_t k = order[0];
+      const Vec2 p = point(k);
       if (feasible(p)) {
-        here = Placement{p, values[order[i]]};
+        here = Placement{p, values[k]};
         break;
       }
+      std::pop_heap(order.begin(), order.begin() + std::ptrdiff_t(left), worse);
     }
     if (!here) break;  // nothing feasible at this level: keep the coarser best
     if (!best || here->score > best->score) best = here;
