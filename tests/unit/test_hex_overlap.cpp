@@ -16,6 +16,7 @@
 #include "front3d/layer3d.hpp"
 #include "front3d/overlap.hpp"
 #include "geometry/predicates.hpp"
+#include "hex_shapes.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
 #include "quality/quality_internal.hpp"
@@ -97,35 +98,11 @@ std::vector<Quad> hex_surface(const Hex& h) {
 /// counter-clockwise seen from outside.
 template <class Shape>
 Mesh cube_sphere(int n, Shape shape) {
-  Mesh m;
-  m.kind = MeshKind::Surface;
-  std::map<std::array<int, 3>, Index> id;
-  auto node = [&](std::array<int, 3> g) {
-    const auto it = id.find(g);
-    if (it != id.end()) return it->second;
-    Vec3 p{std::tan(M_PI / 4 * (2.0 * g[0] / n - 1)), std::tan(M_PI / 4 * (2.0 * g[1] / n - 1)),
-           std::tan(M_PI / 4 * (2.0 * g[2] / n - 1))};
-    return id[g] = m.add_node(shape((1.0 / norm(p)) * p));
-  };
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (int side : {0, n})
-      for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b) {
-          auto p = [&](int da, int db) {
-            std::array<int, 3> g{};
-            g[axis] = side;
-            g[u] = a + da;
-            g[v] = b + db;
-            return node(g);
-          };
-          Quad q = {p(0, 0), p(1, 0), p(1, 1), p(0, 1)};
-          if (side == 0) std::reverse(q.begin(), q.end());
-          m.quads.push_back(q);
-        }
-  }
-  m.normalise_tags();
-  return m;
+  return shapes::lattice_box(n, n, n, [n, shape](int i, int j, int k) {
+    const Vec3 p{std::tan(M_PI / 4 * (2.0 * i / n - 1)), std::tan(M_PI / 4 * (2.0 * j / n - 1)),
+                 std::tan(M_PI / 4 * (2.0 * k / n - 1))};
+    return shape((1.0 / norm(p)) * p);
+  });
 }
 
 /// A lens: the cube-sphere flattened to half-thickness c along z.
