@@ -62,8 +62,8 @@ struct Ctx {
 };
 
 /// Shape membership with the base S1 chosen so that the aspect ratio is measured across the front.
-double shape(const Ctx& c, const std::array<Vec2, 4>& q) {
-  return fuzzy::quad_membership(q, c.target, c.pp.widths);
+double shape(const Ctx& c, const std::array<Vec2, 4>& q, const fuzzy::Floor& floor = {}) {
+  return fuzzy::quad_membership(q, c.target, c.pp.widths, floor);
 }
 
 Plan make(PlanKind k, std::array<Vec2, 4> q, double score) {
@@ -112,11 +112,14 @@ Plan pattern2(const Ctx& c) {
   const double ext = 0.6 * std::max(c.target.size, 0.5 * (norm(p1 - v) + norm(n1 - v)));
   const Vec2 u = dl > 0 ? (1.0 / dl) * diag : Vec2{1, 0};
   fuzzy::LocalFrame frame{ideal, ext * u, ext * perp(u)};
-  auto score = [&](Vec2 x) {
+  // Every factor is <= 1, so each partial product bounds the score: below the floor (a feasible
+  // point's score) the point cannot win and the rest (the clearance query) is skipped.
+  auto score = [&](Vec2 x, const fuzzy::Floor& floor) {
     const std::array<Vec2, 4> q = {p1, v, n1, x};
-    double mu = shape(c, q);
-    if (mu < 1e-12) return 0.0;
+    double mu = shape(c, q, floor);
+    if (mu < 1e-12 || floor.beaten(mu)) return 0.0;
     mu *= c.mu_turn(p2, p1, x) * c.mu_turn(x, n1, n2);
+    if (floor.beaten(mu)) return 0.0;
     mu *= c.mu_clear(x, open);
     return mu < 1e-12 ? 0.0 : mu;
   };
@@ -194,12 +197,14 @@ Plan pattern3(const Ctx& c, int k, int side) {
   };
   const unsigned fresh =
       side > 0 ? (1u << 1) | (1u << 2) | (1u << 3) : (1u << 1) | (1u << 2) | (1u << 3);
-  auto base_score = [&](Vec2 x, Vec2 y) {
+  // Partial products bound the score from above, as in pattern 2.
+  auto base_score = [&](Vec2 x, Vec2 y, const fuzzy::Floor& floor) {
     const auto q = quad_of(x, y);
-    double mu = shape(c, q);
-    if (mu < 1e-12) return 0.0;
+    double mu = shape(c, q, floor);
+    if (mu < 1e-12 || floor.beaten(mu)) return 0.0;
     mu *= (side > 0 ? c.mu_turn(o, v, x) : c.mu_turn(x, v, o));
     mu *= (side > 0 ? c.mu_turn(y, a, a2) : c.mu_turn(a2, a, y));
+    if (floor.beaten(mu)) return 0.0;
     mu *= c.mu_clear(x, open) * c.mu_clear(y, open);
     return mu < 1e-12 ? 0.0 : mu;
   };
@@ -210,13 +215,15 @@ Plan pattern3(const Ctx& c, int k, int side) {
   const double ext = 0.5 * std::max(height, dl);
   fuzzy::LocalFrame fx{v + height * u, ext * u, ext * perp(u)};
   auto bx = fuzzy::grid_search(
-      fx, c.pp.grid, [&](Vec2 x) { return base_score(x, a + (x - v)); },
+      fx, c.pp.grid,
+      [&](Vec2 x, const fuzzy::Floor& floor) { return base_score(x, a + (x - v), floor); },
       [&](Vec2 x) { return ok(x, a + (x - v)); });
   if (!bx) return {};
   const Vec2 x = bx->point;
   fuzzy::LocalFrame fy{a + (x - v), ext * u, ext * perp(u)};
   auto by = fuzzy::grid_search(
-      fy, c.pp.grid, [&](Vec2 y) { return base_score(x, y); }, [&](Vec2 y) { return ok(x, y); });
+      fy, c.pp.grid, [&](Vec2 y, const fuzzy::Floor& floor) { return base_score(x, y, floor); },
+      [&](Vec2 y) { return ok(x, y); });
   if (!by) return {};
   Plan p = make(side > 0 ? PlanKind::P3Next : PlanKind::P3Prev, quad_of(x, by->point), by->score);
   p.x = x;

@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
+#include "fuzzy/membership.hpp"
 #include "ila/geometry.hpp"
 
 namespace ila::fuzzy {
@@ -45,6 +47,12 @@ struct Placement {
 /// the first feasible point is the argmax of the zeroed distribution while only a few points pay
 /// for the intersection test. Ties go to the lowest grid index, so the result is the same for any
 /// thread count. Empty when no point with a positive score is feasible.
+///
+/// score may also take a Floor (score(point, floor)): then the centre of each grid is scored and
+/// tested first and, when feasible, its score is the floor of every other point of that grid
+/// (at a refinement the centre is the best point so far, feasible by construction). The argmax
+/// is the same: it scores at least the centre, so it is never skipped, and every point that
+/// would be popped before it scores at least as much, so is exact too.
 template <class Score, class Feasible>
 std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions& opt, Score&& score,
                                      Feasible&& feasible) {
@@ -60,7 +68,23 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
     auto point = [&](std::size_t k) {
       return f.at(-1.0 + int(k % n) * step, -1.0 + int(k / n) * step);
     };
-    auto eval = [&](std::size_t k) { values[k] = score(point(k)); };
+    constexpr bool bounded = std::is_invocable_v<Score&, Vec2, const Floor&>;
+    Floor floor;
+    std::size_t centre = values.size();  // no centre scored first
+    if constexpr (bounded) {
+      centre = values.size() / 2;  // (n/2, n/2): xi = eta = 0 for odd n
+      const Vec2 pc = point(centre);
+      values[centre] = score(pc, Floor{});
+      const bool known = best && pc.x == best->point.x && pc.y == best->point.y;
+      if (values[centre] > 0 && (known || feasible(pc))) floor = Floor::of(values[centre]);
+    }
+    auto eval = [&](std::size_t k) {
+      if (k == centre) return;
+      if constexpr (bounded)
+        values[k] = score(point(k), floor);
+      else
+        values[k] = score(point(k));
+    };
     if (values.size() > opt.grain)
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), opt.grain),
                         [&](const tbb::blocked_range<std::size_t>& r) {

@@ -2,6 +2,7 @@
 // parameter to a degree of appropriateness in [0, 1], 1 at the ideal value.
 #pragma once
 #include <cmath>
+#include <limits>
 
 namespace ila::fuzzy {
 
@@ -28,5 +29,28 @@ inline double lower_membership(double a, double good) {
   const double t = a / good;
   return t * t * (3 - 2 * t);
 }
+
+/// A score that a grid point must reach to matter: the score of a feasible point already known
+/// (the centre of the grid). A bounded score may stop early and return 0 for a point once it is
+/// sure the point scores strictly less (every membership is <= 1, so a partial product bounds
+/// the whole from above); such a point can never be the argmax.
+struct Floor {
+  double value = 0;  ///< known feasible score; 0: nothing may be skipped
+  /// Largest sum of squared membership exponents (exp(-sum) is the quad membership) that can
+  /// still reach `value`: -ln(value) plus a margin far above the rounding of log and exp.
+  double max_exponent = std::numeric_limits<double>::infinity();
+  /// The floor of a known feasible score s.
+  static Floor of(double s) {
+    Floor f;
+    if (s > 0) {
+      f.value = s;
+      f.max_exponent = -std::log(s) + 1e-9;
+    }
+    return f;
+  }
+  /// True when a partial product mu (an upper bound of the point's score) already proves the
+  /// point scores below the floor.
+  bool beaten(double mu) const { return mu < value; }
+};
 
 }  // namespace ila::fuzzy

@@ -3,6 +3,7 @@
 #pragma once
 #include <array>
 
+#include "fuzzy/membership.hpp"
 #include "ila/geometry.hpp"
 
 namespace ila::fuzzy {
@@ -41,6 +42,11 @@ QuadParameters quad_parameters(const std::array<Vec2, 4>& p);
 /// Product of the memberships of every parameter; 0 for a non-convex quad.
 double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& target,
                        const MembershipWidths& w = {});
+
+/// quad_membership, or 0 as soon as the product is sure to be below floor.value (the same value
+/// whenever it is not).
+double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& target,
+                       const MembershipWidths& w, const Floor& floor);
 
 /// Minimum over corners of the sine of the corner angle (Verdict's scaled Jacobian for quads).
 double quad_scaled_jacobian(const std::array<Vec2, 4>& p);
