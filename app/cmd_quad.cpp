@@ -38,6 +38,7 @@ struct QuadArgs {
   std::size_t max_elements = 20'000'000;  ///< --max-elements N
   bool validate = false;                  ///< --validate: run validators between steps
   bool no_cleanup = false;                ///< --no-cleanup: skip the topological cleanup
+  double repair_below = 0.5;              ///< --repair-below X: repair quads below X (0 = off)
   bool no_fallback = false;               ///< --no-fallback: fail where the ILA front sticks
 };
 
@@ -186,6 +187,12 @@ Command add_quad(CLI::App& root, const Common& common) {
                   "subdivision closure (to inspect the stuck state with --dump-on-failure)");
   c.sub->add_flag("--no-cleanup", a->no_cleanup,
                   "Skip the topological cleanup (doublets, collapses, splits, edge swaps)");
+  c.sub
+      ->add_option("--repair-below", a->repair_below,
+                   "After the cleanup, move the free nodes of quads whose scaled Jacobian is "
+                   "below X to raise the worst quad around them (guarded, local; 0 = off)")
+      ->default_val(0.5)
+      ->check(CLI::Range(0.0, 1.0));
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
   c.run = [a, &common]() -> int {
     const auto t0 = std::chrono::steady_clock::now();
@@ -207,6 +214,7 @@ Command add_quad(CLI::App& root, const Common& common) {
     opt.threads = common.threads;
     opt.validate = a->validate;
     opt.cleanup = !a->no_cleanup;
+    opt.repair_below = a->repair_below;
     opt.fallback = !a->no_fallback;
     opt.max_elements = a->max_elements;
     std::string trace_text;
@@ -281,7 +289,10 @@ Command add_quad(CLI::App& root, const Common& common) {
             {"doublets", st.cleanup_doublets},
             {"collapses", st.cleanup_collapses},
             {"swaps", st.cleanup_swaps},
-            {"splits", st.cleanup_splits}}},
+            {"splits", st.cleanup_splits},
+            {"repair_below", opt.cleanup ? a->repair_below : 0.0},
+            {"repair_moves", st.repaired_nodes},
+            {"min_scaled_jacobian_before_repair", st.min_sj_before_repair}}},
           {"quality", quality_json(raw)}};
       if (smoothed) {
         j["quality_smoothed"] = quality_json(*smoothed);
@@ -299,9 +310,14 @@ Command add_quad(CLI::App& root, const Common& common) {
           st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams, st.collapses,
           st.closures, st.regenerations,
           st.subdivision_closure ? ", finished by the subdivision closure" : "");
-      if (!a->no_cleanup)
+      if (!a->no_cleanup) {
         std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps, %zu splits\n",
                     st.cleanup_doublets, st.cleanup_collapses, st.cleanup_swaps, st.cleanup_splits);
+        if (st.repaired_nodes > 0)
+          std::printf(
+              "  repair of quads below %.2f: %zu node moves (min scaled Jacobian %.3f before)\n",
+              a->repair_below, st.repaired_nodes, st.min_sj_before_repair);
+      }
       auto line = [](const char* what, const QualityReport& r) {
         std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",
                     what, r.scaled_jacobian.min, r.scaled_jacobian.mean, 100 * r.irregular_fraction,

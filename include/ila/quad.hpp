@@ -36,9 +36,12 @@ struct QuadOptions {
   int max_regenerations = -1;  ///< regeneration events allowed (-1 = automatic, by size)
   bool fallback = true;        ///< finish stuck runs with the subdivision closure (last resort)
   bool cleanup = true;         ///< topological cleanup after meshing (doublets, collapses, swaps)
-  bool validate = false;       ///< run front/mesh validators between steps (debug)
-  std::size_t max_elements = 20'000'000;          ///< refuse beyond this estimated element count
-  std::function<void(const TraceStep&)> trace;    ///< called after every step when set
+  /// After the cleanup, optimise the free nodes around quads whose scaled Jacobian is below this
+  /// (repair_quads; 0 = off). Local and guarded, unlike smoothing: only a few nodes move.
+  double repair_below = 0.5;
+  bool validate = false;                        ///< run front/mesh validators between steps (debug)
+  std::size_t max_elements = 20'000'000;        ///< refuse beyond this estimated element count
+  std::function<void(const TraceStep&)> trace;  ///< called after every step when set
   std::function<void(double fraction)> progress;  ///< called now and then with area done
   /// Called before a MeshingError is thrown, with the quads made so far (planar mesh) and the
   /// remaining front loops, so that the state can be dumped for inspection (--dump-on-failure).
@@ -55,6 +58,8 @@ struct QuadStats {
   std::size_t regenerations = 0;      ///< regeneration events (hypothesis 5)
   std::size_t removed = 0;            ///< quads removed by regeneration
   std::size_t smoothed_nodes = 0;     ///< node moves accepted by smoothing
+  std::size_t repaired_nodes = 0;     ///< node moves accepted by the repair of poor quads
+  double min_sj_before_repair = 1;    ///< worst scaled Jacobian before that repair
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
   std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
@@ -97,6 +102,13 @@ CleanupStats cleanup_quads(Mesh& mesh, int max_passes = 8);
 /// kept only when the minimum scaled Jacobian of the quads around the node does not drop.
 /// Returns the number of accepted moves.
 std::size_t smooth_quads(Mesh& mesh, int iterations);
+
+/// Repair of poor quads: the free nodes of every quad whose scaled Jacobian is below `below`
+/// (from the second pass on, with the nodes of the quads around them) go to the point of a local
+/// grid that maximises the worst scaled Jacobian around the node, a move being kept only when
+/// that worst does not drop - so the mesh's minimum never drops. Up to `passes` passes, stopping
+/// when no node moves. Returns the number of accepted moves.
+std::size_t repair_quads(Mesh& mesh, double below, int passes = 4);
 
 /// Untangle inverted (or nearly inverted) quads: each free node of such a quad goes to the point
 /// of a local grid (the fuzzy placement's grid search) that maximises the worst scaled Jacobian

@@ -137,6 +137,17 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     r.stats.cleanup_collapses = cs.collapses;
     r.stats.cleanup_swaps = cs.swaps;
     r.stats.cleanup_splits = cs.splits;
+    if (options.repair_below > 0) {
+      double w = 1;
+      for (const Quad& q : r.mesh.quads)
+        w = std::min(
+            w, fuzzy::quad_scaled_jacobian(
+                   {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
+                    xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
+      r.stats.min_sj_before_repair = w;
+      if (w < options.repair_below)
+        r.stats.repaired_nodes = repair_quads(r.mesh, options.repair_below);
+    }
   }
   {
     // Last guard of the contract "valid all-quad mesh or a clean error": the quads must tile the

@@ -1,9 +1,10 @@
 // Optional quality-guarded smoothing (issue part 10): the paper never smooths; we offer it, off by
 // default, and never let it lower the minimum scaled Jacobian around a node. Each pass is a
 // guarded area-weighted Laplacian, then a grid-search optimisation of the nodes next to poor quads
-// (maximise the worst scaled Jacobian of the incident quads).
+// (maximise the worst scaled Jacobian of the incident quads). The repair of poor quads (on by
+// default, part of the cleanup) runs only that optimisation, only around quads below a threshold.
 #include <algorithm>
-#include <map>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -12,101 +13,153 @@
 #include "ila/quad.hpp"
 
 namespace ila {
+namespace {
 
-std::size_t smooth_quads(Mesh& mesh, int iterations) {
-  const std::size_t n = mesh.nodes.size();
-  std::vector<char> fixed(n, 0);
-  for (const Seg& s : mesh.segs) fixed[std::size_t(s[0])] = fixed[std::size_t(s[1])] = 1;
-  std::vector<std::vector<Index>> around(n);  // quads around each node
-  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
-    for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
-  // Nodes on free quad edges (a boundary not listed in segs) stay fixed too.
-  {
-    std::map<std::pair<Index, Index>, int> edges;
+/// The interior nodes of a planar quad mesh, the quads around each, and the guarded moves that
+/// smoothing and the repair of poor quads share.
+struct NodeMover {
+  Mesh& mesh;                              ///< the mesh whose nodes move
+  std::vector<char> fixed;                 ///< 1: boundary node (never moves)
+  std::vector<std::vector<Index>> around;  ///< quads around each node
+
+  explicit NodeMover(Mesh& m) : mesh(m), fixed(m.nodes.size(), 0), around(m.nodes.size()) {
+    for (const Seg& s : mesh.segs) fixed[std::size_t(s[0])] = fixed[std::size_t(s[1])] = 1;
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+      for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
+    // Nodes on free quad edges (a boundary not listed in segs) stay fixed too: an edge that
+    // appears once among the sorted edge keys of every quad.
+    std::vector<std::uint64_t> edges;
+    edges.reserve(4 * mesh.quads.size());
     for (const Quad& q : mesh.quads)
       for (int i = 0; i < 4; ++i) {
-        const Index a = q[i], b = q[(i + 1) % 4];
-        ++edges[{std::min(a, b), std::max(a, b)}];
+        const auto a = std::uint32_t(q[i]), b = std::uint32_t(q[(i + 1) % 4]);
+        edges.push_back(std::uint64_t(std::min(a, b)) << 32 | std::max(a, b));
       }
-    for (const auto& [e, c] : edges)
-      if (c == 1) fixed[std::size_t(e.first)] = fixed[std::size_t(e.second)] = 1;
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i + 1;
+      while (j < edges.size() && edges[j] == edges[i]) ++j;
+      if (j - i == 1)
+        fixed[std::size_t(edges[i] >> 32)] = fixed[std::size_t(edges[i] & 0xffffffffu)] = 1;
+      i = j;
+    }
   }
-  auto corners = [&](Index q) {
+  bool movable(std::size_t v) const { return !fixed[v] && !around[v].empty(); }
+  std::array<Vec2, 4> corners(Index q) const {
     const Quad& Q = mesh.quads[std::size_t(q)];
     std::array<Vec2, 4> p;
     for (int i = 0; i < 4; ++i) p[i] = xy(mesh.nodes[std::size_t(Q[i])]);
     return p;
-  };
-  auto worst = [&](std::size_t v) {
+  }
+  double sj(Index q) const { return fuzzy::quad_scaled_jacobian(corners(q)); }
+  /// Worst scaled Jacobian of the quads around node v.
+  double worst(std::size_t v) const {
     double w = 1;
-    for (Index q : around[v]) w = std::min(w, fuzzy::quad_scaled_jacobian(corners(q)));
+    for (Index q : around[v]) w = std::min(w, sj(q));
     return w;
-  };
-  auto mean = [&](std::size_t v) {
+  }
+  double mean(std::size_t v) const {
     double m = 0;
-    for (Index q : around[v]) m += fuzzy::quad_scaled_jacobian(corners(q));
+    for (Index q : around[v]) m += sj(q);
     return m / double(around[v].size());
-  };
+  }
+  /// Guarded Laplacian: area-weighted mean of the centroids of the surrounding quads (does not
+  /// pull nodes across concave neighbourhoods as edge averaging can), kept when the worst quad
+  /// around the node does not get worse.
+  bool laplace(std::size_t v) {
+    Vec2 c{0, 0};
+    double wsum = 0;
+    for (Index q : around[v]) {
+      const auto p = corners(q);
+      const double a = std::max(1e-300, 0.5 * cross(p[2] - p[0], p[3] - p[1]));
+      c = c + a * (0.25 * (p[0] + p[1] + p[2] + p[3]));
+      wsum += a;
+    }
+    c = (1.0 / wsum) * c;
+    const Vec3 old = mesh.nodes[v];
+    const double before = worst(v);
+    mesh.nodes[v] = {c.x, c.y, old.z};
+    if (worst(v) >= before) return true;
+    mesh.nodes[v] = old;
+    return false;
+  }
+  /// Optimisation of node v: the point of a local grid (the fuzzy placement's grid search) that
+  /// maximises the worst scaled Jacobian around the node (the mean breaks ties). Monotone: the
+  /// worst around the node never drops. True when the node moved.
+  bool optimise(std::size_t v) {
+    const double w0 = worst(v);
+    const Vec3 old = mesh.nodes[v];
+    // Frame from the farthest node around (not the axes): rotation-equivariant, exactly.
+    Vec2 far{0, 0};
+    for (Index q : around[v])
+      for (Index u : mesh.quads[std::size_t(q)]) {
+        const Vec2 d = xy(mesh.nodes[std::size_t(u)] - old);
+        if (norm(d) > norm(far)) far = d;
+      }
+    const Vec2 e1 = 0.35 * far;
+    auto score = [&](Vec2 p) {
+      mesh.nodes[v] = {p.x, p.y, old.z};
+      return 3.0 + worst(v) + 1e-3 * mean(v);
+    };
+    const double s0 = score(xy(old));
+    fuzzy::LocalFrame frame{xy(old), e1, perp(e1)};
+    fuzzy::GridOptions go;
+    go.points = 7;
+    go.refinements = 3;
+    go.grain = std::size_t(1) << 30;  // serial: the same for any thread count
+    auto best = fuzzy::grid_search(frame, go, score);
+    mesh.nodes[v] = old;
+    if (!best || !(best->score > s0 + 1e-12)) return false;
+    mesh.nodes[v] = {best->point.x, best->point.y, old.z};
+    if (worst(v) >= w0) return true;
+    mesh.nodes[v] = old;
+    return false;
+  }
+};
+
+}  // namespace
+
+std::size_t smooth_quads(Mesh& mesh, int iterations) {
+  NodeMover m(mesh);
+  const std::size_t n = mesh.nodes.size();
   std::size_t moves = 0;
   for (int it = 0; it < iterations; ++it) {
-    // 1. Guarded Laplacian: area-weighted mean of the centroids of the surrounding quads (does
-    // not pull nodes across concave neighbourhoods as edge averaging can). Kept when neither the
-    // worst quad around the node gets worse.
-    for (std::size_t v = 0; v < n; ++v) {
-      if (fixed[v] || around[v].empty()) continue;
-      Vec2 c{0, 0};
-      double wsum = 0;
-      for (Index q : around[v]) {
-        const auto p = corners(q);
-        const double a = std::max(1e-300, 0.5 * cross(p[2] - p[0], p[3] - p[1]));
-        c = c + a * (0.25 * (p[0] + p[1] + p[2] + p[3]));
-        wsum += a;
-      }
-      c = (1.0 / wsum) * c;
-      const Vec3 old = mesh.nodes[v];
-      const double before = worst(v);
-      mesh.nodes[v] = {c.x, c.y, old.z};
-      if (worst(v) < before)
-        mesh.nodes[v] = old;
-      else
-        ++moves;
-    }
-    // 2. Optimisation of the nodes next to a poor quad: the point of a local grid (the fuzzy
-    // placement's grid search) that maximises the worst scaled Jacobian around the node (the
-    // mean breaks ties). Monotone: the worst around the node never drops.
-    for (std::size_t v = 0; v < n; ++v) {
-      if (fixed[v] || around[v].empty()) continue;
-      const double w0 = worst(v);
-      if (w0 >= 0.95) continue;
-      const Vec3 old = mesh.nodes[v];
-      // Frame from the farthest node around (not the axes): rotation-equivariant, exactly.
-      Vec2 far{0, 0};
-      for (Index q : around[v])
-        for (Index u : mesh.quads[std::size_t(q)]) {
-          const Vec2 d = xy(mesh.nodes[std::size_t(u)] - old);
-          if (norm(d) > norm(far)) far = d;
-        }
-      const Vec2 e1 = 0.35 * far;
-      auto score = [&](Vec2 p) {
-        mesh.nodes[v] = {p.x, p.y, old.z};
-        return 3.0 + worst(v) + 1e-3 * mean(v);
-      };
-      const double s0 = score(xy(old));
-      fuzzy::LocalFrame frame{xy(old), e1, perp(e1)};
-      fuzzy::GridOptions go;
-      go.points = 7;
-      go.refinements = 3;
-      go.grain = std::size_t(1) << 30;  // serial: the same for any thread count
-      auto best = fuzzy::grid_search(frame, go, score);
-      mesh.nodes[v] = old;
-      if (best && best->score > s0 + 1e-12) {
-        mesh.nodes[v] = {best->point.x, best->point.y, old.z};
-        if (worst(v) < w0)
-          mesh.nodes[v] = old;
-        else
-          ++moves;
+    // 1. Guarded Laplacian over every interior node.
+    for (std::size_t v = 0; v < n; ++v)
+      if (m.movable(v) && m.laplace(v)) ++moves;
+    // 2. Optimisation of the nodes next to a poor quad.
+    for (std::size_t v = 0; v < n; ++v)
+      if (m.movable(v) && m.worst(v) < 0.95 && m.optimise(v)) ++moves;
+  }
+  return moves;
+}
+
+std::size_t repair_quads(Mesh& mesh, double below, int passes) {
+  NodeMover m(mesh);
+  const std::size_t n = mesh.nodes.size();
+  std::size_t moves = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    // The free nodes of the quads below the threshold; from the second pass on, also the nodes
+    // of the quads around them (a poor quad whose own nodes are on the boundary or stuck needs
+    // its neighbours to make room).
+    std::vector<char> want(n, 0);
+    bool any = false;
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
+      if (!(m.sj(Index(q)) < below)) continue;
+      any = true;
+      for (Index v : mesh.quads[q]) {
+        want[std::size_t(v)] = 1;
+        if (pass >= 1)
+          for (Index r : m.around[std::size_t(v)])
+            for (Index w : mesh.quads[std::size_t(r)]) want[std::size_t(w)] = 1;
       }
     }
+    if (!any) break;
+    std::size_t moved = 0;
+    for (std::size_t v = 0; v < n; ++v)
+      if (want[v] && m.movable(v) && m.optimise(v)) ++moved;
+    moves += moved;
+    if (moved == 0) break;
   }
   return moves;
 }

@@ -1,6 +1,7 @@
 // Unit tests of the topological cleanup (src/front2d/cleanup.cpp) and the smoothing (smooth.cpp):
 // each cleanup operation on a hand-made mesh where it must apply (a doublet, a swapped edge, a
-// diamond), validity and boundary kept; smoothing never lowers the worst quad.
+// diamond), validity and boundary kept; smoothing and the repair of poor quads never lower the
+// worst quad.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -227,6 +228,51 @@ TEST(Smooth, NeverLowersTheMinimumOnAMeshedPlate) {
   EXPECT_GE(min_sj(m), sj0);
   EXPECT_GT(min_sj(m), 0.75);
   EXPECT_TRUE(check_mesh(m).valid);
+}
+
+TEST(Repair, MovesOnlyAroundPoorQuadsAndRaisesTheWorst) {
+  // A 6 x 6 grid with one interior node pushed towards a corner of its quads: only the nodes of
+  // the poor quads (and, from the second pass, their neighbours) may move; far nodes stay put.
+  Mesh m = grid(6);
+  const Index v = 2 * 7 + 2;  // node (2, 2)
+  m.nodes[std::size_t(v)] = {2.45, 2.4, 0};
+  const Mesh before = m;
+  const double sj0 = min_sj(m);
+  ASSERT_GT(sj0, 0.0);
+  ASSERT_LT(sj0, 0.5);
+  Mesh off = m;
+  EXPECT_EQ(repair_quads(off, 0.0), 0u);  // nothing is below 0
+  EXPECT_EQ(off.nodes, before.nodes);
+  EXPECT_GT(repair_quads(m, 0.5), 0u);
+  EXPECT_GE(min_sj(m), 0.5);
+  EXPECT_EQ(m.quads, before.quads);
+  for (std::size_t u = 0; u < m.nodes.size(); ++u) {
+    const double x = before.nodes[u].x, y = before.nodes[u].y;
+    // Outside the two rings around (2, 2) nothing moves (boundary included).
+    if (std::fabs(x - 2) > 2.5 || std::fabs(y - 2) > 2.5 || x == 0 || y == 0 || x == 6 || y == 6) {
+      EXPECT_EQ(m.nodes[u].x, x) << u;
+      EXPECT_EQ(m.nodes[u].y, y) << u;
+    }
+  }
+}
+
+TEST(Repair, NeverLowersTheMinimumOnAMeshedPlate) {
+  const Domain2D d = shapes::plate_with_hole(10, 2, 0.5);
+  QuadOptions opt;
+  opt.repair_below = 0;
+  Mesh m = mesh_quad(d, Fields::constant(0.5, bounding_box(d), 2), opt).mesh;
+  const double sj0 = min_sj(m);
+  for (double below : {0.5, 0.8, 0.95}) {
+    Mesh r = m;
+    repair_quads(r, below);
+    EXPECT_GE(min_sj(r), sj0) << below;
+    EXPECT_TRUE(check_mesh(r).valid);
+  }
+  // The mesher's default runs it: its minimum is the repaired one.
+  opt.repair_below = 0.8;
+  const QuadResult res = mesh_quad(d, Fields::constant(0.5, bounding_box(d), 2), opt);
+  EXPECT_EQ(res.stats.min_sj_before_repair, sj0);
+  EXPECT_GE(min_sj(res.mesh), std::min(0.8, sj0 + 1e-3));
 }
 
 TEST(Cleanup, SplitsAValenceSixNode) {
