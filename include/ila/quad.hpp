@@ -107,7 +107,8 @@ std::size_t smooth_quads(Mesh& mesh, int iterations);
 /// (from the second pass on, with the nodes of the quads around them) go to the point of a local
 /// grid that maximises the worst scaled Jacobian around the node, a move being kept only when
 /// that worst does not drop - so the mesh's minimum never drops. Up to `passes` passes, stopping
-/// when no node moves. Returns the number of accepted moves.
+/// when no node moves; quads still below then get 8 guarded smoothing passes over the nodes
+/// within three rings of them (sheared bands). Returns the number of accepted moves.
 std::size_t repair_quads(Mesh& mesh, double below, int passes = 4);
 
 /// Untangle inverted (or nearly inverted) quads: each free node of such a quad goes to the point

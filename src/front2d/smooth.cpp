@@ -161,6 +161,31 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
     moves += moved;
     if (moved == 0) break;
   }
+  // Poor quads left are part of a sheared band (a row where two fronts met with an offset):
+  // single nodes cannot straighten it, a few guarded smoothing passes over the neighbourhood
+  // (three rings around the poor quads) can.
+  std::vector<char> want(n, 0);
+  bool any = false;
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+    if (m.sj(Index(q)) < below) {
+      any = true;
+      for (Index v : mesh.quads[q]) want[std::size_t(v)] = 1;
+    }
+  if (!any) return moves;
+  for (int ring = 0; ring < 3; ++ring) {
+    std::vector<char> grown = want;
+    for (std::size_t v = 0; v < n; ++v)
+      if (want[v])
+        for (Index r : m.around[v])
+          for (Index w : mesh.quads[std::size_t(r)]) grown[std::size_t(w)] = 1;
+    want.swap(grown);
+  }
+  for (int it = 0; it < 8; ++it) {
+    for (std::size_t v = 0; v < n; ++v)
+      if (want[v] && m.movable(v) && m.laplace(v)) ++moves;
+    for (std::size_t v = 0; v < n; ++v)
+      if (want[v] && m.movable(v) && m.worst(v) < 0.95 && m.optimise(v)) ++moves;
+  }
   return moves;
 }
 
