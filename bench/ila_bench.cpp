@@ -32,7 +32,8 @@ using namespace ila;
 // ---------------------------------------------------------------------------------------------
 // Fuzzy placement: one pattern-2 node (quad p1 v n1 X) on a right-angle corner, as
 // front2d::pattern2 sets it up: frame centred on the size-corrected parallelogram completion,
-// score = quad membership of {p1, v, n1, X}. Args: threads, grid points per axis.
+// score = quad membership of {p1, v, n1, X}. Args: threads, grid points per axis, floor (1: the
+// bounded score that stops below the feasible centre's score, as the mesher runs it).
 void BM_Placement(benchmark::State& state) {
   const int threads = int(state.range(0));
   fuzzy::GridOptions opt;
@@ -51,11 +52,18 @@ void BM_Placement(benchmark::State& state) {
     const double mu = fuzzy::quad_membership({p1, v, n1, x}, target, widths);
     return mu < 1e-12 ? 0.0 : mu;
   };
+  // The same score with the floor of the grid's feasible centre (branch and bound, same argmax).
+  auto bounded = [&](Vec2 x, const fuzzy::Floor& floor) {
+    const double mu = fuzzy::quad_membership({p1, v, n1, x}, target, widths, floor);
+    return mu < 1e-12 ? 0.0 : mu;
+  };
+  const bool use_floor = state.range(2) != 0;
   tbb::task_arena arena(threads);
   double sink = 0;
   for (auto _ : state) {
     arena.execute([&] {
-      auto best = fuzzy::grid_search(frame, opt, score);
+      auto best = use_floor ? fuzzy::grid_search(frame, opt, bounded)
+                            : fuzzy::grid_search(frame, opt, score);
       sink += best ? best->score : 0.0;
     });
   }
@@ -65,13 +73,19 @@ void BM_Placement(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * (n * n + opt.refinements * r * r));
 }
 BENCHMARK(BM_Placement)
-    ->ArgNames({"threads", "grid"})
-    ->Args({1, 11})
-    ->Args({2, 11})
-    ->Args({1, 41})
-    ->Args({2, 41})
-    ->Args({1, 201})
-    ->Args({2, 201})
+    ->ArgNames({"threads", "grid", "floor"})
+    ->Args({1, 11, 0})
+    ->Args({2, 11, 0})
+    ->Args({1, 11, 1})
+    ->Args({2, 11, 1})
+    ->Args({1, 41, 0})
+    ->Args({2, 41, 0})
+    ->Args({1, 41, 1})
+    ->Args({2, 41, 1})
+    ->Args({1, 201, 0})
+    ->Args({2, 201, 0})
+    ->Args({1, 201, 1})
+    ->Args({2, 201, 1})
     ->UseRealTime();
 
 // ---------------------------------------------------------------------------------------------
