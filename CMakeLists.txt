@@ -49,15 +49,31 @@ endif()
 
 # The library: one folder per responsibility under src/ (see README "Architecture").
 file(GLOB_RECURSE ILA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+# The Gmsh SDK adapter is a plugin loaded on demand (src/io/gmsh_plugin.cpp): libgmsh pulls in
+# ~100 libraries (OpenCASCADE, ...) whose loading cost ~0.2 s at every start, which inputs that
+# need no CAD (JSON polygons, meshes) should not pay.
+list(REMOVE_ITEM ILA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp)
 add_library(ila ${ILA_SOURCES})
 add_library(ila::ila ALIAS ila)
 set_target_properties(ila PROPERTIES EXPORT_NAME ila OUTPUT_NAME ilamesh POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ila
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMSH_INCLUDE_DIR})
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ila PRIVATE $<BUILD_INTERFACE:ila_flags> Eigen3::Eigen TBB::tbb muparser::muparser
-                      nlohmann_json::nlohmann_json fmt::fmt ${GMSH_LIBRARY})
+                      nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
+
+# The plugin: the adapter with its own copy of the few library functions it calls (hidden, only
+# the entry point is exported), linked to libgmsh. Looked up at run time in the build tree, then
+# in the install libdir (ILA_GMSH_PLUGIN in the environment overrides both).
+add_library(ila_gmsh MODULE ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp)
+set_target_properties(ila_gmsh PROPERTIES OUTPUT_NAME ilamesh_gmsh PREFIX "lib")
+target_include_directories(ila_gmsh PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMSH_INCLUDE_DIR})
+target_link_libraries(ila_gmsh PRIVATE ila ila_flags fmt::fmt ${GMSH_LIBRARY})
+target_link_options(ila_gmsh PRIVATE -Wl,--exclude-libs,ALL)
+target_compile_definitions(ila PRIVATE
+  ILA_GMSH_PLUGIN_BUILD="$<TARGET_FILE:ila_gmsh>"
+  ILA_GMSH_PLUGIN_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:ila_gmsh>")
 # zlib: src/io reads zlib-compressed .vtu (meshio's and ParaView's default).
 find_package(ZLIB REQUIRED)
 target_link_libraries(ila PRIVATE ZLIB::ZLIB)
@@ -67,10 +83,12 @@ file(GLOB ILA_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
 add_executable(ila_cli ${ILA_APP_SOURCES})
 set_target_properties(ila_cli PROPERTIES OUTPUT_NAME ila)
 target_link_libraries(ila_cli PRIVATE ila ila_flags CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+add_dependencies(ila_cli ila_gmsh)
 
 install(TARGETS ila EXPORT ilameshTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS ila_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ila_gmsh LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ila DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 include(CMakePackageConfigHelpers)
 install(EXPORT ilameshTargets NAMESPACE ila:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ilamesh)

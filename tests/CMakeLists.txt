@@ -17,6 +17,7 @@ endif()
 # Unit and property tests: every tests/unit/*.cpp goes into one binary (one link, fast to run).
 file(GLOB ILA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(ila_tests ${ILA_TEST_SOURCES})
+add_dependencies(ila_tests ila_gmsh)  # the .geo / STEP tests load the plugin
 target_include_directories(ila_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ila_tests PRIVATE ila ila_flags GTest::gtest_main rapidcheck rapidcheck_gtest
                       Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json fmt::fmt)

@@ -25,7 +25,8 @@ struct PolygonInput {
 /// numbered. Throws InputError("PATH: ...").
 PolygonInput read_polygon_json(const std::string& path);
 
-/// Read a CAD / .geo file through the Gmsh SDK and discretise it (the only user of gmsh.h).
+/// Read a CAD / .geo file through the Gmsh SDK and discretise it: loads the plugin
+/// libilamesh_gmsh.so (gmsh_plugin.cpp), whose geometry_gmsh.cpp is the only user of gmsh.h.
 Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size);
 
 /// One curve of a loop, discretised, in the loop's direction, with a way to redo it.

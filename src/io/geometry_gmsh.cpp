@@ -1,5 +1,7 @@
 // The Gmsh SDK adapter: .geo, STEP, IGES and BREP files become a discretised Domain2D. This is the
 // only file that includes gmsh.h; the SDK's global state lives behind one RAII session at a time.
+// Built as the plugin libilamesh_gmsh.so (loaded on demand by gmsh_plugin.cpp), not into the
+// library, so that runs without CAD input never load libgmsh and OpenCASCADE.
 #include <fmt/format.h>
 #include <gmsh.h>
 
@@ -335,7 +337,8 @@ Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
 
 }  // namespace
 
-Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
+/// read_geometry_gmsh's work, inside the plugin (the library's read_geometry_gmsh loads it).
+Domain2D read_geometry_sdk(const std::string& path, const SizeFunction& size) {
   Session session;
   try {
     return read_in_session(path, size);
@@ -353,20 +356,24 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
 
 }  // namespace ila::geometry
 
-// GCC says __SANITIZE_ADDRESS__; clang (the fuzz build) says __has_feature(address_sanitizer).
-#if defined(__SANITIZE_ADDRESS__)
-#define ILA_ASAN_BUILD 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define ILA_ASAN_BUILD 1
-#endif
-#endif
-#if defined(ILA_ASAN_BUILD)
-// Gmsh and OpenCASCADE keep a few one-time tables alive past finalize (STEP reader drivers,
-// Malloc'd option tables). They are not ours and not per call: tell LeakSanitizer, so that
-// sanitizer runs of everything reading CAD stay meaningful.
-extern "C" __attribute__((used, visibility("default"))) const char* __lsan_default_suppressions() {
-  return "leak:libgmsh.so\nleak:libTKernel.so\nleak:libTKVCAF.so\nleak:libTKXSBase.so\n"
-         "leak:libTKSTEP\nleak:libTKIGES\n";
+// The plugin's entry point (loaded by src/io/gmsh_plugin.cpp; see CMakeLists.txt). C linkage so
+// that dlsym finds it by name; errors come back as a code and a message, never as an exception
+// across the module boundary: 0 done, 2 bad input (message), 3 out of memory, 1 anything else.
+extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_geometry_2d(
+    const char* path, const ila::SizeFunction* size, ila::Domain2D* out, std::string* message) {
+  try {
+    *out = ila::geometry::read_geometry_sdk(path, *size);
+    return 0;
+  } catch (const ila::InputError& e) {
+    *message = e.what();
+    return 2;
+  } catch (const std::bad_alloc&) {
+    return 3;
+  } catch (const std::exception& e) {
+    *message = e.what();
+    return 1;
+  } catch (...) {
+    *message = "unknown error in the Gmsh adapter";
+    return 1;
+  }
 }
-#endif

@@ -1,0 +1,94 @@
+// Loads the Gmsh SDK adapter (libilamesh_gmsh.so, built from geometry_gmsh.cpp) on the first CAD
+// or .geo input. libgmsh brings ~100 libraries (OpenCASCADE, image and mesh formats) whose
+// loading and relocation took ~0.2 s at every start of `ila`, also for runs that read only JSON
+// polygons or meshes; now only runs that need the SDK pay it.
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ila/error.hpp"
+#include "io/geometry2d.hpp"
+
+namespace ila::geometry {
+
+namespace {
+
+/// The adapter's entry point (see the end of geometry_gmsh.cpp).
+using ReadFn = int (*)(const char*, const SizeFunction*, Domain2D*, std::string*);
+
+/// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
+std::vector<std::string> plugin_candidates() {
+  std::vector<std::string> c;
+  if (const char* env = std::getenv("ILA_GMSH_PLUGIN"); env && *env) c.emplace_back(env);
+#ifdef ILA_GMSH_PLUGIN_BUILD
+  c.emplace_back(ILA_GMSH_PLUGIN_BUILD);
+#endif
+#ifdef ILA_GMSH_PLUGIN_INSTALL
+  c.emplace_back(ILA_GMSH_PLUGIN_INSTALL);
+#endif
+  return c;
+}
+
+/// The entry point of the first candidate that loads. The library stays loaded for the rest of
+/// the process (dlopen counts references; the SDK is not made to be unloaded).
+ReadFn load(const std::string& path) {
+  std::string tried, last_error;
+  for (const std::string& file : plugin_candidates()) {
+    void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* e = dlerror();
+      last_error = e ? e : "?";
+      tried += (tried.empty() ? "" : ", ") + file;
+      continue;
+    }
+    if (void* f = dlsym(handle, "ila_gmsh_read_geometry_2d")) return reinterpret_cast<ReadFn>(f);
+    last_error = file + " has no entry point ila_gmsh_read_geometry_2d";
+  }
+  throw InputError(path +
+                   ": reading CAD and .geo files needs the Gmsh plugin libilamesh_gmsh.so, "
+                   "which did not load (tried " +
+                   tried + "; " + last_error + "); set ILA_GMSH_PLUGIN to its path");
+}
+
+}  // namespace
+
+Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
+  const ReadFn read = load(path);
+  Domain2D d;
+  std::string message;
+  switch (read(path.c_str(), &size, &d, &message)) {
+    case 0:
+      return d;
+    case 2:
+      throw InputError(message);
+    case 3:
+      throw std::bad_alloc();
+    default:
+      throw std::runtime_error(path + ": " + message);
+  }
+}
+
+}  // namespace ila::geometry
+
+// GCC says __SANITIZE_ADDRESS__; clang (the fuzz build) says __has_feature(address_sanitizer).
+#if defined(__SANITIZE_ADDRESS__)
+#define ILA_ASAN_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ILA_ASAN_BUILD 1
+#endif
+#endif
+#if defined(ILA_ASAN_BUILD)
+// Gmsh and OpenCASCADE keep a few one-time tables alive past finalize (STEP reader drivers,
+// Malloc'd option tables). They are not ours and not per call: tell LeakSanitizer, so that
+// sanitizer runs of everything reading CAD stay meaningful. (Here, in the program, not in the
+// plugin: LeakSanitizer looks the hook up in the executable.)
+extern "C" __attribute__((used, visibility("default"))) const char* __lsan_default_suppressions() {
+  return "leak:libgmsh.so\nleak:libTKernel.so\nleak:libTKVCAF.so\nleak:libTKXSBase.so\n"
+         "leak:libTKSTEP\nleak:libTKIGES\n";
+}
+#endif
