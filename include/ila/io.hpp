@@ -3,6 +3,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "ila/domain.hpp"
 #include "ila/mesh.hpp"
@@ -34,6 +35,13 @@ Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size);
 
 /// Write `text` to `path` atomically (temporary file in the same folder, then rename).
 void write_file_atomic(const std::string& path, const std::string& text);
+/// Takes the successive pieces of a file being written (each appended to it as it comes).
+using ChunkSink = std::function<void(std::string_view)>;
+/// write_file_atomic of a text made piece by piece: `produce` is called once with a sink that
+/// appends to the temporary file, so the whole text is never held in memory. If `produce`
+/// throws, the temporary file is removed and the target left untouched.
+void write_file_atomic(const std::string& path,
+                       const std::function<void(const ChunkSink&)>& produce);
 
 /// Remove the temporary files of write_file_atomic calls still in progress. Async-signal-safe
 /// (only unlink() on names kept in static buffers): for SIGINT / SIGTERM handlers, which then

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "ila/error.hpp"
@@ -78,6 +79,11 @@ void remove_temporary_files() noexcept {
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {
+  write_file_atomic(path, [&text](const ChunkSink& sink) { sink(text); });
+}
+
+void write_file_atomic(const std::string& path,
+                       const std::function<void(const ChunkSink&)>& produce) {
   namespace fs = std::filesystem;
   if (path.empty()) throw InputError("cannot write: empty output file name");
   fs::path target(path);
@@ -91,22 +97,35 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   int fd = mkstemp(name.data());
   if (fd < 0) fail(path, "", errno);
   const std::string tmpl = name.data();
+  bool open = true;  // false once abandon() has closed and removed the temporary file
   auto abandon = [&](const char* what) {
     int err = errno;
     ::close(fd);
     ::unlink(tmpl.c_str());
+    open = false;
     fail(path, what, err);
   };
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      abandon("");
+  const ChunkSink sink = [&](std::string_view piece) {
+    const char* p = piece.data();
+    std::size_t left = piece.size();
+    while (left > 0) {
+      ssize_t n = ::write(fd, p, left);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        abandon("");
+      }
+      p += n;
+      left -= static_cast<std::size_t>(n);
     }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+  };
+  try {
+    produce(sink);
+  } catch (...) {
+    if (open) {
+      ::close(fd);
+      ::unlink(tmpl.c_str());
+    }
+    throw;
   }
   if (::fchmod(fd, 0666 & ~process_umask()) != 0) abandon("");
   if (::fsync(fd) != 0) abandon("");

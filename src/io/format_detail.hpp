@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ila/error.hpp"
+#include "ila/io.hpp"
 #include "ila/mesh.hpp"
 
 namespace ila::io {
@@ -137,6 +138,8 @@ double hex_volume(const Mesh& mesh, const Hex& h);
 Mesh read_msh(std::string_view text, const std::string& path);
 /// Gmsh MSH 4.1 (version 41) or 2.2 (version 22), ASCII.
 std::string write_msh(const Mesh& mesh, int version);
+/// write_msh handing the text to `sink` in pieces of about a megabyte (never held whole).
+void write_msh(const Mesh& mesh, int version, const ChunkSink& sink);
 /// VTK legacy ASCII unstructured grid (or polydata).
 Mesh read_vtk(std::string_view text, const std::string& path);
 /// VTK legacy 4.2 ASCII with a cell field "tag".

@@ -137,11 +137,14 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
         fmt::format("{}: MSH version {} cannot be written (41 or 22)", path, options.msh_version));
   io::check_for_write(mesh, path);
   Mesh m = io::oriented(mesh);
+  if (f == Format::Msh) {
+    // Streamed: the text of a large mesh is bigger than the mesh itself.
+    const int version = ext == ".msh22" ? 22 : ext == ".msh41" ? 41 : options.msh_version;
+    write_file_atomic(path, [&](const ChunkSink& sink) { io::write_msh(m, version, sink); });
+    return;
+  }
   std::string text;
   switch (f) {
-    case Format::Msh:
-      text = io::write_msh(m, ext == ".msh22" ? 22 : ext == ".msh41" ? 41 : options.msh_version);
-      break;
     case Format::Vtk:
       text = io::write_vtk(m);
       break;

@@ -115,6 +115,23 @@ void physical_names(const Mesh& m, std::string& out) {
   out += "$EndPhysicalNames\n";
 }
 
+/// The text of a file being written: handed to the sink whenever it passes a chunk, so that a
+/// large mesh is never held whole as text.
+struct Spill {
+  static constexpr std::size_t kChunk = std::size_t(1) << 20;  ///< bytes handed over at a time
+  const ChunkSink& sink;                                       ///< where the text goes
+  std::string out;                                             ///< text not yet handed over
+  /// Hand the text over when it has grown past a chunk.
+  void check() {
+    if (out.size() >= kChunk) flush();
+  }
+  /// Hand all the text over.
+  void flush() {
+    sink(out);
+    out.clear();
+  }
+};
+
 /// Gmsh element type and first element tag of each block (tags run over segs, quads, hexes).
 constexpr int kGmshType[3] = {1, 3, 5};
 
@@ -125,9 +142,10 @@ void each_block(const Mesh& m, F&& f) {
   f(2, m.hexes);
 }
 
-std::string write41(const Mesh& m) {
+void write41(const Mesh& m, Spill& spill) {
   Layout L = layout(m);
-  std::string out = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  std::string& out = spill.out;
+  out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   auto o = std::back_inserter(out);
   physical_names(m, out);
   std::size_t count[4] = {0, 0, 0, 0};
@@ -152,10 +170,14 @@ std::string write41(const Mesh& m) {
   for (const Entity& e : L.entities) {
     if (e.nodes.empty()) continue;
     fmt::format_to(o, "{} {} 0 {}\n", e.dim, e.id, e.nodes.size());
-    for (Index v : e.nodes) fmt::format_to(o, "{}\n", v + 1);
+    for (Index v : e.nodes) {
+      fmt::format_to(o, "{}\n", v + 1);
+      spill.check();
+    }
     for (Index v : e.nodes) {
       const Vec3& p = m.nodes[v];
       fmt::format_to(o, "{} {} {}\n", format_real(p.x), format_real(p.y), format_real(p.z));
+      spill.check();
     }
   }
   out += "$EndNodes\n";
@@ -172,22 +194,25 @@ std::string write41(const Mesh& m) {
         fmt::format_to(o, "{}", first[b] + static_cast<std::size_t>(i));
         for (Index v : block[i]) fmt::format_to(o, " {}", v + 1);
         out += '\n';
+        spill.check();
       }
     }
   });
   out += "$EndElements\n";
-  return out;
+  spill.flush();
 }
 
-std::string write22(const Mesh& m) {
+void write22(const Mesh& m, Spill& spill) {
   Layout L = layout(m);
-  std::string out = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  std::string& out = spill.out;
+  out += "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
   auto o = std::back_inserter(out);
   physical_names(m, out);
   fmt::format_to(o, "$Nodes\n{}\n", m.nodes.size());
   for (std::size_t v = 0; v < m.nodes.size(); ++v) {
     const Vec3& p = m.nodes[v];
     fmt::format_to(o, "{} {} {} {}\n", v + 1, format_real(p.x), format_real(p.y), format_real(p.z));
+    spill.check();
   }
   out += "$EndNodes\n";
   fmt::format_to(o, "$Elements\n{}\n", m.segs.size() + m.quads.size() + m.hexes.size());
@@ -198,16 +223,27 @@ std::string write22(const Mesh& m) {
       fmt::format_to(o, "{} {} 2 {} {}", id++, kGmshType[b], e.tag, e.id);
       for (Index v : block[i]) fmt::format_to(o, " {}", v + 1);
       out += '\n';
+      spill.check();
     }
   });
   out += "$EndElements\n";
-  return out;
+  spill.flush();
 }
 
 }  // namespace
 
+void write_msh(const Mesh& mesh, int version, const ChunkSink& sink) {
+  Spill spill{sink, {}};
+  if (version == 22)
+    write22(mesh, spill);
+  else
+    write41(mesh, spill);
+}
+
 std::string write_msh(const Mesh& mesh, int version) {
-  return version == 22 ? write22(mesh) : write41(mesh);
+  std::string text;
+  write_msh(mesh, version, [&text](std::string_view piece) { text += piece; });
+  return text;
 }
 
 }  // namespace ila::io
