@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
-#include <map>
 #include <vector>
 
 #include "fuzzy/grid_search.hpp"
@@ -39,20 +39,35 @@ class Cleaner {
  public:
   explicit Cleaner(Mesh& m) : m_(m) {
     const std::size_t n = m.nodes.size();
+    // Room for the nodes and quads the splits add (a few per cent), so that the first of them
+    // does not double the mesh's arrays.
+    m.nodes.reserve(n + n / 32 + 64);
+    m.quads.reserve(m.quads.size() + m.quads.size() / 16 + 64);
+    m.quad_tags.reserve(m.quads.capacity());
+    alive_.reserve(m.quads.capacity());
     alive_.assign(m.quads.size(), 1);
     around_.assign(n, {});
     for (std::size_t q = 0; q < m.quads.size(); ++q) attach(Index(q));
     fixed_.assign(n, 0);
     for (const Seg& s : m.segs) fixed_[std::size_t(s[0])] = fixed_[std::size_t(s[1])] = 1;
-    // Free quad edges not listed as segments are boundary too.
-    std::map<std::pair<Index, Index>, int> edges;
+    // Free quad edges not listed as segments are boundary too: an undirected edge (smaller node
+    // in the high half) that occurs once in the sorted list of all quad edges.
+    std::vector<std::uint64_t> edges;
+    edges.reserve(4 * m.quads.size());
     for (const Quad& q : m.quads)
       for (int i = 0; i < 4; ++i) {
-        const Index a = q[i], b = q[(i + 1) % 4];
-        ++edges[{std::min(a, b), std::max(a, b)}];
+        const auto a = std::uint32_t(q[i]), b = std::uint32_t(q[(i + 1) % 4]);
+        edges.push_back(std::uint64_t(std::min(a, b)) << 32 | std::max(a, b));
       }
-    for (const auto& [e, c] : edges)
-      if (c == 1) fixed_[std::size_t(e.first)] = fixed_[std::size_t(e.second)] = 1;
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i + 1;
+      while (j < edges.size() && edges[j] == edges[i]) ++j;
+      if (j - i == 1)
+        fixed_[std::size_t(edges[i] >> 32)] = fixed_[std::size_t(edges[i] & 0xffffffffu)] = 1;
+      i = j;
+    }
+    std::vector<std::uint64_t>().swap(edges);
     ideal_.assign(n, 4);
     angle_.assign(n, 2 * M_PI);
     for (std::size_t v = 0; v < n; ++v) {
@@ -578,8 +593,11 @@ class Cleaner {
   void compact() {
     std::vector<char> used(m_.nodes.size(), 0);
     for (const Seg& s : m_.segs) used[std::size_t(s[0])] = used[std::size_t(s[1])] = 1;
+    const auto live = std::size_t(std::count(alive_.begin(), alive_.end(), char(1)));
     std::vector<Quad> quads;
     std::vector<int> tags;
+    quads.reserve(live);
+    tags.reserve(live);
     for (std::size_t q = 0; q < m_.quads.size(); ++q) {
       if (!alive_[q]) continue;
       quads.push_back(m_.quads[q]);
@@ -588,6 +606,7 @@ class Cleaner {
     }
     std::vector<Index> map(m_.nodes.size(), kNone);
     std::vector<Vec3> nodes;
+    nodes.reserve(std::size_t(std::count(used.begin(), used.end(), char(1))));
     for (std::size_t v = 0; v < m_.nodes.size(); ++v)
       if (used[v]) {
         map[v] = Index(nodes.size());

@@ -24,6 +24,13 @@ using front2d::Outcome;
 Mesh assemble(const Domain2D& d, const Outcome& o) {
   Mesh m;
   m.kind = MeshKind::Planar;
+  std::size_t segs = 0;
+  for (const auto& b : o.boundary) segs += b.size();
+  m.nodes.reserve(o.nodes.size());
+  m.quads.reserve(o.quads.size());
+  m.quad_tags.reserve(o.quads.size());
+  m.segs.reserve(segs);
+  m.seg_tags.reserve(segs);
   std::vector<Index> map(o.nodes.size(), kNone);
   auto id = [&](Index n) {
     if (map[std::size_t(n)] == kNone)
@@ -112,7 +119,8 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
   QuadResult r;
   r.mesh = assemble(aligned, o);
   r.stats = o.stats;
-  if (o.stats.subdivision_closure) {
+  o = Outcome();  // the mesh holds everything now: free the outcome before the cleanup
+  if (r.stats.subdivision_closure) {
     // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
     // smoothing of the interior nodes (each accepted move raises the local minimum).
     auto worst = [&] {

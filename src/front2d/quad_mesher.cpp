@@ -744,13 +744,10 @@ class QuadMesher {
       fail(domain_.source + ": " + problem + " after step " + std::to_string(stats_.steps));
   }
 
-  /// What the run made; with `leftover`, the front loops still open (node ids).
+  /// What the run made; with `leftover`, the front loops still open (node ids). The last call
+  /// of a run: the nodes, quads and boundary are moved out, not copied.
   Outcome outcome(bool leftover) {
     Outcome o;
-    o.nodes = nodes_;
-    o.quads = quads_;
-    o.boundary = boundary_;
-    o.stats = stats_;
     if (leftover) {
       for (const auto& fv : front_loops()) {
         std::vector<Index> loop;
@@ -758,6 +755,10 @@ class QuadMesher {
         o.leftover.push_back(std::move(loop));
       }
     }
+    o.nodes = std::move(nodes_);
+    o.quads = std::move(quads_);
+    o.boundary = std::move(boundary_);
+    o.stats = stats_;
     return o;
   }
 
