@@ -15,7 +15,7 @@ BucketGrid::BucketGrid(Rect extent, double cell) {
   ny_ = std::clamp(int(std::ceil(h / cell)), 1, 1 << 14);
   inv_cell_ = 1.0 / cell;
   origin_ = extent.lo;
-  cells_.resize(std::size_t(nx_) * std::size_t(ny_));
+  head_.assign(std::size_t(nx_) * std::size_t(ny_), -1);
 }
 
 int BucketGrid::cx(double x) const {
@@ -31,9 +31,21 @@ int BucketGrid::cy(double y) const {
 
 void BucketGrid::insert(std::int32_t id, Rect r) {
   if (std::size_t(id) >= span_.size()) span_.resize(std::size_t(id) + 1);
-  Span s{cx(r.lo.x), cy(r.lo.y), cx(r.hi.x), cy(r.hi.y)};
+  const Span s{std::int16_t(cx(r.lo.x)), std::int16_t(cy(r.lo.y)), std::int16_t(cx(r.hi.x)),
+               std::int16_t(cy(r.hi.y))};
   for (int j = s.y0; j <= s.y1; ++j)
-    for (int i = s.x0; i <= s.x1; ++i) cells_[std::size_t(j) * nx_ + i].push_back(id);
+    for (int i = s.x0; i <= s.x1; ++i) {
+      std::int32_t e = free_;
+      if (e >= 0) {
+        free_ = entries_[std::size_t(e)].next;
+      } else {
+        e = std::int32_t(entries_.size());
+        entries_.emplace_back();
+      }
+      std::int32_t& head = head_[std::size_t(j) * nx_ + i];
+      entries_[std::size_t(e)] = {id, head};
+      head = e;
+    }
   span_[id] = s;
 }
 
@@ -42,12 +54,14 @@ void BucketGrid::remove(std::int32_t id) {
   const Span s = span_[id];
   for (int j = s.y0; j <= s.y1; ++j)
     for (int i = s.x0; i <= s.x1; ++i) {
-      auto& c = cells_[std::size_t(j) * nx_ + i];
-      auto it = std::find(c.begin(), c.end(), id);
-      if (it != c.end()) {
-        *it = c.back();
-        c.pop_back();
-      }
+      std::int32_t* link = &head_[std::size_t(j) * nx_ + i];
+      while (*link >= 0 && entries_[std::size_t(*link)].id != id)
+        link = &entries_[std::size_t(*link)].next;
+      if (*link < 0) continue;
+      const std::int32_t e = *link;
+      *link = entries_[std::size_t(e)].next;
+      entries_[std::size_t(e)] = {-1, free_};
+      free_ = e;
     }
   span_[id].x0 = -1;
 }
@@ -56,16 +70,13 @@ void BucketGrid::query(Rect r, std::vector<std::int32_t>& out) const {
   out.clear();
   const int x0 = cx(r.lo.x), x1 = cx(r.hi.x), y0 = cy(r.lo.y), y1 = cy(r.hi.y);
   for (int j = y0; j <= y1; ++j)
-    for (int i = x0; i <= x1; ++i) {
-      const auto& c = cells_[std::size_t(j) * nx_ + i];
-      out.insert(out.end(), c.begin(), c.end());
-    }
-  if (x0 != x1 || y0 != y1) {
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-  } else {
-    std::sort(out.begin(), out.end());  // deterministic order for callers
-  }
+    for (int i = x0; i <= x1; ++i)
+      for (std::int32_t e = head_[std::size_t(j) * nx_ + i]; e >= 0;
+           e = entries_[std::size_t(e)].next)
+        out.push_back(entries_[std::size_t(e)].id);
+  // Sorted (and each id once): what a caller sees does not depend on the order of insertion.
+  std::sort(out.begin(), out.end());
+  if (x0 != x1 || y0 != y1) out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 }  // namespace ila::geom

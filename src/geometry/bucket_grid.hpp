@@ -1,6 +1,8 @@
 // Bucketing (the authors' Bucketing method, paper section 1): a uniform grid of cells, each holding
 // the ids of the items whose bounding box overlaps it, so intersection checks touch only nearby
-// front pieces. Used by the 2-D front (segments); the 3-D front can store faces the same way.
+// front pieces. A cell is 4 bytes (the head of a list in one shared pool of entries): the grid
+// covers the whole domain at the boundary's segment size, but only the front is in it. Used by the
+// 2-D front (segments); the 3-D front can store faces the same way.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -39,17 +41,24 @@ class BucketGrid {
   }
 
  private:
-  /// Cell range an item was inserted into (x0 < 0 when not stored).
+  /// Cell range an item was inserted into (x0 < 0 when not stored); cells per axis fit 16 bits.
   struct Span {
-    int x0 = -1, y0 = 0, x1 = 0, y1 = 0;  ///< inclusive cell index range
+    std::int16_t x0 = -1, y0 = 0, x1 = 0, y1 = 0;  ///< inclusive cell index range
   };
-  int cx(double x) const;                         ///< clamped column of x
-  int cy(double y) const;                         ///< clamped row of y
-  Vec2 origin_;                                   ///< lower-left corner of the grid
-  double inv_cell_ = 1;                           ///< 1 / cell side
-  int nx_ = 1, ny_ = 1;                           ///< cells per axis
-  std::vector<std::vector<std::int32_t>> cells_;  ///< ids per cell, row-major
-  std::vector<Span> span_;                        ///< where each id is stored
+  /// One item in one cell: a link of the cell's list (entries of removed items are reused).
+  struct Entry {
+    std::int32_t id = -1;    ///< the item
+    std::int32_t next = -1;  ///< next entry of the same cell (or of the free list), -1: last
+  };
+  int cx(double x) const;           ///< clamped column of x
+  int cy(double y) const;           ///< clamped row of y
+  Vec2 origin_;                     ///< lower-left corner of the grid
+  double inv_cell_ = 1;             ///< 1 / cell side
+  int nx_ = 1, ny_ = 1;             ///< cells per axis
+  std::vector<std::int32_t> head_;  ///< first entry of each cell's list (-1: empty), row-major
+  std::vector<Entry> entries_;      ///< entry pool: as many as items were ever stored at once
+  std::int32_t free_ = -1;          ///< first unused entry of the pool (-1: none)
+  std::vector<Span> span_;          ///< where each id is stored
 };
 
 }  // namespace ila::geom
