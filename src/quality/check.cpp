@@ -263,7 +263,7 @@ QualityReport check_mesh(const Mesh& mesh, const QualityOptions& opt) {
   if (opt.min_sj > 0 && sj_min < opt.min_sj)
     r.problems.push_back(
         fmt::format("min scaled Jacobian {:.3f} < required {}", sj_min, opt.min_sj));
-  if (opt.size) r.size = size_conformity(mesh, opt.size);
+  if (opt.size) r.size = quality_detail::size_conformity(mesh, eq.size, opt.size);
   return finish();
 }
 

@@ -2,9 +2,11 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ila/mesh.hpp"
+#include "ila/quality.hpp"
 
 namespace ila::quality_detail {
 
@@ -51,6 +53,11 @@ std::vector<Index> used_nodes(const Mesh& mesh, MeshKind kind);
 double model_scale(const Mesh& mesh, const std::vector<Index>& used);
 /// Extent of the given nodes along z.
 double z_range(const Mesh& mesh, const std::vector<Index>& used);
+
+/// size_conformity from the element sizes measure_elements gave (check_mesh has them already:
+/// measuring again held a second copy of every per-element metric).
+SizeConformity size_conformity(const Mesh& mesh, const std::vector<double>& size,
+                               const std::function<double(Vec3)>& h);
 
 /// Run lengths of a sorted vector: calls f(value, count) for each distinct value.
 template <class T, class F>

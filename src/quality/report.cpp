@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ila/quality.hpp"
+#include "quality/quality_internal.hpp"
 
 namespace ila {
 
@@ -127,9 +128,13 @@ std::string histogram_text(const Histogram& h, int width) {
 }
 
 SizeConformity size_conformity(const Mesh& mesh, const std::function<double(Vec3)>& h) {
-  const ElementQuality eq = measure_elements(mesh);
-  const bool vol = eq.kind == MeshKind::Volume;
-  const std::size_t n = eq.size.size();
+  return quality_detail::size_conformity(mesh, measure_elements(mesh).size, h);
+}
+
+SizeConformity quality_detail::size_conformity(const Mesh& mesh, const std::vector<double>& size,
+                                               const std::function<double(Vec3)>& h) {
+  const bool vol = mesh.kind == MeshKind::Volume || !mesh.hexes.empty();  // as checked_kind
+  const std::size_t n = size.size();
   std::vector<double> ratio(n);
   std::size_t within = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -141,7 +146,7 @@ SizeConformity size_conformity(const Mesh& mesh, const std::function<double(Vec3
       for (Index v : mesh.quads[i]) c = c + mesh.nodes[v];
       c = c * 0.25;
     }
-    ratio[i] = eq.size[i] / h(c);
+    ratio[i] = size[i] / h(c);
     if (ratio[i] > 0.7 && ratio[i] < 1.4) ++within;
   }
   SizeConformity s;
