@@ -131,6 +131,9 @@ void check_for_write(const Mesh& mesh, const std::string& path);
 /// A copy with consistent orientation: planar quads counter-clockwise from +z, hexes with
 /// positive volume, boundary quads of volumes facing away from their hex.
 Mesh oriented(const Mesh& mesh);
+/// True when oriented(mesh) would equal mesh (planar meshes with sized tags only; false for the
+/// other kinds): the writer then needs no copy.
+bool is_oriented(const Mesh& mesh);
 /// Signed volume of a trilinear hex (exact 2x2x2 Gauss).
 double hex_volume(const Mesh& mesh, const Hex& h);
 

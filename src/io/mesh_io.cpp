@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "ila/io.hpp"
 #include "io/format_detail.hpp"
@@ -136,7 +137,11 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
     throw InputError(
         fmt::format("{}: MSH version {} cannot be written (41 or 22)", path, options.msh_version));
   io::check_for_write(mesh, path);
-  Mesh m = io::oriented(mesh);
+  // A copy only when orienting changes something (the meshes ila makes are already oriented:
+  // a copy of a large one is as big as the mesh).
+  std::optional<Mesh> copy;
+  if (!io::is_oriented(mesh)) copy = io::oriented(mesh);
+  const Mesh& m = copy ? *copy : mesh;
   if (f == Format::Msh) {
     // Streamed: the text of a large mesh is bigger than the mesh itself.
     const int version = ext == ".msh22" ? 22 : ext == ".msh41" ? 41 : options.msh_version;

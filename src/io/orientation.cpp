@@ -144,6 +144,27 @@ double hex_volume(const Mesh& m, const Hex& h) {
   return vol;
 }
 
+bool is_oriented(const Mesh& m) {
+  if (m.kind != MeshKind::Planar || m.seg_tags.size() != m.segs.size() ||
+      m.quad_tags.size() != m.quads.size() || m.hex_tags.size() != m.hexes.size())
+    return false;
+  for (const Quad& q : m.quads) {
+    double a = 0;
+    for (int i = 0; i < 4; ++i) a += cross(xy(m.nodes[q[i]]), xy(m.nodes[q[(i + 1) % 4]]));
+    if (a < 0) return false;
+  }
+  // As orient_segments: the first quad at s[0] that has the edge decides.
+  Incidence in(m.quads, m.nodes.size());
+  for (const Seg& s : m.segs)
+    for (Index k = in.start[s[0]]; k < in.start[s[0] + 1]; ++k) {
+      const int sense = edge_sense(m.quads[in.list[k]], s[0], s[1]);
+      if (sense == 0) continue;
+      if (sense < 0) return false;
+      break;
+    }
+  return true;
+}
+
 Mesh oriented(const Mesh& in) {
   Mesh m = in;
   m.normalise_tags();
