@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "front2d/node_quads.hpp"
 #include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 
@@ -44,10 +45,6 @@ class Cleaner {
     m.nodes.reserve(n + n / 32 + 64);
     m.quads.reserve(m.quads.size() + m.quads.size() / 16 + 64);
     m.quad_tags.reserve(m.quads.capacity());
-    alive_.reserve(m.quads.capacity());
-    alive_.assign(m.quads.size(), 1);
-    around_.assign(n, {});
-    for (std::size_t q = 0; q < m.quads.size(); ++q) attach(Index(q));
     fixed_.assign(n, 0);
     for (const Seg& s : m.segs) fixed_[std::size_t(s[0])] = fixed_[std::size_t(s[1])] = 1;
     // Free quad edges not listed as segments are boundary too: an undirected edge (smaller node
@@ -67,7 +64,11 @@ class Cleaner {
         fixed_[std::size_t(edges[i] >> 32)] = fixed_[std::size_t(edges[i] & 0xffffffffu)] = 1;
       i = j;
     }
-    std::vector<std::uint64_t>().swap(edges);
+    std::vector<std::uint64_t>().swap(edges);  // freed before the quad lists are made
+    alive_.reserve(m.quads.capacity());
+    alive_.assign(m.quads.size(), 1);
+    around_.assign(n);
+    for (std::size_t q = 0; q < m.quads.size(); ++q) attach(Index(q));
     ideal_.assign(n, 4);
     angle_.assign(n, 2 * M_PI);
     for (std::size_t v = 0; v < n; ++v) {
@@ -101,6 +102,12 @@ class Cleaner {
       if (!changed) break;
     }
     st.deviation_after = deviation();
+    // The per-node state is done with: freed before compacting (the peak of a large run).
+    around_ = front2d::NodeQuads();
+    std::vector<char>().swap(fixed_);
+    std::vector<int>().swap(ideal_);
+    std::vector<double>().swap(angle_);
+    std::vector<Rec>().swap(log_);
     compact();
     return st;
   }
@@ -125,13 +132,10 @@ class Cleaner {
   }
 
   void attach(Index q) {
-    for (Index n : m_.quads[std::size_t(q)]) around_[std::size_t(n)].push_back(q);
+    for (Index n : m_.quads[std::size_t(q)]) around_.push_back(std::size_t(n), q);
   }
   void detach(Index q) {
-    for (Index n : m_.quads[std::size_t(q)]) {
-      auto& l = around_[std::size_t(n)];
-      l.erase(std::find(l.begin(), l.end(), q));
-    }
+    for (Index n : m_.quads[std::size_t(q)]) around_.erase(std::size_t(n), q);
   }
   void set_quad(Index q, const Quad& nq) {
     log_.push_back({Rec::Set, q, m_.quads[std::size_t(q)], {}});
@@ -151,7 +155,7 @@ class Cleaner {
   /// A new inside node (left unused, then dropped by compact(), when its operation is undone).
   Index add_node(Vec2 p) {
     m_.nodes.push_back(lift(p));
-    around_.emplace_back();
+    around_.add_node();
     fixed_.push_back(0);
     ideal_.push_back(4);
     angle_.push_back(2 * M_PI);
@@ -589,46 +593,43 @@ class Cleaner {
     return false;
   }
 
-  /// Drop dead quads and unused nodes (kept nodes keep their order).
+  /// Drop dead quads and unused nodes (kept nodes keep their order), in place: the arrays of a
+  /// large mesh are not built a second time.
   void compact() {
     std::vector<char> used(m_.nodes.size(), 0);
     for (const Seg& s : m_.segs) used[std::size_t(s[0])] = used[std::size_t(s[1])] = 1;
-    const auto live = std::size_t(std::count(alive_.begin(), alive_.end(), char(1)));
-    std::vector<Quad> quads;
-    std::vector<int> tags;
-    quads.reserve(live);
-    tags.reserve(live);
+    m_.quad_tags.resize(m_.quads.size(), 0);
+    std::size_t k = 0;
     for (std::size_t q = 0; q < m_.quads.size(); ++q) {
       if (!alive_[q]) continue;
-      quads.push_back(m_.quads[q]);
-      tags.push_back(q < m_.quad_tags.size() ? m_.quad_tags[q] : 0);
       for (Index n : m_.quads[q]) used[std::size_t(n)] = 1;
+      m_.quads[k] = m_.quads[q];
+      m_.quad_tags[k++] = m_.quad_tags[q];
     }
+    m_.quads.resize(k);
+    m_.quad_tags.resize(k);
     std::vector<Index> map(m_.nodes.size(), kNone);
-    std::vector<Vec3> nodes;
-    nodes.reserve(std::size_t(std::count(used.begin(), used.end(), char(1))));
+    k = 0;
     for (std::size_t v = 0; v < m_.nodes.size(); ++v)
       if (used[v]) {
-        map[v] = Index(nodes.size());
-        nodes.push_back(m_.nodes[v]);
+        map[v] = Index(k);
+        m_.nodes[k++] = m_.nodes[v];
       }
-    for (Quad& q : quads)
+    m_.nodes.resize(k);
+    for (Quad& q : m_.quads)
       for (Index& n : q) n = map[std::size_t(n)];
     for (Seg& s : m_.segs)
       for (Index& n : s) n = map[std::size_t(n)];
-    m_.nodes = std::move(nodes);
-    m_.quads = std::move(quads);
-    m_.quad_tags = std::move(tags);
   }
 
   Mesh& m_;
-  std::vector<char> alive_;                 ///< per quad
-  std::vector<std::vector<Index>> around_;  ///< live quads around each node
-  std::vector<char> fixed_;                 ///< boundary node: never moves, never goes
-  std::vector<int> ideal_;                  ///< ideal valence per node
-  std::vector<double> angle_;               ///< angle of the node's fan (2 pi inside)
-  std::vector<Rec> log_;                    ///< undo log of the operation being tried
-  bool ring_ = true;                        ///< re-place the patch's neighbours too
+  std::vector<char> alive_;    ///< per quad
+  front2d::NodeQuads around_;  ///< live quads around each node
+  std::vector<char> fixed_;    ///< boundary node: never moves, never goes
+  std::vector<int> ideal_;     ///< ideal valence per node
+  std::vector<double> angle_;  ///< angle of the node's fan (2 pi inside)
+  std::vector<Rec> log_;       ///< undo log of the operation being tried
+  bool ring_ = true;           ///< re-place the patch's neighbours too
   int lookahead_ = 2;  ///< zero-gain swaps before a gaining one (2: measured best for its cost)
 };
 
