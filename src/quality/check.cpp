@@ -64,17 +64,20 @@ void check_planar(const Mesh& mesh, const ElementQuality& eq, const QualityOptio
   if (r.clockwise)
     r.warnings.push_back(
         "quads are clockwise (ilamesh writes counter-clockwise): measured with -z");
-  const auto uses = quad_edge_uses(mesh.quads);
   std::size_t bad = 0;
   std::vector<Index> bnodes;  // endpoints of boundary edges, one entry per boundary edge end
-  for_each_run(uses, [&](std::uint64_t k, std::size_t n) {
-    if (n > 2) ++bad;
-    if (n == 1) {
-      ++r.boundary_edges;
-      bnodes.push_back(key_first(k));
-      bnodes.push_back(key_second(k));
-    }
-  });
+  {
+    // Scoped: freed before the directed-edge sort below, which is as large (8 bytes a corner).
+    const auto uses = quad_edge_uses(mesh.quads);
+    for_each_run(uses, [&](std::uint64_t k, std::size_t n) {
+      if (n > 2) ++bad;
+      if (n == 1) {
+        ++r.boundary_edges;
+        bnodes.push_back(key_first(k));
+        bnodes.push_back(key_second(k));
+      }
+    });
+  }
   if (bad) r.problems.push_back(fmt::format("{} edges shared by more than two quads", bad));
   std::sort(bnodes.begin(), bnodes.end());
   bool loops = true;
