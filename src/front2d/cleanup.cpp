@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "front2d/free_edges.hpp"
 #include "front2d/node_quads.hpp"
 #include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
@@ -46,25 +47,9 @@ class Cleaner {
     m.quads.reserve(m.quads.size() + m.quads.size() / 16 + 64);
     m.quad_tags.reserve(m.quads.capacity());
     fixed_.assign(n, 0);
-    for (const Seg& s : m.segs) fixed_[std::size_t(s[0])] = fixed_[std::size_t(s[1])] = 1;
-    // Free quad edges not listed as segments are boundary too: an undirected edge (smaller node
-    // in the high half) that occurs once in the sorted list of all quad edges.
-    std::vector<std::uint64_t> edges;
-    edges.reserve(4 * m.quads.size());
-    for (const Quad& q : m.quads)
-      for (int i = 0; i < 4; ++i) {
-        const auto a = std::uint32_t(q[i]), b = std::uint32_t(q[(i + 1) % 4]);
-        edges.push_back(std::uint64_t(std::min(a, b)) << 32 | std::max(a, b));
-      }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i + 1;
-      while (j < edges.size() && edges[j] == edges[i]) ++j;
-      if (j - i == 1)
-        fixed_[std::size_t(edges[i] >> 32)] = fixed_[std::size_t(edges[i] & 0xffffffffu)] = 1;
-      i = j;
-    }
-    std::vector<std::uint64_t>().swap(edges);  // freed before the quad lists are made
+    // Boundary segments and free quad edges (their key list is freed before the quad lists
+    // are made).
+    front2d::mark_fixed_nodes(m, fixed_);
     alive_.reserve(m.quads.capacity());
     alive_.assign(m.quads.size(), 1);
     around_.assign(n);

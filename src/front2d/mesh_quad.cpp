@@ -19,6 +19,16 @@ namespace {
 
 using front2d::Outcome;
 
+/// Smallest scaled Jacobian of the quads of a planar mesh (1 for none).
+double min_scaled_jacobian(const Mesh& m) {
+  double w = 1;
+  for (const Quad& q : m.quads)
+    w = std::min(w, fuzzy::quad_scaled_jacobian(
+                        {xy(m.nodes[std::size_t(q[0])]), xy(m.nodes[std::size_t(q[1])]),
+                         xy(m.nodes[std::size_t(q[2])]), xy(m.nodes[std::size_t(q[3])])}));
+  return w;
+}
+
 /// The Mesh of an outcome: used nodes only (boundary first), quads tagged 1, boundary segments
 /// tagged by curve, curve names as physical names.
 Mesh assemble(const Domain2D& d, const Outcome& o) {
@@ -123,15 +133,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
   if (r.stats.subdivision_closure) {
     // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
     // smoothing of the interior nodes (each accepted move raises the local minimum).
-    auto worst = [&] {
-      double w = 1;
-      for (const Quad& q : r.mesh.quads)
-        w = std::min(
-            w, fuzzy::quad_scaled_jacobian(
-                   {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
-                    xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
-      return w;
-    };
+    auto worst = [&] { return min_scaled_jacobian(r.mesh); };
     untangle_quads(r.mesh, 20);
     if (worst() <= 0 && options.on_failure) options.on_failure(r.mesh, {});
     if (worst() <= 0)
@@ -146,12 +148,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     r.stats.cleanup_swaps = cs.swaps;
     r.stats.cleanup_splits = cs.splits;
     if (options.repair_below > 0) {
-      double w = 1;
-      for (const Quad& q : r.mesh.quads)
-        w = std::min(
-            w, fuzzy::quad_scaled_jacobian(
-                   {xy(r.mesh.nodes[std::size_t(q[0])]), xy(r.mesh.nodes[std::size_t(q[1])]),
-                    xy(r.mesh.nodes[std::size_t(q[2])]), xy(r.mesh.nodes[std::size_t(q[3])])}));
+      const double w = min_scaled_jacobian(r.mesh);
       r.stats.min_sj_before_repair = w;
       if (w < options.repair_below)
         r.stats.repaired_nodes = repair_quads(r.mesh, options.repair_below);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "front2d/free_edges.hpp"
 #include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "ila/quad.hpp"
@@ -23,26 +24,9 @@ struct NodeMover {
   std::vector<std::vector<Index>> around;  ///< quads around each node
 
   explicit NodeMover(Mesh& m) : mesh(m), fixed(m.nodes.size(), 0), around(m.nodes.size()) {
-    for (const Seg& s : mesh.segs) fixed[std::size_t(s[0])] = fixed[std::size_t(s[1])] = 1;
+    front2d::mark_fixed_nodes(mesh, fixed);  // boundary segments and free quad edges
     for (std::size_t q = 0; q < mesh.quads.size(); ++q)
       for (Index v : mesh.quads[q]) around[std::size_t(v)].push_back(Index(q));
-    // Nodes on free quad edges (a boundary not listed in segs) stay fixed too: an edge that
-    // appears once among the sorted edge keys of every quad.
-    std::vector<std::uint64_t> edges;
-    edges.reserve(4 * mesh.quads.size());
-    for (const Quad& q : mesh.quads)
-      for (int i = 0; i < 4; ++i) {
-        const auto a = std::uint32_t(q[i]), b = std::uint32_t(q[(i + 1) % 4]);
-        edges.push_back(std::uint64_t(std::min(a, b)) << 32 | std::max(a, b));
-      }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i + 1;
-      while (j < edges.size() && edges[j] == edges[i]) ++j;
-      if (j - i == 1)
-        fixed[std::size_t(edges[i] >> 32)] = fixed[std::size_t(edges[i] & 0xffffffffu)] = 1;
-      i = j;
-    }
   }
   bool movable(std::size_t v) const { return !fixed[v] && !around[v].empty(); }
   std::array<Vec2, 4> corners(Index q) const {
