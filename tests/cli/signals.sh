@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # SIGINT / SIGTERM / SIGHUP during a long `ila quad` run: exit 128 + signal, one line on stderr,
 # and the output folder holds no file afterwards (no partial output, no temporary file).
-# The run: a 200 x 200 square at size 1 (about 40 000 quads, many seconds), signalled after 1 s.
+# The run: a 600 x 600 square at size 1 (about 360 000 quads, ~6 s on the idle machine since the
+# grid-search floor and the Gmsh plugin; the 200 x 200 square of before took 0.8 s), signalled
+# after 1 s.
 set -euo pipefail
 : "${ILA:?ILA must name the ila binary}" "${ILA_TMP:?}"
 mkdir -p "$ILA_TMP"
 fail=0
 geom=$ILA_TMP/big-square.json
-echo '[[[0,0],[200,0],[200,200],[0,200]]]' >"$geom"
+echo '[[[0,0],[600,0],[600,600],[0,600]]]' >"$geom"
 
 try_signal() {  # try_signal SIG WANT_RC [extra ila options...]
   local sig=$1 want=$2 out rc pid
