@@ -2,9 +2,6 @@
 // failure.
 #include <signal.h>
 #include <unistd.h>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include <csignal>
 #include <cstdio>
@@ -71,13 +68,6 @@ void install_signal_handlers() {
 
 int main(int argc, char** argv) {
   using namespace ila::app;
-#if defined(__GLIBC__)
-  // Blocks of 256 KiB and more get their own mapping, given back when freed. glibc's default
-  // threshold grows (up to 32 MiB) each time such a block is freed, after which the large arrays
-  // of one phase of a big run stay resident under the next (ila quad, 513k quads: 150 -> 135 MB
-  // peak RSS); the time measured the same.
-  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
-#endif
   install_signal_handlers();
   CLI::App root{"ilamesh: all-quad and all-hex meshes with the Intelligent Local Approach", "ila"};
   root.set_version_flag("--version", std::string("ila ") + ILA_VERSION);
