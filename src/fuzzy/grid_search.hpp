@@ -71,12 +71,14 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
     constexpr bool bounded = std::is_invocable_v<Score&, Vec2, const Floor&>;
     Floor floor;
     std::size_t centre = values.size();  // no centre scored first
+    bool centre_feasible = false;        // tested once (when scored > 0), reused below
     if constexpr (bounded) {
       centre = values.size() / 2;  // (n/2, n/2): xi = eta = 0 for odd n
       const Vec2 pc = point(centre);
       values[centre] = score(pc, Floor{});
       const bool known = best && pc.x == best->point.x && pc.y == best->point.y;
-      if (values[centre] > 0 && (known || feasible(pc))) floor = Floor::of(values[centre]);
+      if (values[centre] > 0) centre_feasible = known || feasible(pc);
+      if (centre_feasible) floor = Floor::of(values[centre]);
     }
     auto eval = [&](std::size_t k) {
       if (k == centre) return;
@@ -106,7 +108,7 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
     for (std::size_t left = m; left > 0; --left) {
       const std::uint32_t k = order[0];
       const Vec2 p = point(k);
-      if (feasible(p)) {
+      if (k == centre ? centre_feasible : feasible(p)) {
         here = Placement{p, values[k]};
         break;
       }
