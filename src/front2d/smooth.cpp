@@ -99,22 +99,48 @@ struct NodeMover {
     mesh.nodes[v] = old;
     return false;
   }
+  /// One smoothing pass over the movable nodes with want[v] (every node when want is empty): the
+  /// guarded Laplacian, then the optimisation of the nodes next to a poor quad. Accepted moves.
+  std::size_t smooth_pass(const std::vector<char>& want) {
+    const std::size_t n = mesh.nodes.size();
+    auto wanted = [&](std::size_t v) { return (want.empty() || want[v]) && movable(v); };
+    std::size_t moves = 0;
+    for (std::size_t v = 0; v < n; ++v)
+      if (wanted(v) && laplace(v)) ++moves;
+    for (std::size_t v = 0; v < n; ++v)
+      if (wanted(v) && worst(v) < 0.95 && optimise(v)) ++moves;
+    return moves;
+  }
+  /// The nodes of the quads whose scaled Jacobian is below `below`, grown by `rings` rings of
+  /// quads; empty when there is no such quad.
+  std::vector<char> near_poor(double below, int rings) const {
+    const std::size_t n = mesh.nodes.size();
+    std::vector<char> want(n, 0);
+    bool any = false;
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+      if (sj(Index(q)) < below) {
+        any = true;
+        for (Index v : mesh.quads[q]) want[std::size_t(v)] = 1;
+      }
+    if (!any) return {};
+    for (int ring = 0; ring < rings; ++ring) {
+      std::vector<char> grown = want;
+      for (std::size_t v = 0; v < n; ++v)
+        if (want[v])
+          for (Index r : around[v])
+            for (Index w : mesh.quads[std::size_t(r)]) grown[std::size_t(w)] = 1;
+      want.swap(grown);
+    }
+    return want;
+  }
 };
 
 }  // namespace
 
 std::size_t smooth_quads(Mesh& mesh, int iterations) {
   NodeMover m(mesh);
-  const std::size_t n = mesh.nodes.size();
   std::size_t moves = 0;
-  for (int it = 0; it < iterations; ++it) {
-    // 1. Guarded Laplacian over every interior node.
-    for (std::size_t v = 0; v < n; ++v)
-      if (m.movable(v) && m.laplace(v)) ++moves;
-    // 2. Optimisation of the nodes next to a poor quad.
-    for (std::size_t v = 0; v < n; ++v)
-      if (m.movable(v) && m.worst(v) < 0.95 && m.optimise(v)) ++moves;
-  }
+  for (int it = 0; it < iterations; ++it) moves += m.smooth_pass({});
   return moves;
 }
 
@@ -126,19 +152,8 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
     // The free nodes of the quads below the threshold; from the second pass on, also the nodes
     // of the quads around them (a poor quad whose own nodes are on the boundary or stuck needs
     // its neighbours to make room).
-    std::vector<char> want(n, 0);
-    bool any = false;
-    for (std::size_t q = 0; q < mesh.quads.size(); ++q) {
-      if (!(m.sj(Index(q)) < below)) continue;
-      any = true;
-      for (Index v : mesh.quads[q]) {
-        want[std::size_t(v)] = 1;
-        if (pass >= 1)
-          for (Index r : m.around[std::size_t(v)])
-            for (Index w : mesh.quads[std::size_t(r)]) want[std::size_t(w)] = 1;
-      }
-    }
-    if (!any) break;
+    const std::vector<char> want = m.near_poor(below, pass >= 1 ? 1 : 0);
+    if (want.empty()) return moves;
     std::size_t moved = 0;
     for (std::size_t v = 0; v < n; ++v)
       if (want[v] && m.movable(v) && m.optimise(v)) ++moved;
@@ -148,28 +163,9 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
   // Poor quads left are part of a sheared band (a row where two fronts met with an offset):
   // single nodes cannot straighten it, a few guarded smoothing passes over the neighbourhood
   // (three rings around the poor quads) can.
-  std::vector<char> want(n, 0);
-  bool any = false;
-  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
-    if (m.sj(Index(q)) < below) {
-      any = true;
-      for (Index v : mesh.quads[q]) want[std::size_t(v)] = 1;
-    }
-  if (!any) return moves;
-  for (int ring = 0; ring < 3; ++ring) {
-    std::vector<char> grown = want;
-    for (std::size_t v = 0; v < n; ++v)
-      if (want[v])
-        for (Index r : m.around[v])
-          for (Index w : mesh.quads[std::size_t(r)]) grown[std::size_t(w)] = 1;
-    want.swap(grown);
-  }
-  for (int it = 0; it < 8; ++it) {
-    for (std::size_t v = 0; v < n; ++v)
-      if (want[v] && m.movable(v) && m.laplace(v)) ++moves;
-    for (std::size_t v = 0; v < n; ++v)
-      if (want[v] && m.movable(v) && m.worst(v) < 0.95 && m.optimise(v)) ++moves;
-  }
+  const std::vector<char> want = m.near_poor(below, 3);
+  if (want.empty()) return moves;
+  for (int it = 0; it < 8; ++it) moves += m.smooth_pass(want);
   return moves;
 }
 
