@@ -5,32 +5,6 @@
 
 namespace ila::fuzzy {
 
-QuadParameters quad_parameters(const std::array<Vec2, 4>& p) {
-  QuadParameters q{};
-  Vec2 e[4];
-  for (int i = 0; i < 4; ++i) {
-    e[i] = p[(i + 1) % 4] - p[i];
-    q.s[i] = norm(e[i]);
-  }
-  q.convex = true;
-  for (int i = 0; i < 4; ++i) {
-    // Corner i between the outgoing side e[i] and the reversed incoming side -e[i-1].
-    const Vec2 a = e[i], b = -1.0 * e[(i + 3) % 4];
-    const double c = cross(a, b), d = dot(a, b);
-    double t = std::atan2(c, d);
-    if (t <= 0) {
-      t += 2 * M_PI;
-      q.convex = false;
-    }
-    q.theta[i] = t;
-  }
-  const double l1 = norm(p[2] - p[0]), l2 = norm(p[3] - p[1]);
-  q.diag_ratio = l2 > 0 ? l1 / l2 : 0;
-  const double area = 0.5 * cross(p[2] - p[0], p[3] - p[1]);
-  q.sqrt_area = area > 0 ? std::sqrt(area) : 0;
-  return q;
-}
-
 double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& t,
                        const MembershipWidths& w) {
   return quad_membership(p, t, w, Floor{});
@@ -38,9 +12,9 @@ double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& t,
 
 double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& t,
                        const MembershipWidths& w, const Floor& floor) {
-  // The values of quad_parameters(p), computed lazily so that a point below the floor stops
-  // before the corner angles (4 atan2): the same expressions in the same order, so the result
-  // is bit-for-bit the one of the parameters computed up front.
+  // The parameters are computed lazily so that a point below the floor stops before the corner
+  // angles (4 atan2); their expressions and the order of the sum are those of the version that
+  // computed every parameter up front, so the value is bit-for-bit the same.
   Vec2 e[4];
   double s[4];
   for (int i = 0; i < 4; ++i) {
@@ -52,8 +26,8 @@ double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& t,
     const Vec2 a = e[i], b = -1.0 * e[(i + 3) % 4];
     cr[i] = cross(a, b);
     dt[i] = dot(a, b);
-    // atan2(c, d) is in (0, pi] for c > 0; otherwise only atan2 itself says whether the corner
-    // turns left (signed zeros), as quad_parameters decides.
+    // Corner i (between e[i] and -e[i-1]) must turn left: atan2(c, d) > 0. That holds for any
+    // c > 0; otherwise only atan2 itself says (signed zeros).
     if (!(cr[i] > 0) && std::atan2(cr[i], dt[i]) <= 0) return 0.0;
   }
   const double area = 0.5 * cross(p[2] - p[0], p[3] - p[1]);

@@ -27,19 +27,10 @@ struct MembershipWidths {
   double right_angle = 1.0;       ///< radians: each corner against 90 degrees
 };
 
-/// The paper's six parameter kinds (eight numbers) of quad p[0..3] (counter-clockwise).
-struct QuadParameters {
-  double s[4];        ///< side lengths S1..S4 (S_i from p[i] to p[i+1])
-  double diag_ratio;  ///< l1 / l2
-  double sqrt_area;   ///< sqrt(A) (A signed: <= 0 when inverted)
-  double theta[4];    ///< corner angles (radians), reflex corners > pi
-  bool convex;        ///< every corner turns left (strictly)
-};
-
-/// Compute the parameters of quad p (counter-clockwise).
-QuadParameters quad_parameters(const std::array<Vec2, 4>& p);
-
-/// Product of the memberships of every parameter; 0 for a non-convex quad.
+/// Product of the memberships of the paper's six parameter kinds (eight numbers) of quad p[0..3]
+/// (counter-clockwise): side lengths S1..S4 (S_i from p[i] to p[i+1]), the diagonal ratio l1/l2,
+/// sqrt of the area, the corner angles; plus each corner against 90 degrees. 0 for a quad that
+/// is not strictly convex or has no positive area.
 double quad_membership(const std::array<Vec2, 4>& p, const ShapeTarget& target,
                        const MembershipWidths& w = {});
 
