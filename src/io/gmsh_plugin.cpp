@@ -46,6 +46,7 @@ ReadFn load(const std::string& path) {
       continue;
     }
     if (void* f = dlsym(handle, "ila_gmsh_read_geometry_2d")) return reinterpret_cast<ReadFn>(f);
+    tried += (tried.empty() ? "" : ", ") + file;
     last_error = file + " has no entry point ila_gmsh_read_geometry_2d";
   }
   throw InputError(path +
