@@ -39,9 +39,12 @@ struct QuadOptions {
   /// After the cleanup, optimise the free nodes around quads whose scaled Jacobian is below this
   /// (repair_quads; 0 = off). Local and guarded, unlike smoothing: only a few nodes move.
   double repair_below = 0.5;
-  bool validate = false;                        ///< run front/mesh validators between steps (debug)
-  std::size_t max_elements = 20'000'000;        ///< refuse beyond this estimated element count
-  std::function<void(const TraceStep&)> trace;  ///< called after every step when set
+  bool validate = false;  ///< run front/mesh validators between steps (debug)
+  /// Do not try again a place that failed while nothing it reads has changed (the same run,
+  /// faster); false retries every failed place, the reference the tests compare against.
+  bool skip_unchanged_failures = true;
+  std::size_t max_elements = 20'000'000;          ///< refuse beyond this estimated element count
+  std::function<void(const TraceStep&)> trace;    ///< called after every step when set
   std::function<void(double fraction)> progress;  ///< called now and then with area done
   /// Called before a MeshingError is thrown, with the quads made so far (planar mesh) and the
   /// remaining front loops, so that the state can be dumped for inspection (--dump-on-failure).

@@ -27,9 +27,19 @@ Index Front::add_loop(const std::vector<Index>& loop_nodes, int layer) {
   return first;
 }
 
-void Front::index_segment(Index f) {
+void Front::unindex(Index f) {
+  geom::Rect was;
+  if (grid_.stored_rect(f, was)) note(was);
   grid_.remove(f);
-  if (v_[f].alive && v_[f].next != kNone) grid_.insert(f, geom::Rect::of(pos(f), pos(v_[f].next)));
+}
+
+void Front::index_segment(Index f) {
+  unindex(f);
+  if (v_[f].alive && v_[f].next != kNone) {
+    const geom::Rect r = geom::Rect::of(pos(f), pos(v_[f].next));
+    grid_.insert(f, r);
+    note(r);
+  }
 }
 
 void Front::link(Index a, Index b) {
@@ -47,7 +57,7 @@ void Front::set_node(Index f, Index node) {
 void Front::kill(Index f) {
   if (!v_[f].alive) return;
   v_[f].alive = false;
-  grid_.remove(f);
+  unindex(f);
   --alive_;
 }
 

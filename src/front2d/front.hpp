@@ -56,16 +56,36 @@ class Front {
   long distance(Index a, Index b) const;
   /// Node positions (read-only view).
   const std::vector<Vec2>& nodes() const { return nodes_; }
+  /// Where the front changed since the last call (a rectangle covering every segment indexed,
+  /// re-indexed or removed, before and after); false when nothing changed. Lets the mesher retry
+  /// a failed place only when something it reads has changed.
+  bool take_changes(geom::Rect& r) {
+    if (!changed_any_) return false;
+    r = changed_;
+    changed_any_ = false;
+    return true;
+  }
   /// Check the invariants: links are mutual, every alive loop closes, grid holds alive segments.
   /// Returns an empty string when valid, else what is wrong.
   std::string validate() const;
 
  private:
-  void index_segment(Index f);  ///< (re)insert segment f -> next(f) into the grid
+  void index_segment(Index f);      ///< (re)insert segment f -> next(f) into the grid
+  void unindex(Index f);            ///< remove segment f from the grid, noting where it was
+  void note(const geom::Rect& r) {  ///< add r to the changed region
+    if (changed_any_) {
+      changed_.add(r);
+    } else {
+      changed_ = r;
+      changed_any_ = true;
+    }
+  }
   std::vector<Vec2>& nodes_;    ///< mesh node positions
   std::vector<FrontVertex> v_;  ///< front vertices
   geom::BucketGrid grid_;       ///< segments by start vertex id
   std::size_t alive_ = 0;       ///< alive vertex count
+  geom::Rect changed_;          ///< region changed since the last take_changes (if changed_any_)
+  bool changed_any_ = false;    ///< whether anything changed since then
 };
 
 }  // namespace ila::front2d

@@ -34,7 +34,8 @@ LocalInfo collect_local_info(const Front& front, const Fields& fields, Index v, 
   const double h =
       std::max(li.size * std::max(li.aspect, 1.0),
                *std::max_element(li.length.begin() + k - 2, li.length.begin() + k + 2));
-  front.query(r.grown(reach * h), li.nearby);
+  li.reach = r.grown(reach * h);
+  front.query(li.reach, li.nearby);
   return li;
 }
 

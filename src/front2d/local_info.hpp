@@ -19,6 +19,7 @@ struct LocalInfo {
   double size = 1;                ///< target size l0 at v
   double aspect = 1;              ///< target height/width at v
   std::vector<Index> nearby;      ///< front segments (start vertex ids) within reach of the step
+  geom::Rect reach;               ///< the rectangle `nearby` was collected in
   /// Chain vertex at offset o from v (o in [-k, k]).
   Index at(int o) const { return chain[std::size_t(centre + o)]; }
   /// Angle (degrees) at offset o.

@@ -92,7 +92,8 @@ class QuadMesher {
         leftover_ok_(leftover_ok),
         extent_(extent_of(d)),
         cell_(mean_segment(d)),
-        front_(std::make_unique<Front>(nodes_, grown_extent(), cell_)) {
+        front_(std::make_unique<Front>(nodes_, grown_extent(), cell_)),
+        parked_(std::make_unique<geom::BucketGrid>(grown_extent(), cell_)) {
     params_.grid.points = opt.grid_points;
     params_.grid.refinements = opt.grid_refinements;
   }
@@ -126,13 +127,27 @@ class QuadMesher {
       if (!(*front_)[e.f].alive || e.ver != version_[std::size_t(e.f)]) continue;
       const Index f = e.f;
       last_place_ = front_->pos(f);
+      // Nothing this place reads has changed since it last failed: it fails again (skipping
+      // the work gives the same run: a failed step changes nothing but the failure count).
+      if (opt_.skip_unchanged_failures && parked_->contains(f)) {
+        if (opt_.validate) check_parked(f);
+        failed(f);
+        if (++stall > front_->size() + 8) {
+          handle_stall(f);
+          wake();
+          stall = 0;
+        }
+        continue;
+      }
       if (try_small_loop(f)) {
         stall = 0;
+        wake();
         if (opt_.validate) validate();
         continue;
       }
       if (front_->angle(f) < kCollapseAngle && try_collapse(f)) {
         stall = 0;
+        wake();
         if (opt_.validate) validate();
         continue;
       }
@@ -140,16 +155,21 @@ class QuadMesher {
           front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
       const Plan plan = front2d::plan_step(*front_, li, params_);
       if (plan.kind == PlanKind::None) {
-        ++(*front_)[f].failures;
-        push(f);
+        park(f, li);
+        failed(f);
         if (++stall > front_->size() + 8) {
           handle_stall(f);
+          wake();
           stall = 0;
         }
         continue;
       }
       stall = 0;
       commit(li, plan);
+      // A seam splits or joins loops, which changes the loop parities that seams elsewhere read
+      // (pattern2_seam): every parked place may have a new answer.
+      if (plan.kind == PlanKind::P2Seam) wake_all();
+      wake();
       if (opt_.validate) validate();
       if (opt_.progress && (stats_.steps & 1023) == 0)
         opt_.progress(
@@ -220,6 +240,72 @@ class QuadMesher {
   void push(Index f) {
     if (std::size_t(f) >= version_.size()) version_.resize(std::size_t(f) + 1, 0);
     heap_.push({key(f), ++version_[std::size_t(f)], f});
+  }
+
+  /// A step at f found no valid element: try it later (section 3.3's order, postponed).
+  void failed(Index f) {
+    ++(*front_)[f].failures;
+    push(f);
+  }
+
+  /// A place where no step could be made is parked: its attempt (small loop, sewing, plan) is a
+  /// pure function of the front within `region` (the local information's reach, the chain and
+  /// every segment it read, the small loop a sewing would walk), the fields and the parameters,
+  /// so until the front changes there (wake) or the parameters do (only at a regeneration, which
+  /// rebuilds the front and forgets every parked place) it would fail again. Retrying such
+  /// places was most of the time of big runs (280k failed plans, 20 of 46 s at 513k quads).
+  void park(Index f, const front2d::LocalInfo& li) {
+    const Front& F = *front_;
+    geom::Rect region = li.reach;
+    for (Index g : li.chain) {
+      region.add(F.pos(F[g].prev));
+      region.add(F.pos(g));
+      region.add(F.pos(F[g].next));
+    }
+    for (Index s : li.nearby) {
+      region.add(F.pos(s));
+      region.add(F.pos(F[s].next));
+    }
+    // try_collapse: the segments near the two sewn sides, and the whole loop when it is small.
+    const Vec2 q2 = F.pos(F[F[f].next].next), r2 = F.pos(F[F[f].prev].prev);
+    region.add(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9));
+    std::size_t n = 1;
+    for (Index g = F[f].next; g != f && n <= 66; g = F[g].next, ++n) region.add(F.pos(g));
+    parked_->remove(f);
+    parked_->insert(f, region);
+    parked_list_.push_back(f);
+    if (parked_list_.size() > 4 * front_->size() + 64) {  // drop ids no longer parked
+      std::size_t k = 0;
+      for (Index g : parked_list_)
+        if (parked_->contains(g)) parked_list_[k++] = g;
+      parked_list_.resize(k);
+      std::sort(parked_list_.begin(), parked_list_.end());
+      parked_list_.erase(std::unique(parked_list_.begin(), parked_list_.end()), parked_list_.end());
+    }
+  }
+
+  /// Validator of the parking (with opt_.validate): a parked place's plan must still fail.
+  void check_parked(Index f) {
+    const auto li =
+        front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
+    if (front2d::plan_step(*front_, li, params_).kind != PlanKind::None)
+      fail(domain_.source + ": parked place near " + where(front_->pos(f)) +
+           " has a step now (its region missed a change) after step " +
+           std::to_string(stats_.steps));
+  }
+
+  /// Unpark the places whose region meets what changed on the front since the last call.
+  void wake() {
+    geom::Rect r;
+    if (!front_->take_changes(r)) return;
+    parked_->query(r, woken_);
+    for (Index f : woken_) parked_->remove(f);
+  }
+
+  /// Unpark every place.
+  void wake_all() {
+    for (Index f : parked_list_) parked_->remove(f);
+    parked_list_.clear();
   }
 
   void requeue_all() {
@@ -707,6 +793,8 @@ class QuadMesher {
   void rebuild_front() {
     auto loops = front2d::unmeshed_loops(nodes_, boundary_, quads_);
     front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
+    parked_ = std::make_unique<geom::BucketGrid>(grown_extent(), cell_);
+    parked_list_.clear();
     version_.clear();
     for (const auto& l : loops)
       if (!l.empty()) front_->add_loop(l, 1);
@@ -771,6 +859,9 @@ class QuadMesher {
   double cell_;                                 ///< bucket cell size (mean boundary segment)
   std::vector<Vec2> nodes_;                     ///< every node made (boundary first)
   std::unique_ptr<Front> front_;                ///< the current front
+  std::unique_ptr<geom::BucketGrid> parked_;    ///< parked places (see park) by their regions
+  std::vector<Index> parked_list_;              ///< parked places (may hold stale ids)
+  std::vector<Index> woken_;                    ///< scratch of wake()
   std::vector<std::vector<Index>> boundary_;    ///< boundary loops as node ids
   std::vector<Quad> quads_;                     ///< elements made so far
   std::vector<std::vector<Index>> node_quads_;  ///< quads around each node

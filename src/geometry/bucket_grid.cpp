@@ -66,6 +66,20 @@ void BucketGrid::remove(std::int32_t id) {
   span_[id].x0 = -1;
 }
 
+bool BucketGrid::stored_rect(std::int32_t id, Rect& out) const {
+  if (!contains(id)) return false;
+  const Span s = span_[id];
+  const double c = 1.0 / inv_cell_;
+  out = {{origin_.x + s.x0 * c, origin_.y + s.y0 * c},
+         {origin_.x + (s.x1 + 1) * c, origin_.y + (s.y1 + 1) * c}};
+  // Border cells also hold what was clamped into them from outside the extent.
+  if (s.x0 == 0) out.lo.x = -INFINITY;
+  if (s.y0 == 0) out.lo.y = -INFINITY;
+  if (s.x1 == nx_ - 1) out.hi.x = INFINITY;
+  if (s.y1 == ny_ - 1) out.hi.y = INFINITY;
+  return true;
+}
+
 void BucketGrid::query(Rect r, std::vector<std::int32_t>& out) const {
   out.clear();
   const int x0 = cx(r.lo.x), x1 = cx(r.hi.x), y0 = cy(r.lo.y), y1 = cy(r.hi.y);

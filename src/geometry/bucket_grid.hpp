@@ -20,6 +20,16 @@ struct Rect {
     return {{a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y},
             {a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y}};
   }
+  /// Grow this rectangle to hold p.
+  void add(Vec2 p) {
+    lo = {p.x < lo.x ? p.x : lo.x, p.y < lo.y ? p.y : lo.y};
+    hi = {p.x > hi.x ? p.x : hi.x, p.y > hi.y ? p.y : hi.y};
+  }
+  /// Grow this rectangle to hold r.
+  void add(const Rect& r) {
+    add(r.lo);
+    add(r.hi);
+  }
   /// This rectangle grown by r on every side.
   Rect grown(double r) const { return {{lo.x - r, lo.y - r}, {hi.x + r, hi.y + r}}; }
 };
@@ -35,6 +45,8 @@ class BucketGrid {
   void remove(std::int32_t id);
   /// Ids of items whose cells overlap r, sorted and unique, appended to out (cleared first).
   void query(Rect r, std::vector<std::int32_t>& out) const;
+  /// The rectangle of the cells `id` is stored in (covers its inserted box); false when absent.
+  bool stored_rect(std::int32_t id, Rect& out) const;
   /// True when `id` is currently stored.
   bool contains(std::int32_t id) const {
     return id >= 0 && std::size_t(id) < span_.size() && span_[id].x0 >= 0;

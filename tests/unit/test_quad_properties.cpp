@@ -212,3 +212,28 @@ RC_GTEST_PROP(QuadProperties, RandomGradedDomainsWithHolesGiveValidAllQuadMeshes
     RC_FAIL(std::string("meshing failed: ") + e.what());
   }
 }
+
+// A place that failed is not tried again until the front changes within what its attempt reads
+// (QuadMesher::park): the run must be exactly the one that retries every failure, on domains
+// where places fail (every random domain with holes stalls somewhere at these sizes), and the
+// validator (QuadOptions::validate) re-plans every skipped place to confirm that it still fails.
+RC_GTEST_PROP(QuadProperties, SkippingUnchangedFailuresGivesTheSameRun, ()) {
+  const auto radii = *rc::gen::container<std::vector<int>>(*rc::gen::inRange<std::size_t>(5, 14),
+                                                           rc::gen::inRange(0, 9));
+  const int holes = *rc::gen::inRange(0, 3);
+  const double h = *rc::gen::element(0.4, 0.6, 0.8);
+  const Domain2D d = shapes::star_with_holes(radii, holes, h);
+  const Fields f = Fields::constant(h, bounding_box(d), 2);
+  QuadOptions skip, retry;
+  skip.validate = true;
+  retry.skip_unchanged_failures = false;
+  try {
+    const auto a = mesh_quad(d, f, skip), b = mesh_quad(d, f, retry);
+    RC_CLASSIFY(a.stats.regenerations > 0, "regenerated");
+    RC_ASSERT(a.mesh.quads == b.mesh.quads);
+    RC_ASSERT(a.mesh.nodes == b.mesh.nodes);
+    RC_ASSERT(a.stats.regenerations == b.stats.regenerations);
+  } catch (const MeshingError& e) {
+    RC_FAIL(std::string("meshing failed: ") + e.what());
+  }
+}
