@@ -74,28 +74,11 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f, double area) {
         nb[std::size_t(q[i] - n)].push_back(q[(i + 1) % 4]);
         nb[std::size_t(q[i] - n)].push_back(q[(i + 3) % 4]);
       }
-  double w = worst(loop, f, area);
-  for (int it = 0; it < 20; ++it)
-    for (std::size_t k = 0; k < f.new_points.size(); ++k) {
-      Vec2 s{0, 0};
-      for (int j : nb[k]) s = s + corner(loop, f, j);
-      const Vec2 old = f.new_points[k];
-      f.new_points[k] = (1.0 / double(nb[k].size())) * s;
-      const double w2 = worst(loop, f, area);
-      if (w2 >= w || w < 0)
-        w = w2;
-      else
-        f.new_points[k] = old;
-    }
-  // Where averaging is not enough (darts, sharp corners), each new node goes to the point of a
-  // local grid search (the fuzzy placement machinery) maximising the sum of the clipped scaled
-  // Jacobians of its quads: unlike the worst alone, the sum also rewards fixing one of several
-  // bad quads, so coordinate-wise moves can climb out of a tangle.
-  std::vector<std::vector<std::size_t>> qa(f.new_points.size());
+  std::vector<std::vector<std::size_t>> qa(f.new_points.size());  // quads around each new node
   for (std::size_t q = 0; q < f.quads.size(); ++q)
     for (int i = 0; i < 4; ++i)
       if (f.quads[q][i] >= n) qa[std::size_t(f.quads[q][i] - n)].push_back(q);
-  auto quad_sj = [&](std::size_t q) {
+  auto quad_sj = [&](std::size_t q) {  // worst()'s per-quad value
     const auto& Q = f.quads[q];
     const std::array<Vec2, 4> p = {corner(loop, f, Q[0]), corner(loop, f, Q[1]),
                                    corner(loop, f, Q[2]), corner(loop, f, Q[3])};
@@ -104,6 +87,45 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f, double area) {
       if (geom::orient2d(p[i], p[(i + 1) % 4], p[(i + 2) % 4]) <= 0) sj = std::min(sj, 0.0);
     return sj;
   };
+  // worst(loop, f, area) after moving node k, without recomputing the quads the move leaves
+  // alone: their values are cached (the same numbers, so the same minimum); the area check is
+  // recomputed in full (cheap, and bit-identical to worst()'s). The fill of a 200-segment loop
+  // has ~300 quads and ~200 new nodes: 20 passes of full recomputations were 11 % of a
+  // 513k-quad run.
+  std::vector<double> sj(f.quads.size());
+  for (std::size_t q = 0; q < f.quads.size(); ++q) sj[q] = quad_sj(q);
+  auto worst_after_move = [&](std::size_t k) {
+    for (std::size_t q : qa[k]) sj[q] = quad_sj(q);
+    double a = 0;
+    for (const auto& q : f.quads) {
+      const Vec2 p0 = corner(loop, f, q[0]), p1 = corner(loop, f, q[1]), p2 = corner(loop, f, q[2]),
+                 p3 = corner(loop, f, q[3]);
+      a += 0.5 * cross(p2 - p0, p3 - p1);
+    }
+    if (std::fabs(a - area) > 1e-9 * std::fabs(area)) return -2.0;
+    double w = 1;
+    for (double s : sj) w = std::min(w, s);
+    return w;
+  };
+  double w = worst(loop, f, area);
+  for (int it = 0; it < 20; ++it)
+    for (std::size_t k = 0; k < f.new_points.size(); ++k) {
+      Vec2 s{0, 0};
+      for (int j : nb[k]) s = s + corner(loop, f, j);
+      const Vec2 old = f.new_points[k];
+      f.new_points[k] = (1.0 / double(nb[k].size())) * s;
+      const double w2 = worst_after_move(k);
+      if (w2 >= w || w < 0) {
+        w = w2;
+      } else {
+        f.new_points[k] = old;
+        for (std::size_t q : qa[k]) sj[q] = quad_sj(q);
+      }
+    }
+  // Where averaging is not enough (darts, sharp corners), each new node goes to the point of a
+  // local grid search (the fuzzy placement machinery) maximising the sum of the clipped scaled
+  // Jacobians of its quads: unlike the worst alone, the sum also rewards fixing one of several
+  // bad quads, so coordinate-wise moves can climb out of a tangle.
   auto local = [&](std::size_t k) {
     double sum = 0;
     for (std::size_t q : qa[k]) sum += std::min(quad_sj(q), 0.5);
