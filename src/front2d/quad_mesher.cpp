@@ -172,8 +172,8 @@ class QuadMesher {
       wake();
       if (opt_.validate) validate();
       if (opt_.progress && (stats_.steps & 1023) == 0)
-        opt_.progress(
-            std::min(1.0, double(quads_.size()) / double(std::max<std::size_t>(1, estimate_))));
+        opt_.progress(std::min(
+            1.0, double(quads_.size() - dead_) / double(std::max<std::size_t>(1, estimate_))));
     }
     return outcome(false);
   }
@@ -324,6 +324,29 @@ class QuadMesher {
   void add_quad(const Quad& q) {
     quads_.push_back(q);
     for (Index n : q) node_quads_[std::size_t(n)].push_back(Index(quads_.size() - 1));
+  }
+
+  /// Take the quads `gone` (sorted ids) out of the mesh: they are marked dead (all corners kNone)
+  /// and leave their nodes' lists; compact_quads drops them later, keeping the others' order.
+  void remove_quads(const std::vector<Index>& gone) {
+    for (Index q : gone) {
+      for (Index n : quads_[std::size_t(q)]) {
+        auto& l = node_quads_[std::size_t(n)];
+        l.erase(std::remove(l.begin(), l.end(), q), l.end());
+      }
+      quads_[std::size_t(q)] = {kNone, kNone, kNone, kNone};
+    }
+    dead_ += gone.size();
+  }
+
+  /// Drop the dead quads (the others keep their order) and rebuild the node lists.
+  void compact_quads() {
+    if (dead_ == 0) return;
+    quads_.erase(
+        std::remove_if(quads_.begin(), quads_.end(), [](const Quad& q) { return q[0] == kNone; }),
+        quads_.end());
+    dead_ = 0;
+    rebuild_adjacency();
   }
 
   void rebuild_adjacency() {
@@ -619,19 +642,35 @@ class QuadMesher {
     ++stats_.regenerations;
     stalls_.push_back(c);
     const double radius = (1.0 + std::min(attempt, 4)) * h(c);
-    std::vector<Quad> keep;
-    for (const Quad& q : quads_) {
-      bool near = false;
-      for (Index n : q) near |= norm(nodes_[std::size_t(n)] - c) < radius;
-      if (!near) keep.push_back(q);
+    // The quads with a node within the radius, found from the nodes (a pass over the node
+    // positions and the quads of those inside), and the new front from the old one and them:
+    // nothing here reads every quad (a regeneration of a 500k-quad mesh used to cost three
+    // passes over it, and big runs regenerate hundreds of times).
+    std::vector<Index> gone;
+    for (std::size_t n = 0; n < nodes_.size(); ++n)
+      if (norm(nodes_[n] - c) < radius)
+        gone.insert(gone.end(), node_quads_[n].begin(), node_quads_[n].end());
+    std::sort(gone.begin(), gone.end());
+    gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
+    std::vector<front2d::Edge> front_edges;
+    for (Index g = 0; g < front_->capacity(); ++g)
+      if ((*front_)[g].alive)
+        front_edges.push_back({(*front_)[g].node, (*front_)[(*front_)[g].next].node});
+    std::vector<Quad> removed;
+    for (Index q : gone) removed.push_back(quads_[std::size_t(q)]);
+    auto edges = front2d::grown_region_edges(std::move(front_edges), removed);
+    remove_quads(gone);
+    stats_.removed += gone.size();
+    if (opt_.validate) {
+      compact_quads();
+      if (edges != front2d::unmeshed_edges(nodes_, boundary_, quads_))
+        fail(domain_.source + ": the front after a regeneration near " + where(c) +
+             " is not the boundary of the unmeshed region");
     }
-    stats_.removed += quads_.size() - keep.size();
-    quads_ = std::move(keep);
-    rebuild_adjacency();
     // Vary the choices so that the regenerated part does not repeat itself.
     params_.pattern1_guard = attempt % 2 ? 0.25 : 0.5;
     params_.front_angle_good = attempt % 3 == 1 ? 60.0 : 75.0;
-    rebuild_front();
+    new_front(front2d::trace_loops(nodes_, edges));
     if (opt_.trace) {
       TraceStep s;
       s.step = stats_.steps;
@@ -707,6 +746,7 @@ class QuadMesher {
   /// rings of quads around it and fill the larger, rounder loop instead (a regeneration whose
   /// refill is a closure, not the front). True when any loop was closed.
   bool grow_fills() {
+    compact_quads();
     std::vector<std::vector<Index>> small;  // node ids of the small loops
     for (const auto& fv : front_loops()) {
       if (fv.size() > 64) continue;
@@ -790,8 +830,14 @@ class QuadMesher {
     return any;
   }
 
+  /// The front as the boundary of the unmeshed region, recomputed from every quad.
   void rebuild_front() {
-    auto loops = front2d::unmeshed_loops(nodes_, boundary_, quads_);
+    compact_quads();
+    new_front(front2d::unmeshed_loops(nodes_, boundary_, quads_));
+  }
+
+  /// A new front of these loops (layer 1, every place queued, nothing parked).
+  void new_front(const std::vector<std::vector<Index>>& loops) {
     front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
     parked_ = std::make_unique<geom::BucketGrid>(grown_extent(), cell_);
     parked_list_.clear();
@@ -817,6 +863,7 @@ class QuadMesher {
       Mesh partial;
       partial.kind = MeshKind::Planar;
       for (const Vec2& p : nodes_) partial.add_node(lift(p));
+      compact_quads();
       partial.quads = quads_;
       partial.normalise_tags();
       std::vector<std::vector<Vec2>> loops;
@@ -827,6 +874,7 @@ class QuadMesher {
   }
 
   void validate() {
+    compact_quads();
     const std::string problem = front2d::check_state(*front_, nodes_, quads_, domain_area(domain_));
     if (!problem.empty())
       fail(domain_.source + ": " + problem + " after step " + std::to_string(stats_.steps));
@@ -844,6 +892,7 @@ class QuadMesher {
       }
     }
     o.nodes = std::move(nodes_);
+    compact_quads();
     o.quads = std::move(quads_);
     o.boundary = std::move(boundary_);
     o.stats = stats_;
@@ -863,7 +912,8 @@ class QuadMesher {
   std::vector<Index> parked_list_;              ///< parked places (may hold stale ids)
   std::vector<Index> woken_;                    ///< scratch of wake()
   std::vector<std::vector<Index>> boundary_;    ///< boundary loops as node ids
-  std::vector<Quad> quads_;                     ///< elements made so far
+  std::vector<Quad> quads_;                     ///< elements made so far (dead: corners kNone)
+  std::size_t dead_ = 0;                        ///< dead entries of quads_ (see remove_quads)
   std::vector<std::vector<Index>> node_quads_;  ///< quads around each node
   std::vector<char> is_boundary_;               ///< node lies on the input boundary (never moves)
   front2d::PlanParams params_;                  ///< pattern tunables

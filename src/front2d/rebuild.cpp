@@ -7,9 +7,9 @@
 
 namespace ila::front2d {
 
-std::vector<std::vector<Index>> unmeshed_loops(const std::vector<Vec2>& nodes,
-                                               const std::vector<std::vector<Index>>& boundary,
-                                               const std::vector<Quad>& quads) {
+std::vector<Edge> unmeshed_edges(const std::vector<Vec2>& nodes,
+                                 const std::vector<std::vector<Index>>& boundary,
+                                 const std::vector<Quad>& quads) {
   // Directed edges of quads (counter-clockwise: the quad is on their left), by start node in a
   // compressed adjacency: this runs after every regeneration over the whole mesh, so it must be
   // linear with small constants (a std::set of all edges was a quarter of a 230k-quad run).
@@ -50,6 +50,41 @@ std::vector<std::vector<Index>> unmeshed_loops(const std::vector<Vec2>& nodes,
     }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::vector<Edge> grown_region_edges(std::vector<Edge> front, const std::vector<Quad>& removed) {
+  std::vector<Edge> gone;  // the removed quads' edges (each quad on the left of its edges)
+  for (const Quad& q : removed)
+    for (int i = 0; i < 4; ++i) gone.push_back({q[i], q[(i + 1) % 4]});
+  std::sort(gone.begin(), gone.end());
+  auto in = [](const std::vector<Edge>& set, Index a, Index b) {
+    return std::binary_search(set.begin(), set.end(), Edge{a, b});
+  };
+  std::sort(front.begin(), front.end());
+  front.erase(std::unique(front.begin(), front.end()), front.end());
+  {
+    // A loop of two (both directions of one edge) has quads on both sides: not region edges.
+    std::vector<Edge> kept;
+    for (const auto& [a, b] : front)
+      if (!in(front, b, a)) kept.push_back({a, b});
+    front.swap(kept);
+  }
+  std::vector<Edge> edges;
+  // A front segment facing a removed quad is now inside the region; the others stay.
+  for (const auto& [a, b] : front)
+    if (!in(gone, b, a)) edges.push_back({a, b});
+  // A removed quad's edge bounds the region when its other side is neither another removed quad
+  // nor the old region: a kept quad or the outside of the domain.
+  for (const auto& [a, b] : gone)
+    if (!in(gone, b, a) && !in(front, b, a)) edges.push_back({a, b});
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+std::vector<std::vector<Index>> trace_loops(const std::vector<Vec2>& nodes,
+                                            const std::vector<Edge>& edges) {
   std::multimap<Index, Index> out;
   for (const auto& [a, b] : edges) out.insert({a, b});
   std::set<std::pair<Index, Index>> used;
@@ -80,6 +115,12 @@ std::vector<std::vector<Index>> unmeshed_loops(const std::vector<Vec2>& nodes,
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+std::vector<std::vector<Index>> unmeshed_loops(const std::vector<Vec2>& nodes,
+                                               const std::vector<std::vector<Index>>& boundary,
+                                               const std::vector<Quad>& quads) {
+  return trace_loops(nodes, unmeshed_edges(nodes, boundary, quads));
 }
 
 }  // namespace ila::front2d
