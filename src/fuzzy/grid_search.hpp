@@ -31,7 +31,11 @@ struct GridOptions {
   int points = 11;         ///< grid points per axis (odd, >= 3)
   int refine_points = 5;   ///< grid points per axis of each zoomed grid (odd, >= 3)
   int refinements = 2;     ///< zoom-ins around the best point, each to the neighbouring cells
-  std::size_t grain = 64;  ///< TBB grain: grid points per task (small grids stay serial)
+  std::size_t grain = 64;  ///< TBB grain: grid points per task
+  /// Grids of at most this many points stay serial: the default 11 x 11 grid (121 points, ~10 us
+  /// with the floor) ran slower on 2 threads than on 1 (plate at 100k quads: 4.02 s wall and
+  /// 6.3 s CPU against 3.83 s and 3.8 s); the fine grids where threads pay (41 x 41 and up) split.
+  std::size_t serial_up_to = 256;
 };
 
 /// Best point found and its superposed membership.
@@ -87,7 +91,7 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
       else
         values[k] = score(point(k));
     };
-    if (values.size() > opt.grain)
+    if (values.size() > std::max(opt.grain, opt.serial_up_to))
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), opt.grain),
                         [&](const tbb::blocked_range<std::size_t>& r) {
                           for (std::size_t k = r.begin(); k != r.end(); ++k) eval(k);

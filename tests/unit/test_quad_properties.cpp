@@ -73,6 +73,8 @@ TEST(QuadProperties, SameOutputForOneAndTwoThreads) {
   QuadOptions one, two;
   one.threads = 1;
   two.threads = 2;
+  // 21 x 21 = 441 grid points: above GridOptions::serial_up_to, so the search runs in parallel.
+  one.grid_points = two.grid_points = 21;
   const Fields f = Fields::constant(0.5, bounding_box(d), 2);
   const auto a = mesh_quad(d, f, one), b = mesh_quad(d, f, two);
   ASSERT_EQ(a.mesh.quads, b.mesh.quads);
