@@ -169,7 +169,9 @@ def print_runs(rows: list[dict]) -> None:
         q = r.get("quality", {})
         n = q.get("quads")
         usq = 1e6 * r["wall_s"] / n if n else None
-        ok = "yes" if q.get("valid") and r["rc"] == 0 else ("T/O" if r["timed_out"] else "NO")
+        # "-": the run succeeded but was not refereed (--no-quality); "NO": failed or invalid.
+        ok = ("T/O" if r["timed_out"] else "NO" if r["rc"] != 0 else
+              "yes" if q.get("valid") else "-" if not q else "NO")
         print(f"{r['target']:>8} {r['h']:>9.5f} {r['tool']:<8} {fmt(n, 'd'):>8} "
               f"{fmt(q.get('other'), 'd'):>5} {r['wall_s']:>8.3f} {r['user_s'] + r['sys_s']:>8.3f} "
               f"{fmt(r.get('inner_s'), '8.3f'):>8} "
