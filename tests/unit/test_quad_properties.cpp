@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <string>
+#include <variant>
 
 #include "domains.hpp"
 #include "fuzzy/quad_shape.hpp"
@@ -229,13 +231,25 @@ RC_GTEST_PROP(QuadProperties, SkippingUnchangedFailuresGivesTheSameRun, ()) {
   QuadOptions skip, retry;
   skip.validate = true;
   retry.skip_unchanged_failures = false;
-  try {
-    const auto a = mesh_quad(d, f, skip), b = mesh_quad(d, f, retry);
-    RC_CLASSIFY(a.stats.regenerations > 0, "regenerated");
-    RC_ASSERT(a.mesh.quads == b.mesh.quads);
-    RC_ASSERT(a.mesh.nodes == b.mesh.nodes);
-    RC_ASSERT(a.stats.regenerations == b.stats.regenerations);
-  } catch (const MeshingError& e) {
-    RC_FAIL(std::string("meshing failed: ") + e.what());
+  // The same run, or the same clean failure (a few of these domains defeat the mesher: that is
+  // RandomDomainsGiveValidAllQuadMeshes' business, with its own sizes).
+  auto run = [&](const QuadOptions& o) -> std::variant<QuadResult, std::string> {
+    try {
+      return mesh_quad(d, f, o);
+    } catch (const MeshingError& e) {
+      return std::string(e.what());
+    }
+  };
+  const auto a = run(skip), b = run(retry);
+  RC_ASSERT(a.index() == b.index());
+  if (a.index() == 1) {
+    RC_ASSERT(std::get<1>(a) == std::get<1>(b));
+    RC_TAG("clean failure");
+    return;
   }
+  const auto &ra = std::get<0>(a), &rb = std::get<0>(b);
+  RC_CLASSIFY(ra.stats.regenerations > 0, "regenerated");
+  RC_ASSERT(ra.mesh.quads == rb.mesh.quads);
+  RC_ASSERT(ra.mesh.nodes == rb.mesh.nodes);
+  RC_ASSERT(ra.stats.regenerations == rb.stats.regenerations);
 }
