@@ -56,7 +56,8 @@ struct Placement {
 /// tested first and, when feasible, its score is the floor of every other point of that grid
 /// (at a refinement the centre is the best point so far, feasible by construction). The argmax
 /// is the same: it scores at least the centre, so it is never skipped, and every point that
-/// would be popped before it scores at least as much, so is exact too.
+/// would be popped before it scores at least as much, so is exact too. When the centre is not
+/// feasible, every point is tested first and only the feasible ones are scored (same argmax).
 template <class Score, class Feasible>
 std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions& opt, Score&& score,
                                      Feasible&& feasible) {
@@ -84,12 +85,24 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
       if (values[centre] > 0) centre_feasible = known || feasible(pc);
       if (centre_feasible) floor = Floor::of(values[centre]);
     }
+    // Without a feasible centre nothing bounds the scores, and most such grids (places where
+    // fronts meet) have no feasible point at all: every positive point would be scored, then
+    // tested. There the feasibility is tested first and only feasible points are scored: the
+    // argmax over feasible points (ties: lowest index) is the same either way. At 513k quads
+    // the failing searches of pattern 3 were a quarter of the run, 60 % of it in scoring.
+    const bool test_first = bounded && !centre_feasible;
     auto eval = [&](std::size_t k) {
       if (k == centre) return;
-      if constexpr (bounded)
-        values[k] = score(point(k), floor);
-      else
+      if constexpr (bounded) {
+        if (test_first) {
+          const Vec2 p = point(k);
+          values[k] = feasible(p) ? score(p, floor) : 0.0;
+        } else {
+          values[k] = score(point(k), floor);
+        }
+      } else {
         values[k] = score(point(k));
+      }
     };
     if (values.size() > std::max(opt.grain, opt.serial_up_to))
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), opt.grain),
@@ -112,7 +125,7 @@ std::optional<Placement> grid_search(const LocalFrame& frame, const GridOptions&
     for (std::size_t left = m; left > 0; --left) {
       const std::uint32_t k = order[0];
       const Vec2 p = point(k);
-      if (k == centre ? centre_feasible : feasible(p)) {
+      if (k == centre ? centre_feasible : test_first || feasible(p)) {
         here = Placement{p, values[k]};
         break;
       }
