@@ -131,12 +131,7 @@ class QuadMesher {
       // the work gives the same run: a failed step changes nothing but the failure count).
       if (opt_.skip_unchanged_failures && parked_->contains(f)) {
         if (opt_.validate) check_parked(f);
-        failed(f);
-        if (++stall > front_->size() + 8) {
-          handle_stall(f);
-          wake();
-          stall = 0;
-        }
+        failed(f, stall);
         continue;
       }
       if (try_small_loop(f)) {
@@ -156,12 +151,7 @@ class QuadMesher {
       const Plan plan = front2d::plan_step(*front_, li, params_);
       if (plan.kind == PlanKind::None) {
         park(f, li);
-        failed(f);
-        if (++stall > front_->size() + 8) {
-          handle_stall(f);
-          wake();
-          stall = 0;
-        }
+        failed(f, stall);
         continue;
       }
       stall = 0;
@@ -242,10 +232,16 @@ class QuadMesher {
     heap_.push({key(f), ++version_[std::size_t(f)], f});
   }
 
-  /// A step at f found no valid element: try it later (section 3.3's order, postponed).
-  void failed(Index f) {
+  /// A step at f found no valid element: try it later (section 3.3's order, postponed). When
+  /// every place has failed in a row (`stall` counts them), the front is stuck there.
+  void failed(Index f, std::size_t& stall) {
     ++(*front_)[f].failures;
     push(f);
+    if (++stall > front_->size() + 8) {
+      handle_stall(f);
+      wake();
+      stall = 0;
+    }
   }
 
   /// A place where no step could be made is parked: its attempt (small loop, sewing, plan) is a
