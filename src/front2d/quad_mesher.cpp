@@ -14,6 +14,7 @@
 #include "front2d/closure.hpp"
 #include "front2d/front_update.hpp"
 #include "front2d/outcome.hpp"
+#include "front2d/parking.hpp"
 #include "front2d/rebuild.hpp"
 #include "front2d/validate.hpp"
 #include "fuzzy/grid_search.hpp"
@@ -93,7 +94,7 @@ class QuadMesher {
         extent_(extent_of(d)),
         cell_(mean_segment(d)),
         front_(std::make_unique<Front>(nodes_, grown_extent(), cell_)),
-        parked_(std::make_unique<geom::BucketGrid>(grown_extent(), cell_)) {
+        parked_(std::make_unique<front2d::ParkedPlaces>(grown_extent(), cell_)) {
     params_.grid.points = opt.grid_points;
     params_.grid.refinements = opt.grid_refinements;
   }
@@ -146,8 +147,7 @@ class QuadMesher {
         if (opt_.validate) validate();
         continue;
       }
-      const auto li =
-          front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
+      const auto li = local_info(f);
       const Plan plan = front2d::plan_step(*front_, li, params_);
       if (plan.kind == PlanKind::None) {
         park(f, li);
@@ -158,7 +158,7 @@ class QuadMesher {
       commit(li, plan);
       // A seam splits or joins loops, which changes the loop parities that seams elsewhere read
       // (pattern2_seam): every parked place may have a new answer.
-      if (plan.kind == PlanKind::P2Seam) wake_all();
+      if (plan.kind == PlanKind::P2Seam) parked_->wake_all();
       wake();
       if (opt_.validate) validate();
       if (opt_.progress && (stats_.steps & 1023) == 0)
@@ -244,47 +244,21 @@ class QuadMesher {
     }
   }
 
-  /// A place where no step could be made is parked: its attempt (small loop, sewing, plan) is a
-  /// pure function of the front within `region` (the local information's reach, the chain and
-  /// every segment it read, the small loop a sewing would walk), the fields and the parameters,
-  /// so until the front changes there (wake) or the parameters do (only at a regeneration, which
-  /// rebuilds the front and forgets every parked place) it would fail again. Retrying such
-  /// places was most of the time of big runs (280k failed plans, 20 of 46 s at 513k quads).
+  /// The local information a step at f uses (section 3.2).
+  front2d::LocalInfo local_info(Index f) const {
+    return front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
+  }
+
+  /// Park f, whose attempt failed: until the front changes in the region it read (wake) or
+  /// the parameters do (only at a regeneration, which starts a new front and forgets every
+  /// parked place), it would fail again.
   void park(Index f, const front2d::LocalInfo& li) {
-    const Front& F = *front_;
-    geom::Rect region = li.reach;
-    for (Index g : li.chain) {
-      region.add(F.pos(F[g].prev));
-      region.add(F.pos(g));
-      region.add(F.pos(F[g].next));
-    }
-    for (Index s : li.nearby) {
-      region.add(F.pos(s));
-      region.add(F.pos(F[s].next));
-    }
-    // try_collapse: the segments near the two sewn sides, and the whole loop when it is small.
-    const Vec2 q2 = F.pos(F[F[f].next].next), r2 = F.pos(F[F[f].prev].prev);
-    region.add(geom::Rect::of(q2, r2).grown(norm(q2 - r2) + 1e-9));
-    std::size_t n = 1;
-    for (Index g = F[f].next; g != f && n <= 66; g = F[g].next, ++n) region.add(F.pos(g));
-    parked_->remove(f);
-    parked_->insert(f, region);
-    parked_list_.push_back(f);
-    if (parked_list_.size() > 4 * front_->size() + 64) {  // drop ids no longer parked
-      std::size_t k = 0;
-      for (Index g : parked_list_)
-        if (parked_->contains(g)) parked_list_[k++] = g;
-      parked_list_.resize(k);
-      std::sort(parked_list_.begin(), parked_list_.end());
-      parked_list_.erase(std::unique(parked_list_.begin(), parked_list_.end()), parked_list_.end());
-    }
+    parked_->park(f, front2d::attempt_region(*front_, li, f));
   }
 
   /// Validator of the parking (with opt_.validate): a parked place's plan must still fail.
   void check_parked(Index f) {
-    const auto li =
-        front2d::collect_local_info(*front_, fields_, f, opt_.neighbourhood, 2.5, scale_);
-    if (front2d::plan_step(*front_, li, params_).kind != PlanKind::None)
+    if (front2d::plan_step(*front_, local_info(f), params_).kind != PlanKind::None)
       fail(domain_.source + ": parked place near " + where(front_->pos(f)) +
            " has a step now (its region missed a change) after step " +
            std::to_string(stats_.steps));
@@ -293,15 +267,7 @@ class QuadMesher {
   /// Unpark the places whose region meets what changed on the front since the last call.
   void wake() {
     geom::Rect r;
-    if (!front_->take_changes(r)) return;
-    parked_->query(r, woken_);
-    for (Index f : woken_) parked_->remove(f);
-  }
-
-  /// Unpark every place.
-  void wake_all() {
-    for (Index f : parked_list_) parked_->remove(f);
-    parked_list_.clear();
+    if (front_->take_changes(r)) parked_->wake(r);
   }
 
   void requeue_all() {
@@ -835,8 +801,7 @@ class QuadMesher {
   /// A new front of these loops (layer 1, every place queued, nothing parked).
   void new_front(const std::vector<std::vector<Index>>& loops) {
     front_ = std::make_unique<Front>(nodes_, grown_extent(), cell_);
-    parked_ = std::make_unique<geom::BucketGrid>(grown_extent(), cell_);
-    parked_list_.clear();
+    parked_ = std::make_unique<front2d::ParkedPlaces>(grown_extent(), cell_);
     version_.clear();
     for (const auto& l : loops)
       if (!l.empty()) front_->add_loop(l, 1);
@@ -895,24 +860,22 @@ class QuadMesher {
     return o;
   }
 
-  const Domain2D& domain_;                      ///< the input
-  const Fields& fields_;                        ///< size, aspect, priority
-  const QuadOptions& opt_;                      ///< run parameters
-  double scale_ = 1;                            ///< size field multiplier
-  bool leftover_ok_ = false;                    ///< return open loops instead of failing
-  geom::Rect extent_;                           ///< bounding box of the domain
-  double cell_;                                 ///< bucket cell size (mean boundary segment)
-  std::vector<Vec2> nodes_;                     ///< every node made (boundary first)
-  std::unique_ptr<Front> front_;                ///< the current front
-  std::unique_ptr<geom::BucketGrid> parked_;    ///< parked places (see park) by their regions
-  std::vector<Index> parked_list_;              ///< parked places (may hold stale ids)
-  std::vector<Index> woken_;                    ///< scratch of wake()
-  std::vector<std::vector<Index>> boundary_;    ///< boundary loops as node ids
-  std::vector<Quad> quads_;                     ///< elements made so far (dead: corners kNone)
-  std::size_t dead_ = 0;                        ///< dead entries of quads_ (see remove_quads)
-  std::vector<std::vector<Index>> node_quads_;  ///< quads around each node
-  std::vector<char> is_boundary_;               ///< node lies on the input boundary (never moves)
-  front2d::PlanParams params_;                  ///< pattern tunables
+  const Domain2D& domain_;                         ///< the input
+  const Fields& fields_;                           ///< size, aspect, priority
+  const QuadOptions& opt_;                         ///< run parameters
+  double scale_ = 1;                               ///< size field multiplier
+  bool leftover_ok_ = false;                       ///< return open loops instead of failing
+  geom::Rect extent_;                              ///< bounding box of the domain
+  double cell_;                                    ///< bucket cell size (mean boundary segment)
+  std::vector<Vec2> nodes_;                        ///< every node made (boundary first)
+  std::unique_ptr<Front> front_;                   ///< the current front
+  std::unique_ptr<front2d::ParkedPlaces> parked_;  ///< places known to fail (see park)
+  std::vector<std::vector<Index>> boundary_;       ///< boundary loops as node ids
+  std::vector<Quad> quads_;                        ///< elements made so far (dead: corners kNone)
+  std::size_t dead_ = 0;                           ///< dead entries of quads_ (see remove_quads)
+  std::vector<std::vector<Index>> node_quads_;     ///< quads around each node
+  std::vector<char> is_boundary_;  ///< node lies on the input boundary (never moves)
+  front2d::PlanParams params_;     ///< pattern tunables
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  ///< places
   std::vector<std::uint32_t> version_;  ///< per front vertex: latest heap entry
   std::vector<Vec2> stalls_;            ///< where regenerations happened
