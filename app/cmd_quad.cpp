@@ -283,6 +283,7 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"closures", st.closures},
           {"regenerations", st.regenerations},
           {"subdivision_closure", st.subdivision_closure},
+          {"flat_corner_swaps", st.flat_corner_swaps},
           {"removed_by_regeneration", st.removed},
           {"cleanup",
            {{"enabled", !a->no_cleanup},

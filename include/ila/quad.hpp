@@ -68,6 +68,7 @@ struct QuadStats {
   std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
   std::size_t cleanup_splits = 0;     ///< valence >= 5 nodes split by the cleanup
   bool subdivision_closure = false;   ///< the run finished by the last resort (coarse ILA + split)
+  std::size_t flat_corner_swaps = 0;  ///< last resort: flat split quads at boundary nodes re-split
 };
 
 /// Result of a run: the mesh (planar, counter-clockwise quads, boundary segments tagged by curve)

@@ -134,6 +134,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
     // smoothing of the interior nodes (each accepted move raises the local minimum).
     auto worst = [&] { return min_scaled_jacobian(r.mesh); };
+    r.stats.flat_corner_swaps = front2d::swap_flat_boundary_corners(r.mesh);
     untangle_quads(r.mesh, 20);
     if (worst() <= 0 && options.on_failure) options.on_failure(r.mesh, {});
     if (worst() <= 0)

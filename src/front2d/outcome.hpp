@@ -5,6 +5,7 @@
 
 #include "ila/domain.hpp"
 #include "ila/fields.hpp"
+#include "ila/mesh.hpp"
 #include "ila/quad.hpp"
 
 namespace ila::front2d {
@@ -63,5 +64,17 @@ Domain2D coarsen(const Domain2D& domain);
 /// boundary is kept exactly (quads there may come out inverted where the boundary bends sharply;
 /// the caller untangles them). Throws MeshingError when a leftover region cannot be triangulated.
 Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse);
+
+/// After the split: a coarse boundary node v with one coarse quad (its two boundary segments in
+/// that quad) gets one split quad with both of v's fine boundary segments; where the fine boundary
+/// runs straight through v (a bend the coarse loop cut off at its neighbour), that quad has a
+/// 180-degree corner at v, scaled Jacobian 0, and v is fixed, so no untangling can mend it. Each
+/// such quad and its neighbour across an edge opposite v form a hexagon, re-split along the
+/// diagonal from v: v gets an interior edge. A swap is kept only when every corner of the two new
+/// quads at a boundary node is convex (scaled Jacobian > 0.05); a flat corner left at an interior
+/// node (the old centre, between two edge midpoints) is the untangling's job. Deterministic
+/// (quad order). Returns the number of swaps. (Found on the random star of
+/// QuadRegression.SubdivisionClosureFlatBoundaryCorner.)
+std::size_t swap_flat_boundary_corners(Mesh& mesh);
 
 }  // namespace ila::front2d

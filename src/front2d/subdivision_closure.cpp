@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "front2d/closure.hpp"
 #include "front2d/outcome.hpp"
@@ -160,6 +163,72 @@ Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse) {
   out.stats.subdivision_closure = true;
   out.stats.closures += tris.size();
   return out;
+}
+
+std::size_t swap_flat_boundary_corners(Mesh& mesh) {
+  auto key = [](Index a, Index b) {
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+  };
+  std::vector<char> on_boundary(mesh.nodes.size(), 0);
+  std::unordered_set<std::uint64_t> segment;  // boundary segments, both directions
+  for (const Seg& s : mesh.segs) {
+    on_boundary[std::size_t(s[0])] = on_boundary[std::size_t(s[1])] = 1;
+    segment.insert(key(s[0], s[1]));
+    segment.insert(key(s[1], s[0]));
+  }
+  std::unordered_map<std::uint64_t, std::size_t> owner;  // directed quad edge -> its quad
+  auto own = [&](std::size_t q) {
+    for (int k = 0; k < 4; ++k)
+      owner[key(mesh.quads[q][std::size_t(k)], mesh.quads[q][std::size_t((k + 1) % 4)])] = q;
+  };
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q) own(q);
+  auto at = [&](Index n) { return xy(mesh.nodes[std::size_t(n)]); };
+  // Corner w of a quad between its neighbours u and z is convex with margin (scaled Jacobian).
+  auto convex = [&](Index w, Index u, Index z) {
+    const Vec2 a = at(u) - at(w), b = at(z) - at(w);
+    return cross(a, b) > 0.05 * norm(a) * norm(b);
+  };
+  auto boundary_corners_convex = [&](const Quad& x) {
+    for (int k = 0; k < 4; ++k)
+      if (on_boundary[std::size_t(x[std::size_t(k)])] &&
+          !convex(x[std::size_t(k)], x[std::size_t((k + 1) % 4)], x[std::size_t((k + 3) % 4)]))
+        return false;
+    return true;
+  };
+  std::size_t swaps = 0;
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+    for (int i = 0; i < 4; ++i) {
+      const Quad Q = mesh.quads[q];
+      const Index v = Q[std::size_t(i)], n = Q[std::size_t((i + 1) % 4)],
+                  o = Q[std::size_t((i + 2) % 4)], p = Q[std::size_t((i + 3) % 4)];
+      if (!segment.count(key(p, v)) || !segment.count(key(v, n))) continue;
+      // Nearly straight (over 168 degrees) or reflex at v; a sharp corner keeps its one quad.
+      const Vec2 a = at(n) - at(v), b = at(p) - at(v);
+      if (cross(a, b) > 0.2 * norm(a) * norm(b) || (dot(a, b) >= 0 && cross(a, b) >= 0)) continue;
+      // The neighbour across n-o (it runs o -> n there) or across o-p (p -> o).
+      for (const auto& [e0, e1] : {std::pair{o, n}, std::pair{p, o}}) {
+        const auto it = owner.find(key(e0, e1));
+        if (it == owner.end()) continue;
+        const std::size_t r = it->second;
+        const Quad& R = mesh.quads[r];
+        int j = 0;
+        while (R[std::size_t(j)] != e0) ++j;
+        const Index s = R[std::size_t((j + 2) % 4)], t = R[std::size_t((j + 3) % 4)];
+        // Hexagon v n s t o p (R = o n s t) or v n o s t p (R = p o s t), split from v.
+        const Quad A = e1 == n ? Quad{v, n, s, t} : Quad{v, n, o, s};
+        const Quad B = e1 == n ? Quad{v, t, o, p} : Quad{v, s, t, p};
+        if (!boundary_corners_convex(A) || !boundary_corners_convex(B)) continue;
+        owner.erase(key(e0, e1));
+        owner.erase(key(e1, e0));
+        mesh.quads[q] = A;
+        mesh.quads[r] = B;
+        own(q);
+        own(r);
+        ++swaps;
+        break;
+      }
+    }
+  return swaps;
 }
 
 namespace {

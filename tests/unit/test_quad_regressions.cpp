@@ -95,7 +95,8 @@ TEST(QuadRegression, SewnSubLoopLeftSpikeInPinchedLoop) {
 /// so the coarse pass meshed over the hole and then outward. The last resort now frames such
 /// holes with 8 quads first (front2d::frame_small_holes) and finishes. Still weak: the ILA front
 /// itself gets stuck here (the ribbon), so the mesh is the last resort's (min SJ ~0.15).
-/// Replay: `ila quad F.json -o out.vtk --size-expr "1+(x+10)/20" --no-fallback --dump-on-failure D`.
+/// Replay: `ila quad F.json -o out.vtk --size-expr "1+(x+10)/20" --no-fallback --dump-on-failure
+/// D`.
 TEST(QuadRegression, GradedRibbonAroundFourSegmentHole) {
   const std::string json =
       "{\"outer\":[[4.37566464179,-1.050504137352],[4.338176701783,0.170494849626],[4.300688761777,"
@@ -127,6 +128,26 @@ TEST(QuadRegression, GradedRibbonAroundFourSegmentHole) {
   qo.expect_area = domain_area(d);
   const QualityReport rep = check_mesh(mesh_quad(d, f, QuadOptions{}).mesh, qo);
   EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+}
+
+/// Found by QuadProperties.SkippingUnchangedFailuresGivesTheSameRun (case 82 of a 2000-case run,
+/// 2026-12-18): an 8-corner star with two 12-segment holes at constant size 0.4. The front gets
+/// stuck and the last resort (coarse pass + split) left quads with a 180-degree corner at a
+/// boundary node: a coarse boundary vertex with one coarse quad, on a straight stretch of the fine
+/// boundary whose bend the coarse loop cut off at the next vertex. That node is fixed, so the
+/// untangling could not mend it ("the subdivision closure left an inverted quad that smoothing
+/// cannot untangle"). front2d::swap_flat_boundary_corners now re-splits such a quad with its
+/// neighbour so that the node gets an interior edge.
+TEST(QuadRegression, SubdivisionClosureFlatBoundaryCorner) {
+  const Domain2D d = shapes::star_with_holes({4, 0, 3, 6, 6, 3, 0, 3}, 2, 0.4);
+  const QuadResult r = mesh_quad(d, Fields::constant(0.4, bounding_box(d), 2), QuadOptions{});
+  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
+  EXPECT_GT(r.stats.flat_corner_swaps, 0u);
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  EXPECT_GT(rep.scaled_jacobian.min, 0.3);
 }
 
 }  // namespace
