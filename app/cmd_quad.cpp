@@ -38,7 +38,7 @@ struct QuadArgs {
   std::size_t max_elements = 20'000'000;  ///< --max-elements N
   bool validate = false;                  ///< --validate: run validators between steps
   bool no_cleanup = false;                ///< --no-cleanup: skip the topological cleanup
-  double repair_below = 0.5;              ///< --repair-below X: repair quads below X (0 = off)
+  double repair_below = 0.8;              ///< --repair-below X: repair quads below X (0 = off)
   bool no_fallback = false;               ///< --no-fallback: fail where the ILA front sticks
 };
 
@@ -191,7 +191,7 @@ Command add_quad(CLI::App& root, const Common& common) {
       ->add_option("--repair-below", a->repair_below,
                    "After the cleanup, move the free nodes of quads whose scaled Jacobian is "
                    "below X to raise the worst quad around them (guarded, local; 0 = off)")
-      ->default_val(0.5)
+      ->default_val(0.8)
       ->check(CLI::Range(0.0, 1.0));
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
   c.run = [a, &common]() -> int {

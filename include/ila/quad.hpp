@@ -37,8 +37,9 @@ struct QuadOptions {
   bool fallback = true;        ///< finish stuck runs with the subdivision closure (last resort)
   bool cleanup = true;         ///< topological cleanup after meshing (doublets, collapses, swaps)
   /// After the cleanup, optimise the free nodes around quads whose scaled Jacobian is below this
-  /// (repair_quads; 0 = off). Local and guarded, unlike smoothing: only a few nodes move.
-  double repair_below = 0.5;
+  /// (repair_quads; 0 = off). Guarded and targeted, unlike smoothing: only nodes of poor quads
+  /// and their neighbourhood move (0.8: docs/algorithm.md "Repair of poor quads").
+  double repair_below = 0.8;
   bool validate = false;  ///< run front/mesh validators between steps (debug)
   /// Do not try again a place that failed while nothing it reads has changed (the same run,
   /// faster); false retries every failed place, the reference the tests compare against.
@@ -107,12 +108,14 @@ CleanupStats cleanup_quads(Mesh& mesh, int max_passes = 8);
 /// Returns the number of accepted moves.
 std::size_t smooth_quads(Mesh& mesh, int iterations);
 
-/// Repair of poor quads: the free nodes of every quad whose scaled Jacobian is below `below`
+/// Repair of poor quads, in stages at thresholds 0.5, 0.6, ... up to `below` (the worst quads
+/// first): the free nodes of every quad whose scaled Jacobian is below the stage's threshold
 /// (from the second pass on, with the nodes of the quads around them) go to the point of a local
 /// grid that maximises the worst scaled Jacobian around the node, a move being kept only when
 /// that worst does not drop - so the mesh's minimum never drops. Up to `passes` passes, stopping
-/// when no node moves; quads still below then get 8 guarded smoothing passes over the nodes
-/// within three rings of them (sheared bands). Returns the number of accepted moves.
+/// when no node moves; quads still below then get guarded smoothing passes (at most 40, until
+/// one moves nothing) over the nodes within three rings of them (sheared bands). Returns the
+/// number of accepted moves.
 std::size_t repair_quads(Mesh& mesh, double below, int passes = 4);
 
 /// Untangle inverted (or nearly inverted) quads: each free node of such a quad goes to the point

@@ -148,24 +148,35 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
   NodeMover m(mesh);
   const std::size_t n = mesh.nodes.size();
   std::size_t moves = 0;
-  for (int pass = 0; pass < passes; ++pass) {
-    // The free nodes of the quads below the threshold; from the second pass on, also the nodes
-    // of the quads around them (a poor quad whose own nodes are on the boundary or stuck needs
-    // its neighbours to make room).
-    const std::vector<char> want = m.near_poor(below, pass >= 1 ? 1 : 0);
-    if (want.empty()) return moves;
-    std::size_t moved = 0;
-    for (std::size_t v = 0; v < n; ++v)
-      if (want[v] && m.movable(v) && m.optimise(v)) ++moved;
-    moves += moved;
-    if (moved == 0) break;
+  // Thresholds rising by 0.1 from 0.5 to `below`: the worst quads first, with their whole
+  // neighbourhood free to make room. Started at 0.8 directly, the band smoothing below would run
+  // over most of the mesh and spread its passes there instead of lifting the band (plate with a
+  // hole, --size 0.05592: 0.191 in one stage, 0.509 in four).
+  for (double t = std::min(0.5, below);; t = std::min(below, t + 0.1)) {
+    for (int pass = 0; pass < passes; ++pass) {
+      // The free nodes of the quads below the threshold; from the second pass on, also the
+      // nodes of the quads around them (a poor quad whose own nodes are on the boundary or
+      // stuck needs its neighbours to make room).
+      const std::vector<char> want = m.near_poor(t, pass >= 1 ? 1 : 0);
+      if (want.empty()) break;
+      std::size_t moved = 0;
+      for (std::size_t v = 0; v < n; ++v)
+        if (want[v] && m.movable(v) && m.optimise(v)) ++moved;
+      moves += moved;
+      if (moved == 0) break;
+    }
+    // Poor quads left are part of a sheared band (a row where two fronts met with an offset):
+    // single nodes cannot straighten it, guarded smoothing passes over the neighbourhood (three
+    // rings around the poor quads) can, until a pass moves nothing (at most 40: 8 left the
+    // plate at --size 0.05592 at 0.200, 40 reach 0.500 there).
+    const std::vector<char> want = m.near_poor(t, 3);
+    for (int it = 0; it < 40 && !want.empty(); ++it) {
+      const std::size_t moved = m.smooth_pass(want);
+      moves += moved;
+      if (moved == 0) break;
+    }
+    if (t >= below) break;
   }
-  // Poor quads left are part of a sheared band (a row where two fronts met with an offset):
-  // single nodes cannot straighten it, a few guarded smoothing passes over the neighbourhood
-  // (three rings around the poor quads) can.
-  const std::vector<char> want = m.near_poor(below, 3);
-  if (want.empty()) return moves;
-  for (int it = 0; it < 8; ++it) moves += m.smooth_pass(want);
   return moves;
 }
 
