@@ -35,7 +35,9 @@ struct QuadOptions {
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes after meshing (0 = off)
   int max_regenerations = -1;  ///< regeneration events allowed (-1 = automatic, by size)
   bool fallback = true;        ///< finish stuck runs with the subdivision closure (last resort)
-  bool cleanup = true;         ///< topological cleanup after meshing (doublets, collapses, swaps)
+  /// Skip the front's own run and go straight to the last resort (tests of the last resort).
+  bool last_resort_only = false;
+  bool cleanup = true;  ///< topological cleanup after meshing (doublets, collapses, swaps)
   /// After the cleanup, optimise the free nodes around quads whose scaled Jacobian is below this
   /// (repair_quads; 0 = off). Guarded and targeted, unlike smoothing: only nodes of poor quads
   /// and their neighbourhood move (0.8: docs/algorithm.md "Repair of poor quads").

@@ -81,6 +81,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     QuadOptions first = options;
     if (options.fallback) first.on_failure = nullptr;  // else the stuck front is the state to dump
     try {
+      if (options.last_resort_only) throw MeshingError(domain.source + ": last resort only");
       o = front2d::run_front(domain, fields, first);
     } catch (const MeshingError& e) {
       if (!options.fallback) throw;

@@ -143,21 +143,28 @@ Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse) {
     mid[key] = id;
     return id;
   };
-  auto centre = [&](std::initializer_list<Index> ids) {
+  // The centre of a split cell is the Coons-patch centre of its edges: sum(edge points) / 2 -
+  // sum(corners) / 4 for a quad, sum(edge points) / 2 - sum(corners) / 6 for a triangle. It is
+  // the centroid when every edge point is its edge's midpoint; a fine boundary vertex off its
+  // coarse segment (a bend or a small hole's vertex that the coarse loop cut off) moves the
+  // centre half as far the same way, so the split cells follow it instead of folding over it.
+  auto coons_centre = [&](const Index* corner, const Index* m, int k) {
     Vec2 c{0, 0};
-    for (Index i : ids) c = c + (1.0 / double(ids.size())) * out.nodes[std::size_t(i)];
+    for (int i = 0; i < k; ++i)
+      c = c + 0.5 * out.nodes[std::size_t(m[i])] -
+          (k == 4 ? 0.25 : 1.0 / 6.0) * out.nodes[std::size_t(corner[i])];
     out.nodes.push_back(c);
     return Index(out.nodes.size() - 1);
   };
   for (const Quad& q : coarse.quads) {
     const Index m[4] = {midpoint(q[0], q[1]), midpoint(q[1], q[2]), midpoint(q[2], q[3]),
                         midpoint(q[3], q[0])};
-    const Index c = centre({q[0], q[1], q[2], q[3]});
+    const Index c = coons_centre(q.data(), m, 4);
     for (int i = 0; i < 4; ++i) out.quads.push_back({q[i], m[i], c, m[(i + 3) % 4]});
   }
   for (const auto& t : tris) {
     const Index m[3] = {midpoint(t[0], t[1]), midpoint(t[1], t[2]), midpoint(t[2], t[0])};
-    const Index c = centre({t[0], t[1], t[2]});
+    const Index c = coons_centre(t.data(), m, 3);
     for (int i = 0; i < 3; ++i) out.quads.push_back({t[i], m[i], c, m[(i + 2) % 3]});
   }
   out.stats.subdivision_closure = true;
@@ -205,28 +212,63 @@ std::size_t swap_flat_boundary_corners(Mesh& mesh) {
       // Nearly straight (over 168 degrees) or reflex at v; a sharp corner keeps its one quad.
       const Vec2 a = at(n) - at(v), b = at(p) - at(v);
       if (cross(a, b) > 0.2 * norm(a) * norm(b) || (dot(a, b) >= 0 && cross(a, b) >= 0)) continue;
-      // The neighbour across n-o (it runs o -> n there) or across o-p (p -> o).
-      for (const auto& [e0, e1] : {std::pair{o, n}, std::pair{p, o}}) {
-        const auto it = owner.find(key(e0, e1));
-        if (it == owner.end()) continue;
-        const std::size_t r = it->second;
-        const Quad& R = mesh.quads[r];
-        int j = 0;
-        while (R[std::size_t(j)] != e0) ++j;
-        const Index s = R[std::size_t((j + 2) % 4)], t = R[std::size_t((j + 3) % 4)];
-        // Hexagon v n s t o p (R = o n s t) or v n o s t p (R = p o s t), split from v.
-        const Quad A = e1 == n ? Quad{v, n, s, t} : Quad{v, n, o, s};
-        const Quad B = e1 == n ? Quad{v, t, o, p} : Quad{v, s, t, p};
-        if (!boundary_corners_convex(A) || !boundary_corners_convex(B)) continue;
-        owner.erase(key(e0, e1));
-        owner.erase(key(e1, e0));
-        mesh.quads[q] = A;
-        mesh.quads[r] = B;
-        own(q);
-        own(r);
-        ++swaps;
-        break;
-      }
+      // The neighbour across n-o (it runs o -> n there) or across o-p (p -> o). First the
+      // other diagonal from v of the hexagon the two quads make; when that leaves a boundary
+      // corner flat too (both quads at a spike of the boundary, each flat at its side: the
+      // random-graded domain of QuadRegression.SubdivisionClosureFlatCornersAtASpike), the
+      // hexagon's template fills (close_hexagon: three quads around one new node).
+      bool done = false;
+      for (int attempt = 0; attempt < 2 && !done; ++attempt)
+        for (const auto& [e0, e1] : {std::pair{o, n}, std::pair{p, o}}) {
+          const auto it = owner.find(key(e0, e1));
+          if (it == owner.end()) continue;
+          const std::size_t r = it->second;
+          const Quad R = mesh.quads[r];
+          int j = 0;
+          while (R[std::size_t(j)] != e0) ++j;
+          const Index s = R[std::size_t((j + 2) % 4)], t = R[std::size_t((j + 3) % 4)];
+          // Hexagon v n s t o p (R = o n s t) or v n o s t p (R = p o s t).
+          const std::array<Index, 6> H = e1 == n ? std::array<Index, 6>{v, n, s, t, o, p}
+                                                 : std::array<Index, 6>{v, n, o, s, t, p};
+          std::vector<Quad> made;
+          if (attempt == 0) {  // split from v
+            made = {{H[0], H[1], H[2], H[3]}, {H[0], H[3], H[4], H[5]}};
+            if (!boundary_corners_convex(made[0]) || !boundary_corners_convex(made[1])) continue;
+          } else {
+            std::vector<Vec2> pts;
+            for (Index h : H) pts.push_back(at(h));
+            const auto fill = close_hexagon(pts);
+            if (!fill) continue;
+            Index extra = kNone;
+            for (const Vec2& x : fill->new_points) {
+              extra = mesh.add_node(lift(x));
+              on_boundary.push_back(0);
+            }
+            for (const auto& f : fill->quads) {
+              Quad m;
+              for (int k = 0; k < 4; ++k)
+                m[std::size_t(k)] =
+                    f[std::size_t(k)] < 6 ? H[std::size_t(f[std::size_t(k)])] : extra;
+              made.push_back(m);
+            }
+          }
+          for (const Quad& old : {Q, R})
+            for (int k = 0; k < 4; ++k)
+              owner.erase(key(old[std::size_t(k)], old[std::size_t((k + 1) % 4)]));
+          mesh.quads[q] = made[0];
+          mesh.quads[r] = made[1];
+          for (std::size_t k = 2; k < made.size(); ++k) {
+            mesh.quads.push_back(made[k]);
+            if (mesh.quad_tags.size() + 1 == mesh.quads.size())
+              mesh.quad_tags.push_back(mesh.quad_tags[q]);
+          }
+          own(q);
+          own(r);
+          for (std::size_t k = 2; k < made.size(); ++k) own(mesh.quads.size() - made.size() + k);
+          ++swaps;
+          done = true;
+          break;
+        }
     }
   return swaps;
 }

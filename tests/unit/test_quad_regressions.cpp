@@ -150,4 +150,73 @@ TEST(QuadRegression, SubdivisionClosureFlatBoundaryCorner) {
   EXPECT_GT(rep.scaled_jacobian.min, 0.3);
 }
 
+/// Found by QuadProperties.RandomGradedDomainsWithHolesGiveValidAllQuadMeshes (seed 101, case 1296
+/// of 5000, 2026-12-18; coordinates rounded to 12 digits): a 12-corner polygon with a 4-segment
+/// and a 6-segment hole, size 0.8 (1 + (x + 10) / 20). The front gets stuck; in the last resort
+/// the quads at a spike of the outer boundary (-7.5, 4.9) came out flat at both sides of the
+/// tip, each with two boundary segments on a straight side, and the other diagonal of their
+/// hexagon is flat too. swap_flat_boundary_corners now also tries the hexagon's template fills
+/// (three quads around a new node). Without them: min scaled Jacobian 0.000.
+TEST(QuadRegression, SubdivisionClosureFlatCornersAtASpike) {
+  const std::string json =
+      "{\"outer\":[[3.97808758147,0.418113853071],[3.66638492663,1.29833499657],[3.35468227178,2."
+      "17855614006],[3.41587177496,3.3872267358],[3.47706127814,4.59589733155],[3.53825078132,5"
+      ".80456792729],[3.5994402845,7.01323852304],[3.66062978768,8.22190911878],[2.74547234076,"
+      "7.41643183909],[1.83031489384,6.61095455939],[0.915157446921,5.8054772797],[3.0616169978"
+      "7e-16,5.0],[-1.22020992923,5.24063637293],[-2.44041985845,5.48127274586],[-3.46194290907"
+      ",5.36536845971],[-4.48346595968,5.24946417357],[-5.50498901029,5.13355988742],[-6.526512"
+      "0609,5.01765560128],[-7.54803511151,4.90175131514],[-6.95578228276,4.04990212512],[-6.36"
+      "352945401,3.1980529351],[-5.77127662526,2.34620374508],[-5.17902379652,1.49435455506],[-"
+      "4.58677096777,0.642505365046],[-3.99451813902,-0.209343824972],[-4.58125515727,-0.967475"
+      "059977],[-5.16799217552,-1.72560629498],[-5.75472919377,-2.48373752999],[-6.34146621202,"
+      "-3.24186876499],[-6.92820323028,-4.0],[-5.99256258422,-3.97942286341],[-5.05692193817,-3"
+      ".95884572681],[-4.12128129211,-3.93826859022],[-3.18564064606,-3.91769145362],[-2.25,-3."
+      "89711431703],[-1.6875,-5.04783573777],[-1.125,-6.19855715851],[-0.5625,-7.34927857926],["
+      "-1.56142466891e-15,-8.5],[0.597279915909,-7.22263404416],[1.19455983182,-5.94526808832],"
+      "[1.79183974773,-4.66790213249],[2.97657288019,-4.01991575447],[4.16130601266,-3.37192937"
+      "645],[5.34603914513,-2.72394299844],[4.6620633633,-1.15291457268]],\"holes\":[[[2.5,0.5],["
+      "2.0,0.0],[1.5,0.5],[2.0,1.0]],[[-0.25,-2.0],[-0.625,-2.64951905284],[-1.375,-2.649519052"
+      "84],[-1.75,-2.0],[-1.375,-1.35048094716],[-0.625,-1.35048094716]]]}";
+  const auto path = std::filesystem::temp_directory_path() / "flat_corners_spike.json";
+  std::ofstream(path) << json;
+  auto size = [](Vec2 p) { return 0.8 * (1.0 + (p.x + 10) / 20); };
+  const Domain2D d = read_geometry_2d(path.string(), size);
+  std::filesystem::remove(path);
+  FieldsConfig cfg;
+  cfg.size.kind = FieldSpec::Kind::Expression;
+  cfg.size.expression = "0.8*(1+(x+10)/20)";
+  const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 0.8);
+  const QuadResult r = mesh_quad(d, f, QuadOptions{});
+  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  EXPECT_GT(rep.scaled_jacobian.min, 0.3);
+}
+
+/// Found 2026-12-15 by an early version of
+/// QuadProperties.RandomGradedDomainsWithHolesGiveValidAllQuadMeshes (seed 7), known failing
+/// until 2026-12-18: a 68-segment polygon at about 0.4 with a square hole of side 2.5 split into
+/// only 4 segments, 1.2 from the outer boundary ("size": 1000 keeps the polygon as its own
+/// discretisation). The front gets stuck in a thin strip along the hole's long edges (22
+/// segments after 20 regenerations); the last resort left inverted quads: flat split quads at
+/// straight stretches of the boundary (now re-split, swap_flat_boundary_corners) and split cells
+/// folded over boundary vertices off their coarse segments (now Coons centres). Weak but valid:
+/// min scaled Jacobian 0.37, size conformity 39 % (the hole's 2.5-long segments meet 0.4-long
+/// ones 1.2 away).
+TEST(QuadRegression, CoarseSquareHoleNearTheBoundary) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/coarse-square-hole.json";
+  const Domain2D d = read_geometry_2d(path, {});
+  const Fields f = Fields::from_boundary(d, FieldsConfig{});
+  const QuadResult r = mesh_quad(d, f, QuadOptions{});
+  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  EXPECT_GT(rep.scaled_jacobian.min, 0.2);
+}
+
 }  // namespace

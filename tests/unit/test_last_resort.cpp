@@ -1,0 +1,80 @@
+// The 2-D mesher's last resort (coarse ILA pass, leftovers triangulated, everything split, then
+// the flat boundary corners re-split and the split untangled) run alone on random domains:
+// QuadOptions::last_resort_only skips the front's own run, which finishes these domains by
+// itself. The last resort is what must finish when the front cannot, so it is measured here on
+// domains where it has no help: straight sides split into equal segments (flat boundary nodes),
+// sharp corners, holes of 4, 6, 8 and 12 segments.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "domains.hpp"
+#include "ila/error.hpp"
+#include "ila/fields.hpp"
+#include "ila/quad.hpp"
+#include "ila/quality.hpp"
+
+namespace {
+
+using namespace ila;
+
+/// Random domain k of a fixed sequence (std::mt19937 and % only: the same on every platform): a
+/// 5-13 corner polygon, radii 5-9, jittered angles, and 0-2 circular holes of 4-12 segments.
+Domain2D random_domain(std::mt19937& rng, double& h) {
+  h = 0.4 + 0.1 * double(rng() % 5);
+  std::vector<Vec2> outer;
+  const int m = 5 + int(rng() % 9);
+  for (int i = 0; i < m; ++i) {
+    const double a = 2 * M_PI * (i + 0.1 * (int(rng() % 7) - 3)) / m;
+    const double r = 5.0 + 0.5 * double(rng() % 9);
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  Domain2D d;
+  d.source = "last-resort";
+  d.loops.push_back(shapes::polygon_loop(outer, h, 1));
+  const int holes = int(rng() % 3);
+  for (int j = 0; j < holes; ++j) {
+    const int segs[4] = {4, 6, 8, 12};
+    const int sg = segs[rng() % 4];
+    const double a = 2 * M_PI * j / std::max(1, holes) + 0.3;
+    const Vec2 c = holes == 1 ? Vec2{0.3, -0.2} : Vec2{2.4 * std::cos(a), 2.4 * std::sin(a)};
+    d.loops.push_back(shapes::circle_loop(c, 0.6 + 0.1 * double(rng() % 6), sg, true, 100 + j));
+  }
+  return d;
+}
+
+// Measured 2026-12-18 on the first 300 domains of this sequence: the last resort failed on 217
+// before the flat-corner re-split and the Coons centres of the split cells, on 35 with the
+// re-split alone, on 11 with both (every success a valid mesh of the domain's area). On the 80
+// below it fails on 3. The bound (8) keeps room for small changes; the state before would fail
+// on about 58 of them.
+TEST(LastResort, FinishesAloneOnMostRandomDomains) {
+  std::mt19937 rng(7);
+  int tried = 0, failed = 0;
+  for (int k = 0; k < 80; ++k) {
+    double h = 0;
+    const Domain2D d = random_domain(rng, h);
+    if (d.segment_count() % 2) continue;
+    ++tried;
+    QuadOptions opt;
+    opt.last_resort_only = true;
+    try {
+      const QuadResult r = mesh_quad(d, Fields::constant(h, bounding_box(d), 2), opt);
+      EXPECT_TRUE(r.stats.subdivision_closure) << k;
+      QualityOptions qo;
+      qo.expect_area = domain_area(d);
+      const QualityReport rep = check_mesh(r.mesh, qo);
+      EXPECT_TRUE(rep.valid) << "domain " << k << ": "
+                             << (rep.problems.empty() ? "" : rep.problems.front());
+    } catch (const MeshingError&) {
+      ++failed;  // a clean failure: counted
+    }
+  }
+  EXPECT_GT(tried, 60);
+  EXPECT_LE(failed, 8) << "of " << tried;
+}
+
+}  // namespace
