@@ -99,7 +99,13 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
           throw MeshingError(std::string(e.what()) +
                              "; the subdivision closure cannot coarsen a loop of " +
                              std::to_string(2 * l.points.size()) + " segments");
-      const Outcome c = front2d::run_front(coarse, fields, first, 2.0, true);
+      // The coarse pass does not regenerate: what it cannot close is triangulated and split
+      // anyway, and regenerated coarse quads fold more often after the split (the last resort
+      // alone on the 300 random domains of tests/unit/test_last_resort.cpp: 22 failures with
+      // the automatic regeneration limit, 17 with 3, 11 with none).
+      QuadOptions coarse_opt = first;
+      coarse_opt.max_regenerations = 0;
+      const Outcome c = front2d::run_front(coarse, fields, coarse_opt, 2.0, true);
       if (std::getenv("ILA_DEBUG")) {
         double a = 0;
         for (const Quad& q : c.quads)

@@ -47,7 +47,8 @@ struct FramedHoles {
 };
 
 /// Frame every 4-segment hole that has room (its ring, scaled 3, 2.2 or 1.6 times about the
-/// hole's centre, crosses no loop and its quads are valid); holes without room stay as they are.
+/// hole's centre, on a circle or else square, crosses no loop and its quads are valid); holes
+/// without room stay as they are.
 FramedHoles frame_small_holes(const Domain2D& domain);
 
 /// Put the framed holes back into an outcome of framed.domain: the hole vertices become nodes,

@@ -278,8 +278,10 @@ namespace {
 /// Grid nodes of the ring of a frame, clockwise (the region lies outside the frame).
 constexpr int kRing[12] = {0, 4, 8, 12, 13, 14, 15, 11, 7, 3, 2, 1};
 
-/// The frame of a 4-segment hole (clockwise) scaled by k about its centre.
-FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, double k) {
+/// The frame of a 4-segment hole (clockwise) scaled by k about its centre; with `round`, its outer
+/// ring on a circle.
+FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, double k,
+                              bool round) {
   FramedHoles::Frame f;
   f.loop = loop;
   const std::array<int, 4> rid = {0, 3, 2, 1};  // the hole counter-clockwise
@@ -295,6 +297,19 @@ FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, d
           (1 - s) * (1 - t) * q[0] + s * (1 - t) * q[1] + s * t * q[2] + (1 - s) * t * q[3];
       f.hole_vertex[std::size_t(4 * v + u)] = -1;
     }
+  if (round) {
+    // The ring on a circle (radial projection, at the ring's mean radius): the coarse pass
+    // keeps every other ring vertex, and with 3 segments a side two of the square ring's four
+    // corners are skipped; the coarse loop cuts them off and the split cells there fold. On a
+    // circle a skipped vertex lies 3.4 % of the radius off its coarse segment (the last resort
+    // alone on 300 random domains: 11 failures with square rings, 6 with round ones).
+    double radius = 0;
+    for (int g : kRing) radius += norm(f.node[std::size_t(g)] - c) / 12.0;
+    for (int g : kRing) {
+      const Vec2 p = f.node[std::size_t(g)];
+      f.node[std::size_t(g)] = c + (radius / norm(p - c)) * (p - c);
+    }
+  }
   const int inner[4] = {5, 6, 10, 9};  // grid (1,1) (2,1) (2,2) (1,2)
   for (int i = 0; i < 4; ++i) {
     f.node[std::size_t(inner[i])] = r[std::size_t(i)];
@@ -321,8 +336,12 @@ FramedHoles frame_small_holes(const Domain2D& domain) {
   for (std::size_t l = 1; l < domain.loops.size(); ++l) {
     const auto& hole = domain.loops[l].points;
     if (hole.size() != 4 || signed_area(hole) >= 0) continue;
-    for (const double k : {3.0, 2.2, 1.6}) {
-      const auto f = make_frame(hole, l, k);
+    // Round rings first (see make_frame), square ones where a round one does not fit (an
+    // elongated hole).
+    for (const auto& [k, round] :
+         {std::pair{3.0, true}, std::pair{3.0, false}, std::pair{2.2, true}, std::pair{2.2, false},
+          std::pair{1.6, true}, std::pair{1.6, false}}) {
+      const auto f = make_frame(hole, l, k, round);
       bool ok = true;
       for (const auto& q : frame_quads())
         ok &= fuzzy::quad_scaled_jacobian({f.node[std::size_t(q[0])], f.node[std::size_t(q[1])],

@@ -277,7 +277,8 @@ TEST(FrontUpdate, SpikesAreRemoved) {
 
 TEST(SubdivisionClosure, FourSegmentHolesGetAFrame) {
   // Every other vertex of a 4-segment hole is 2 points: the hole is wrapped in 8 quads and
-  // the frame's ring (12 segments) stands in for it; unframe puts the hole back.
+  // the frame's ring (12 segments, on a circle where it fits) stands in for it; unframe puts the
+  // hole back.
   Domain2D d;
   d.source = "framed";
   d.loops.push_back(shapes::polygon_loop({{0, 0}, {8, 0}, {8, 8}, {0, 8}}, 1.0, 1));
@@ -286,10 +287,15 @@ TEST(SubdivisionClosure, FourSegmentHolesGetAFrame) {
   const front2d::FramedHoles fr = front2d::frame_small_holes(d);
   ASSERT_EQ(fr.frames.size(), 1u);
   EXPECT_EQ(fr.domain.loops[1].points.size(), 12u);
-  EXPECT_LT(signed_area(fr.domain.loops[1].points), 0);             // still a hole (clockwise)
-  EXPECT_NEAR(domain_area(fr.domain), domain_area(d) - 8.0, 1e-9);  // the ring is 3 x 3
-  // An outcome of the framed domain with no quads: unframe adds the 8 frame quads (area 8) and
-  // the hole's 4 nodes, and makes loop 1 the hole again.
+  EXPECT_LT(signed_area(fr.domain.loops[1].points), 0);  // still a hole (clockwise)
+  // The ring is the 3 x 3 frame's (scaled 3 times) put on a circle about the hole's centre.
+  const double frame_area = domain_area(d) - domain_area(fr.domain);
+  EXPECT_GT(frame_area, 6.0);
+  EXPECT_LT(frame_area, 10.0);  // 12-gon of the mean ring radius 1.76: 8.27
+  for (const Vec2& p : fr.domain.loops[1].points)
+    EXPECT_NEAR(norm(p - Vec2{4, 4}), norm(fr.domain.loops[1].points[0] - Vec2{4, 4}), 1e-9);
+  // An outcome of the framed domain with no quads: unframe adds the 8 frame quads (the area
+  // between hole and ring) and the hole's 4 nodes, and makes loop 1 the hole again.
   front2d::Outcome o;
   for (const auto& l : fr.domain.loops) {
     o.boundary.emplace_back();
@@ -304,10 +310,10 @@ TEST(SubdivisionClosure, FourSegmentHolesGetAFrame) {
   for (const Quad& q : o.quads) {
     const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
                                    o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
-    EXPECT_GT(fuzzy::quad_scaled_jacobian(p), 0.9);
+    EXPECT_GT(fuzzy::quad_scaled_jacobian(p), 0.4);  // corner cells 0.447, side cells 0.9+
     area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
   }
-  EXPECT_NEAR(area, 8.0, 1e-9);
+  EXPECT_NEAR(area, frame_area, 1e-9);
   ASSERT_EQ(o.boundary[1].size(), 4u);
   for (std::size_t i = 0; i < 4; ++i)
     EXPECT_EQ(o.nodes[std::size_t(o.boundary[1][i])], d.loops[1].points[i]);

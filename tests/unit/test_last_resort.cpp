@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -46,15 +48,19 @@ Domain2D random_domain(std::mt19937& rng, double& h) {
   return d;
 }
 
-// Measured 2026-12-18 on the first 300 domains of this sequence: the last resort failed on 217
-// before the flat-corner re-split and the Coons centres of the split cells, on 35 with the
-// re-split alone, on 11 with both (every success a valid mesh of the domain's area). On the 80
-// below it fails on 3. The bound (8) keeps room for small changes; the state before would fail
-// on about 58 of them.
+// Measured 2026-12-18 on the first 300 domains of this sequence (ILA_LAST_RESORT_DOMAINS=300):
+// the last resort failed on 217 of them before the flat-corner re-split, the Coons centres of the
+// split cells, the coarse pass without regeneration and the round frames (with max_regenerations
+// = 0 for that count), and fails on 6 now (every success a valid mesh of the domain's area). On
+// the 80 below it fails on 1. The bound (8) keeps room for small changes; the state before would
+// fail on about 58 of them.
 TEST(LastResort, FinishesAloneOnMostRandomDomains) {
   std::mt19937 rng(7);
   int tried = 0, failed = 0;
-  for (int k = 0; k < 80; ++k) {
+  // ILA_LAST_RESORT_DOMAINS=300 reproduces the measurement above (the bound is for 80).
+  const char* count = std::getenv("ILA_LAST_RESORT_DOMAINS");
+  const int domains = count ? std::atoi(count) : 80;
+  for (int k = 0; k < domains; ++k) {
     double h = 0;
     const Domain2D d = random_domain(rng, h);
     if (d.segment_count() % 2) continue;
@@ -73,6 +79,8 @@ TEST(LastResort, FinishesAloneOnMostRandomDomains) {
       ++failed;  // a clean failure: counted
     }
   }
+  std::fprintf(stderr, "last resort alone: %d of %d domains failed\n", failed, tried);
+  if (count) return;
   EXPECT_GT(tried, 60);
   EXPECT_LE(failed, 8) << "of " << tried;
 }
