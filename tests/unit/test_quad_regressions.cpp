@@ -203,7 +203,7 @@ TEST(QuadRegression, SubdivisionClosureFlatCornersAtASpike) {
 /// segments after 20 regenerations); the last resort left inverted quads: flat split quads at
 /// straight stretches of the boundary (now re-split, swap_flat_boundary_corners) and split cells
 /// folded over boundary vertices off their coarse segments (now Coons centres). Weak but valid:
-/// min scaled Jacobian 0.37, size conformity 39 % (the hole's 2.5-long segments meet 0.4-long
+/// min scaled Jacobian 0.30, size conformity 42 % (the hole's 2.5-long segments meet 0.4-long
 /// ones 1.2 away).
 TEST(QuadRegression, CoarseSquareHoleNearTheBoundary) {
   const std::string path =
