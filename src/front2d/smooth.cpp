@@ -4,6 +4,7 @@
 // (maximise the worst scaled Jacobian of the incident quads). The repair of poor quads (on by
 // default, part of the cleanup) runs only that optimisation, only around quads below a threshold.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -152,7 +153,11 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
   // neighbourhood free to make room. Started at 0.8 directly, the band smoothing below would run
   // over most of the mesh and spread its passes there instead of lifting the band (plate with a
   // hole, --size 0.05592: 0.191 in one stage, 0.509 in four).
-  for (double t = std::min(0.5, below);; t = std::min(below, t + 0.1)) {
+  // Stage k's threshold is 0.5 + 0.1 k (counted, not accumulated: 0.5 + 0.1 + 0.1 + 0.1 is
+  // 0.7999..., which made a fifth stage at 0.8 repeat the fourth's work).
+  const int stages = below > 0.5 ? int(std::ceil((below - 0.5) / 0.1 - 1e-9)) + 1 : 1;
+  for (int k = 0; k < stages; ++k) {
+    const double t = k + 1 == stages ? below : 0.5 + 0.1 * k;
     for (int pass = 0; pass < passes; ++pass) {
       // The free nodes of the quads below the threshold; from the second pass on, also the
       // nodes of the quads around them (a poor quad whose own nodes are on the boundary or
@@ -175,7 +180,6 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
       moves += moved;
       if (moved == 0) break;
     }
-    if (t >= below) break;
   }
   return moves;
 }
