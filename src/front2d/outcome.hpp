@@ -71,11 +71,12 @@ Outcome subdivide_coarse(const Domain2D& fine, const Outcome& coarse);
 /// runs straight through v (a bend the coarse loop cut off at its neighbour), that quad has a
 /// 180-degree corner at v, scaled Jacobian 0, and v is fixed, so no untangling can mend it. Each
 /// such quad and its neighbour across an edge opposite v form a hexagon, re-split along the
-/// diagonal from v: v gets an interior edge. A swap is kept only when every corner of the two new
-/// quads at a boundary node is convex (scaled Jacobian > 0.05); a flat corner left at an interior
-/// node (the old centre, between two edge midpoints) is the untangling's job. Deterministic
-/// (quad order). Returns the number of swaps. (Found on the random star of
-/// QuadRegression.SubdivisionClosureFlatBoundaryCorner.)
+/// diagonal from v: v gets an interior edge. That re-split is kept only when every corner of the
+/// two new quads at a boundary node is convex (scaled Jacobian > 0.05); a flat corner left at an
+/// interior node (the old centre, between two edge midpoints) is the untangling's job. When no
+/// neighbour allows it (both quads at a spike of the boundary), the hexagon gets the best valid
+/// close_hexagon fill (three quads around a new node). Deterministic (quad order). Returns the
+/// number of re-splits. (QuadRegression.SubdivisionClosureFlatBoundaryCorner, ...AtASpike.)
 std::size_t swap_flat_boundary_corners(Mesh& mesh);
 
 }  // namespace ila::front2d

@@ -20,14 +20,29 @@ namespace {
 
 using namespace ila;
 
+/// The domain of a JSON polygon text, its boundary split with `size` (as the CLI reads a file).
+Domain2D read_json(const std::string& name, const std::string& json, const SizeFunction& size) {
+  const auto path = std::filesystem::temp_directory_path() / (name + ".json");
+  std::ofstream(path) << json;
+  const Domain2D domain = read_geometry_2d(path.string(), size);
+  std::filesystem::remove(path);
+  return domain;
+}
+
+/// The quality report of a mesh of d, checked to be valid and to cover d's area.
+QualityReport expect_valid_cover(const Domain2D& d, const Mesh& mesh) {
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  return rep;
+}
+
 /// Meshes a JSON polygon at constant size h with the given options, as the CLI and the fuzz
 /// target do; returns the quality report of the result (throws MeshingError on failure).
 QualityReport mesh_json(const std::string& name, const std::string& json, double h,
                         const QuadOptions& opt, double* expected_area) {
-  const auto path = std::filesystem::temp_directory_path() / (name + ".json");
-  std::ofstream(path) << json;
-  const Domain2D domain = read_geometry_2d(path.string(), [h](Vec2) { return h; });
-  std::filesystem::remove(path);
+  const Domain2D domain = read_json(name, json, [h](Vec2) { return h; });
   FieldsConfig cfg;
   cfg.size = {FieldSpec::Kind::Constant, h, {}, {}};
   const Fields fields = Fields::from_boundary(domain, cfg);
@@ -74,10 +89,7 @@ TEST(QuadRegression, SewnSubLoopLeftSpikeInPinchedLoop) {
   opt.validate = true;  // the winding and spike checks run between steps
   const QuadResult r = mesh_quad(d, Fields::constant(1.0, bounding_box(d), 2), opt);
   EXPECT_FALSE(r.stats.subdivision_closure) << "the ILA front itself must finish here";
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(r.mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  expect_valid_cover(d, r.mesh);
   double worst = 1;
   for (const Quad& q : r.mesh.quads)
     worst = std::min(
@@ -115,19 +127,12 @@ TEST(QuadRegression, GradedRibbonAroundFourSegmentHole) {
       ",[2.049515566049,-3.216941869559],[2,-3],[2.049515566049,-2.783058130441],[2.188255099071,"
       "-2.609084258766],[2.388739533022,-2.512536043909],[2.611260466978,-2.512536043909],[2.8117"
       "44900929,-2.609084258766],[2.950484433951,-2.783058130441]]]}";
-  const auto path = std::filesystem::temp_directory_path() / "graded_ribbon.json";
-  std::ofstream(path) << json;
-  auto size = [](Vec2 p) { return 1.0 + (p.x + 10) / 20; };
-  const Domain2D d = read_geometry_2d(path.string(), size);
-  std::filesystem::remove(path);
+  const Domain2D d = read_json("graded_ribbon", json, [](Vec2 p) { return 1.0 + (p.x + 10) / 20; });
   FieldsConfig cfg;
   cfg.size.kind = FieldSpec::Kind::Expression;
   cfg.size.expression = "1+(x+10)/20";
   const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 1.0);
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(mesh_quad(d, f, QuadOptions{}).mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  expect_valid_cover(d, mesh_quad(d, f, QuadOptions{}).mesh);
 }
 
 /// Found by QuadProperties.SkippingUnchangedFailuresGivesTheSameRun (case 82 of a 2000-case run,
@@ -143,10 +148,7 @@ TEST(QuadRegression, SubdivisionClosureFlatBoundaryCorner) {
   const QuadResult r = mesh_quad(d, Fields::constant(0.4, bounding_box(d), 2), QuadOptions{});
   EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
   EXPECT_GT(r.stats.flat_corner_swaps, 0u);
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(r.mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  const QualityReport rep = expect_valid_cover(d, r.mesh);
   EXPECT_GT(rep.scaled_jacobian.min, 0.3);
 }
 
@@ -177,21 +179,15 @@ TEST(QuadRegression, SubdivisionClosureFlatCornersAtASpike) {
       "645],[5.34603914513,-2.72394299844],[4.6620633633,-1.15291457268]],\"holes\":[[[2.5,0.5],["
       "2.0,0.0],[1.5,0.5],[2.0,1.0]],[[-0.25,-2.0],[-0.625,-2.64951905284],[-1.375,-2.649519052"
       "84],[-1.75,-2.0],[-1.375,-1.35048094716],[-0.625,-1.35048094716]]]}";
-  const auto path = std::filesystem::temp_directory_path() / "flat_corners_spike.json";
-  std::ofstream(path) << json;
-  auto size = [](Vec2 p) { return 0.8 * (1.0 + (p.x + 10) / 20); };
-  const Domain2D d = read_geometry_2d(path.string(), size);
-  std::filesystem::remove(path);
+  const Domain2D d =
+      read_json("flat_corners_spike", json, [](Vec2 p) { return 0.8 * (1.0 + (p.x + 10) / 20); });
   FieldsConfig cfg;
   cfg.size.kind = FieldSpec::Kind::Expression;
   cfg.size.expression = "0.8*(1+(x+10)/20)";
   const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 0.8);
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
   EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(r.mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  const QualityReport rep = expect_valid_cover(d, r.mesh);
   EXPECT_GT(rep.scaled_jacobian.min, 0.3);
 }
 
@@ -212,10 +208,7 @@ TEST(QuadRegression, CoarseSquareHoleNearTheBoundary) {
   const Fields f = Fields::from_boundary(d, FieldsConfig{});
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
   EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(r.mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  const QualityReport rep = expect_valid_cover(d, r.mesh);
   EXPECT_GT(rep.scaled_jacobian.min, 0.2);
 }
 
