@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <deque>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -36,15 +36,17 @@ class NodeQuads {
 
   /// `nodes` empty lists (anything held before is dropped).
   void assign(std::size_t nodes) {
-    inline_.assign(nodes, {});
-    count_.assign(nodes, 0);
+    chunks_.clear();
+    count_.clear();
     spill_.clear();
+    for (std::size_t v = 0; v < nodes; ++v) add_node();
   }
   /// Number of nodes.
   std::size_t size() const { return count_.size(); }
   /// Append an empty list (a new node).
   void add_node() {
-    inline_.emplace_back();
+    if ((count_.size() & kChunkMask) == 0)
+      chunks_.push_back(std::make_unique<std::array<Index, kInline>[]>(kChunk));
     count_.push_back(0);
   }
   /// The list of node v.
@@ -53,7 +55,7 @@ class NodeQuads {
       const std::vector<Index>& l = spill_.at(Index(v));
       return {l.data(), l.data() + l.size()};
     }
-    const Index* b = inline_[v].data();
+    const Index* b = slot(v).data();
     return {b, b + count_[v]};
   }
   /// Append q to the list of node v.
@@ -62,10 +64,10 @@ class NodeQuads {
     if (c == kSpilled) {
       spill_[Index(v)].push_back(q);
     } else if (c < kInline) {
-      inline_[v][c++] = q;
+      slot(v)[c++] = q;
     } else {
       std::vector<Index>& l = spill_[Index(v)];
-      l.assign(inline_[v].begin(), inline_[v].end());
+      l.assign(slot(v).begin(), slot(v).end());
       l.push_back(q);
       c = kSpilled;
     }
@@ -78,7 +80,7 @@ class NodeQuads {
       l.erase(std::find(l.begin(), l.end(), q));
       return;
     }
-    Index* b = inline_[v].data();
+    Index* b = slot(v).data();
     Index* e = b + c;
     Index* at = std::find(b, e, q);
     std::copy(at + 1, e, at);
@@ -88,7 +90,17 @@ class NodeQuads {
  private:
   static constexpr std::uint8_t kInline = 6;             ///< ids held in place
   static constexpr std::uint8_t kSpilled = 255;          ///< count_ of a list kept in spill_
-  std::deque<std::array<Index, kInline>> inline_;        ///< in-place lists (stable on add_node)
+  static constexpr unsigned kChunkBits = 12;             ///< 4096 lists per chunk
+  static constexpr std::size_t kChunk = std::size_t(1) << kChunkBits;  ///< lists per chunk
+  static constexpr std::size_t kChunkMask = kChunk - 1;                ///< v's place in its chunk
+  /// In-place lists in fixed chunks: stable on add_node (views stay valid), and indexed by a
+  /// shift and a mask. A std::deque did the same, but its iterator arithmetic was not inlined
+  /// and cost 7 % of the plate at 100k quads.
+  std::vector<std::unique_ptr<std::array<Index, kInline>[]>> chunks_;
+  /// In-place list of node v.
+  std::array<Index, kInline>& slot(std::size_t v) const {
+    return chunks_[v >> kChunkBits][v & kChunkMask];
+  }
   std::vector<std::uint8_t> count_;                      ///< ids in place, or kSpilled
   std::unordered_map<Index, std::vector<Index>> spill_;  ///< lists longer than kInline
 };

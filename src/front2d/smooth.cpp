@@ -43,11 +43,6 @@ struct NodeMover {
     for (Index q : around[v]) w = std::min(w, sj(q));
     return w;
   }
-  double mean(std::size_t v) const {
-    double m = 0;
-    for (Index q : around[v]) m += sj(q);
-    return m / double(around[v].size());
-  }
   /// Guarded Laplacian: area-weighted mean of the centroids of the surrounding quads (does not
   /// pull nodes across concave neighbourhoods as edge averaging can), kept when the worst quad
   /// around the node does not get worse.
@@ -82,11 +77,21 @@ struct NodeMover {
         if (norm(d) > norm(far)) far = d;
       }
     const Vec2 e1 = 0.35 * far;
-    auto score = [&](Vec2 p) {
+    // Bounded score (fuzzy::Floor): the mean is at most 1, so once 3 + worst-so-far + 1e-3 is
+    // below the floor the point cannot win and the remaining quads are skipped. Otherwise the
+    // value is the one of 3 + worst(v) + 1e-3 * mean(v), bit for bit (same sum, same order).
+    auto score = [&](Vec2 p, const fuzzy::Floor& floor) {
       mesh.nodes[v] = {p.x, p.y, old.z};
-      return 3.0 + worst(v) + 1e-3 * mean(v);
+      double w = 1, m = 0;
+      for (Index q : around[v]) {
+        const double s = sj(q);
+        w = std::min(w, s);
+        if (3.0 + w + 1e-3 < floor.value) return 0.0;
+        m += s;
+      }
+      return 3.0 + w + 1e-3 * (m / double(around[v].size()));
     };
-    const double s0 = score(xy(old));
+    const double s0 = score(xy(old), fuzzy::Floor{});
     fuzzy::LocalFrame frame{xy(old), e1, perp(e1)};
     fuzzy::GridOptions go;
     go.points = 7;
