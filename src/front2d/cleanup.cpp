@@ -254,18 +254,21 @@ class Cleaner {
           for (Index w : m_.quads[std::size_t(q)])
             if (norm(P(w) - old) > norm(far)) far = P(w) - old;
         const Vec2 e1 = 0.5 * far;
-        auto score = [&](Vec2 p) {
+        // Bounded (fuzzy::Floor): the mean is at most 1, so a point whose worst-so-far plus
+        // 3 + 1e-3 is below the floor cannot win; the value is otherwise the same bit for bit.
+        auto score = [&](Vec2 p, const fuzzy::Floor& floor) {
           m_.nodes[std::size_t(v)].x = p.x;
           m_.nodes[std::size_t(v)].y = p.y;
           double w = 1, mean = 0;
           for (Index q : around_[std::size_t(v)]) {
             const double s = sj(q);
             w = std::min(w, s);
+            if (3.0 + w + 1e-3 < floor.value) return 0.0;
             mean += s;
           }
           return 3.0 + w + 1e-3 * mean / double(around_[std::size_t(v)].size());
         };
-        const double before = score(old);
+        const double before = score(old, fuzzy::Floor{});
         fuzzy::LocalFrame frame{old, e1, perp(e1)};
         fuzzy::GridOptions go;
         go.points = 9;
