@@ -39,6 +39,8 @@ struct QuadArgs {
   bool validate = false;                  ///< --validate: run validators between steps
   bool no_cleanup = false;                ///< --no-cleanup: skip the topological cleanup
   double repair_below = 0.8;              ///< --repair-below X: repair quads below X (0 = off)
+  int grid_points = QuadOptions{}.grid_points;            ///< --grid-points N (section 3.5 (3a))
+  int grid_refinements = QuadOptions{}.grid_refinements;  ///< --grid-refinements N
   bool no_fallback = false;               ///< --no-fallback: fail where the ILA front sticks
 };
 
@@ -193,6 +195,20 @@ Command add_quad(CLI::App& root, const Common& common) {
                    "below X to raise the worst quad around them (guarded, local; 0 = off)")
       ->default_val(0.8)
       ->check(CLI::Range(0.0, 1.0));
+  c.sub
+      ->add_option("--grid-points", a->grid_points,
+                   "Points per axis of the fuzzy placement's xi-eta grid (odd)")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 201) & CLI::Validator(
+                                       [](std::string& s) {
+                                         return std::stoi(s) % 2 ? "" : "must be odd";
+                                       },
+                                       "ODD"));
+  c.sub
+      ->add_option("--grid-refinements", a->grid_refinements,
+                   "Zoom-ins of the grid around its best point (each to the neighbouring cells)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 8));
   c.sub->add_flag("--validate", a->validate, "Check the front and mesh after every step (slow)");
   c.run = [a, &common]() -> int {
     const auto t0 = std::chrono::steady_clock::now();
@@ -215,6 +231,8 @@ Command add_quad(CLI::App& root, const Common& common) {
     opt.validate = a->validate;
     opt.cleanup = !a->no_cleanup;
     opt.repair_below = a->repair_below;
+    opt.grid_points = a->grid_points;
+    opt.grid_refinements = a->grid_refinements;
     opt.fallback = !a->no_fallback;
     opt.max_elements = a->max_elements;
     std::string trace_text;
@@ -284,6 +302,7 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"regenerations", st.regenerations},
           {"subdivision_closure", st.subdivision_closure},
           {"flat_corner_swaps", st.flat_corner_swaps},
+          {"last_resort_attempts", st.last_resort_attempts},
           {"removed_by_regeneration", st.removed},
           {"cleanup",
            {{"enabled", !a->no_cleanup},

@@ -72,6 +72,8 @@ struct QuadStats {
   std::size_t cleanup_splits = 0;     ///< valence >= 5 nodes split by the cleanup
   bool subdivision_closure = false;   ///< the run finished by the last resort (coarse ILA + split)
   std::size_t flat_corner_swaps = 0;  ///< last resort: flat split quads at boundary nodes re-split
+  int last_resort_attempts = 0;       ///< last resort: attempts made (1: 4-segment holes framed,
+                                      ///< 2: 6-segment ones too); 0 when not used
 };
 
 /// Result of a run: the mesh (planar, counter-clockwise quads, boundary segments tagged by curve)

@@ -64,6 +64,75 @@ Mesh assemble(const Domain2D& d, const Outcome& o) {
   return m;
 }
 
+
+/// One attempt of the last resort (docs/algorithm.md "Closure and regeneration"): the holes of
+/// `frame_sizes` segments framed, ILA at twice the size on every other boundary vertex, the
+/// leftovers triangulated, everything split (subdivide_coarse), the flat boundary corners
+/// re-split and the split untangled. Throws MeshingError (after `primary`, the front's own
+/// failure) when a piece fails or an inverted quad is left; with `dump`, the state goes to
+/// first.on_failure then. Runs in the caller's TBB arena.
+QuadResult subdivision_closure(const Domain2D& domain, const Fields& fields,
+                               const QuadOptions& first, const QuadOptions& options,
+                               const std::string& primary,
+                               const std::vector<std::size_t>& frame_sizes, bool dump) {
+  const front2d::FramedHoles framed = front2d::frame_small_holes(domain, frame_sizes);
+  Domain2D aligned = front2d::align_for_coarsening(framed.domain);
+  const Domain2D coarse = front2d::coarsen(aligned);
+  // Every other vertex of a 4-segment loop is 2 points, no polygon: the coarse pass would mesh
+  // over that hole (or outward from it) and fail later with a confusing message.
+  for (const auto& l : coarse.loops)
+    if (l.points.size() < 3)
+      throw MeshingError(primary + "; the subdivision closure cannot coarsen a loop of " +
+                         std::to_string(2 * l.points.size()) + " segments");
+  // The coarse pass does not regenerate: what it cannot close is triangulated and split anyway,
+  // and regenerated coarse quads fold more often after the split (the last resort alone on the
+  // 300 random domains of tests/unit/test_last_resort.cpp: 22 failures with the automatic
+  // regeneration limit, 17 with 3, 11 with none).
+  QuadOptions coarse_opt = first;
+  coarse_opt.max_regenerations = 0;
+  const Outcome c = front2d::run_front(coarse, fields, coarse_opt, 2.0, true);
+  if (std::getenv("ILA_DEBUG")) {
+    double a = 0;
+    for (const Quad& q : c.quads)
+      a += 0.5 * cross(c.nodes[std::size_t(q[2])] - c.nodes[std::size_t(q[0])],
+                       c.nodes[std::size_t(q[3])] - c.nodes[std::size_t(q[1])]);
+    std::fprintf(stderr, "coarse: %zu quads area %g of %g, %zu leftover\n", c.quads.size(), a,
+                 domain_area(coarse), c.leftover.size());
+  }
+  Outcome o;
+  try {
+    o = front2d::subdivide_coarse(aligned, c);
+    front2d::unframe(framed, domain, o);
+    for (const auto& f : framed.frames) aligned.loops[f.loop] = domain.loops[f.loop];
+  } catch (const MeshingError& e2) {
+    if (dump && options.on_failure) {
+      Outcome partial = c;
+      std::vector<std::vector<Vec2>> loops;
+      for (const auto& l : c.leftover) {
+        loops.emplace_back();
+        for (Index n : l) loops.back().push_back(c.nodes[std::size_t(n)]);
+      }
+      options.on_failure(assemble(coarse, partial), loops);
+    }
+    throw MeshingError(primary + "; the subdivision closure failed too: " + e2.what());
+  }
+  QuadResult r;
+  r.mesh = assemble(aligned, o);
+  r.stats = o.stats;
+  o = Outcome();  // the mesh holds everything now
+  // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
+  // smoothing of the interior nodes (each accepted move raises the local minimum).
+  r.stats.flat_corner_swaps = front2d::swap_flat_boundary_corners(r.mesh);
+  untangle_quads(r.mesh, 20);
+  if (min_scaled_jacobian(r.mesh) <= 0) {
+    if (dump && options.on_failure) options.on_failure(r.mesh, {});
+    throw MeshingError(domain.source +
+                       ": the subdivision closure left an inverted quad that smoothing cannot "
+                       "untangle (a boundary bend sharper than its segments can follow)");
+  }
+  return r;
+}
+
 }  // namespace
 
 QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options) {
@@ -73,8 +142,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
                      std::to_string(domain.segment_count()) +
                      "); an all-quad mesh needs an even one");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-  Outcome o;
-  Domain2D aligned = domain;  // the domain as the outcome's boundary runs (rotated loops)
+  QuadResult r;
   arena.execute([&] {
     // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
     // its own pieces fail.
@@ -82,73 +150,31 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     if (options.fallback) first.on_failure = nullptr;  // else the stuck front is the state to dump
     try {
       if (options.last_resort_only) throw MeshingError(domain.source + ": last resort only");
-      o = front2d::run_front(domain, fields, first);
+      const Outcome o = front2d::run_front(domain, fields, first);
+      r.mesh = assemble(domain, o);
+      r.stats = o.stats;
     } catch (const MeshingError& e) {
       if (!options.fallback) throw;
       if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
-      // Last resort: ILA at twice the size on every other boundary vertex, leftovers
-      // triangulated, everything split (see subdivide_coarse).
-      // 4-segment holes get a frame of 8 quads first (every other vertex of 4 is no polygon).
-      const front2d::FramedHoles framed = front2d::frame_small_holes(domain);
-      aligned = front2d::align_for_coarsening(framed.domain);
-      const Domain2D coarse = front2d::coarsen(aligned);
-      // Every other vertex of a 4-segment loop is 2 points, no polygon: the coarse pass would
-      // mesh over that hole (or outward from it) and fail later with a confusing message.
-      for (const auto& l : coarse.loops)
-        if (l.points.size() < 3)
-          throw MeshingError(std::string(e.what()) +
-                             "; the subdivision closure cannot coarsen a loop of " +
-                             std::to_string(2 * l.points.size()) + " segments");
-      // The coarse pass does not regenerate: what it cannot close is triangulated and split
-      // anyway, and regenerated coarse quads fold more often after the split (the last resort
-      // alone on the 300 random domains of tests/unit/test_last_resort.cpp: 22 failures with
-      // the automatic regeneration limit, 17 with 3, 11 with none).
-      QuadOptions coarse_opt = first;
-      coarse_opt.max_regenerations = 0;
-      const Outcome c = front2d::run_front(coarse, fields, coarse_opt, 2.0, true);
-      if (std::getenv("ILA_DEBUG")) {
-        double a = 0;
-        for (const Quad& q : c.quads)
-          a += 0.5 * cross(c.nodes[std::size_t(q[2])] - c.nodes[std::size_t(q[0])],
-                           c.nodes[std::size_t(q[3])] - c.nodes[std::size_t(q[1])]);
-        std::fprintf(stderr, "coarse: %zu quads area %g of %g, %zu leftover\n", c.quads.size(), a,
-                     domain_area(coarse), c.leftover.size());
-      }
-      try {
-        o = front2d::subdivide_coarse(aligned, c);
-        front2d::unframe(framed, domain, o);
-        for (const auto& f : framed.frames) aligned.loops[f.loop] = domain.loops[f.loop];
-      } catch (const MeshingError& e2) {
-        if (options.on_failure) {
-          Outcome partial = c;
-          std::vector<std::vector<Vec2>> loops;
-          for (const auto& l : c.leftover) {
-            loops.emplace_back();
-            for (Index n : l) loops.back().push_back(c.nodes[std::size_t(n)]);
-          }
-          options.on_failure(assemble(coarse, partial), loops);
+      // The last resort, in two attempts: 4-segment holes framed (every other vertex of 4 is no
+      // polygon), then 6-segment ones too (every other vertex of 6 is a triangle whose sides
+      // cut the skipped vertices off by half a segment). On the 300 random domains of
+      // tests/unit/test_last_resort.cpp the first alone fails on 6, the second alone on 2, both
+      // in turn on the same 2; the first is kept first because the second alone fails where it
+      // finishes (QuadRegression.SubdivisionClosureFlatCornersAtASpike).
+      const std::vector<std::vector<std::size_t>> attempts = {{4}, {4, 6}};
+      for (std::size_t k = 0; k < attempts.size(); ++k) {
+        try {
+          r = subdivision_closure(domain, fields, first, options, e.what(), attempts[k],
+                                  k + 1 == attempts.size());
+          r.stats.last_resort_attempts = int(k + 1);
+          break;
+        } catch (const MeshingError&) {
+          if (k + 1 == attempts.size()) throw;
         }
-        throw MeshingError(std::string(e.what()) +
-                           "; the subdivision closure failed too: " + e2.what());
       }
     }
   });
-  QuadResult r;
-  r.mesh = assemble(aligned, o);
-  r.stats = o.stats;
-  o = Outcome();  // the mesh holds everything now: free the outcome before the cleanup
-  if (r.stats.subdivision_closure) {
-    // Near sharp boundary bends a split quad can come out inverted: untangle by guarded
-    // smoothing of the interior nodes (each accepted move raises the local minimum).
-    auto worst = [&] { return min_scaled_jacobian(r.mesh); };
-    r.stats.flat_corner_swaps = front2d::swap_flat_boundary_corners(r.mesh);
-    untangle_quads(r.mesh, 20);
-    if (worst() <= 0 && options.on_failure) options.on_failure(r.mesh, {});
-    if (worst() <= 0)
-      throw MeshingError(domain.source +
-                         ": the subdivision closure left an inverted quad that smoothing cannot "
-                         "untangle (a boundary bend sharper than its segments can follow)");
-  }
   if (options.cleanup) {
     const CleanupStats cs = cleanup_quads(r.mesh);
     r.stats.cleanup_doublets = cs.doublets;

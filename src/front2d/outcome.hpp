@@ -32,24 +32,31 @@ Outcome run_front(const Domain2D& domain, const Fields& fields, const QuadOption
 /// their shape.
 Domain2D align_for_coarsening(const Domain2D& domain);
 
-/// The 4-segment holes of a domain, each wrapped in a frame of eight quads (the 3 x 3 grid minus
-/// its centre cell), for the coarse pass: every other vertex of a 4-segment loop is 2 points
-/// (no polygon), but of the frame's outer ring of 12 it is a hexagon.
+/// The small holes of a domain (4 and 6 segments), each wrapped in a frame of 2k quads for the
+/// coarse pass: every other vertex of a 4-segment loop is 2 points (no polygon), of a 6-segment
+/// one a triangle whose sides cut the skipped vertices off by half a segment (the split cells
+/// there fold: all 6 failures of the last resort alone on 300 random domains had one). The
+/// frame's outer ring has 3k segments (every other vertex: a hexagon or a 9-gon). For k = 4 it
+/// is the 3 x 3 grid minus its centre cell.
 struct FramedHoles {
-  Domain2D domain;  ///< the input with each framed hole replaced by its ring (12 segments)
-  /// One frame: which loop, its 16 grid nodes (u fastest; the 4 inner ones are the hole's).
+  Domain2D domain;  ///< the input with each framed hole replaced by its ring (3k segments)
+  /// One frame of a k-segment hole: ring nodes, then hole nodes, and the quads between them.
   struct Frame {
-    std::size_t loop = 0;             ///< index of the hole loop
-    std::array<Vec2, 16> node;        ///< grid node (u, v) at 4 v + u
-    std::array<int, 16> hole_vertex;  ///< vertex of the hole loop, or -1
+    std::size_t loop = 0;                   ///< index of the hole loop
+    std::size_t ring = 0;                   ///< ring nodes (3k): the first `ring` of `node`
+    std::vector<Vec2> node;                 ///< ring (counter-clockwise), then the hole (ccw)
+    std::vector<int> hole_vertex;           ///< per node: its vertex of the hole loop, or -1
+    std::vector<std::array<int, 4>> quads;  ///< the 2k frame quads (node indices, ccw)
   };
   std::vector<Frame> frames;  ///< one per framed hole
 };
 
-/// Frame every 4-segment hole that has room (its ring, scaled 3, 2.2 or 1.6 times about the
-/// hole's centre, on a circle or else square, crosses no loop and its quads are valid); holes
-/// without room stay as they are.
-FramedHoles frame_small_holes(const Domain2D& domain);
+/// Frame every hole of `sizes` segments (4 and/or 6) that has room (its ring, scaled 3, 2.2 or
+/// 1.6 times about the hole's centre, on a circle or else polygonal, crosses no loop, keeps a
+/// gap of 1.5 ring segments to the others where it can, and its quads are valid); holes without
+/// room stay as they are.
+FramedHoles frame_small_holes(const Domain2D& domain,
+                              const std::vector<std::size_t>& sizes = {4, 6});
 
 /// Put the framed holes back into an outcome of framed.domain: the hole vertices become nodes,
 /// the frame quads are added, and the framed loops' boundary is the original holes' again.

@@ -275,80 +275,86 @@ std::size_t swap_flat_boundary_corners(Mesh& mesh) {
 
 namespace {
 
-/// Grid nodes of the ring of a frame, clockwise (the region lies outside the frame).
-constexpr int kRing[12] = {0, 4, 8, 12, 13, 14, 15, 11, 7, 3, 2, 1};
-
-/// The frame of a 4-segment hole (clockwise) scaled by k about its centre; with `round`, its outer
-/// ring on a circle.
-FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, double k,
+/// The frame of a k-segment hole (clockwise) scaled by `scale` about its centre; with `round`,
+/// its outer ring on a circle. Hole vertex j (counter-clockwise) r_j gets the ring corner Q_j =
+/// c + scale (r_j - c); each side Q_j Q_j+1 carries two more ring nodes at its thirds. Quads: a
+/// corner quad (B_3j-1, B_3j, B_3j+1, r_j) at each hole vertex and a side quad (B_3j+1, B_3j+2,
+/// r_j+1, r_j) along each hole segment (for k = 4: the 3 x 3 grid minus its centre).
+FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, double scale,
                               bool round) {
+  const int k = int(hole.size());
   FramedHoles::Frame f;
   f.loop = loop;
-  const std::array<int, 4> rid = {0, 3, 2, 1};  // the hole counter-clockwise
-  std::array<Vec2, 4> r;
-  for (int i = 0; i < 4; ++i) r[std::size_t(i)] = hole[std::size_t(rid[std::size_t(i)])];
-  const Vec2 c = 0.25 * (r[0] + r[1] + r[2] + r[3]);
-  std::array<Vec2, 4> q;
-  for (int i = 0; i < 4; ++i) q[std::size_t(i)] = c + k * (r[std::size_t(i)] - c);
-  for (int v = 0; v < 4; ++v)
-    for (int u = 0; u < 4; ++u) {
-      const double s = u / 3.0, t = v / 3.0;
-      f.node[std::size_t(4 * v + u)] =
-          (1 - s) * (1 - t) * q[0] + s * (1 - t) * q[1] + s * t * q[2] + (1 - s) * t * q[3];
-      f.hole_vertex[std::size_t(4 * v + u)] = -1;
-    }
+  f.ring = std::size_t(3 * k);
+  std::vector<Vec2> r(hole.size());
+  std::vector<int> rid(hole.size());
+  for (int j = 0; j < k; ++j) {
+    rid[std::size_t(j)] = (k - j) % k;  // the hole counter-clockwise
+    r[std::size_t(j)] = hole[std::size_t(rid[std::size_t(j)])];
+  }
+  Vec2 c{0, 0};
+  for (const Vec2& p : r) c = c + (1.0 / k) * p;
+  for (int j = 0; j < k; ++j) {
+    const Vec2 q0 = c + scale * (r[std::size_t(j)] - c);
+    const Vec2 q1 = c + scale * (r[std::size_t((j + 1) % k)] - c);
+    for (int t = 0; t < 3; ++t) f.node.push_back(q0 + (t / 3.0) * (q1 - q0));
+  }
   if (round) {
     // The ring on a circle (radial projection, at the ring's mean radius): the coarse pass
-    // keeps every other ring vertex, and with 3 segments a side two of the square ring's four
+    // keeps every other ring vertex, and with 3 segments a side two of a square ring's four
     // corners are skipped; the coarse loop cuts them off and the split cells there fold. On a
-    // circle a skipped vertex lies 3.4 % of the radius off its coarse segment (the last resort
-    // alone on 300 random domains: 11 failures with square rings, 6 with round ones).
+    // circle a skipped vertex of the 12-ring lies 3.4 % of the radius off its coarse segment
+    // (the last resort alone on 300 random domains: 11 failures with square rings, 6 with
+    // round ones).
     double radius = 0;
-    for (int g : kRing) radius += norm(f.node[std::size_t(g)] - c) / 12.0;
-    for (int g : kRing) {
-      const Vec2 p = f.node[std::size_t(g)];
-      f.node[std::size_t(g)] = c + (radius / norm(p - c)) * (p - c);
-    }
+    for (const Vec2& p : f.node) radius += norm(p - c) / double(f.ring);
+    for (Vec2& p : f.node) p = c + (radius / norm(p - c)) * (p - c);
   }
-  const int inner[4] = {5, 6, 10, 9};  // grid (1,1) (2,1) (2,2) (1,2)
-  for (int i = 0; i < 4; ++i) {
-    f.node[std::size_t(inner[i])] = r[std::size_t(i)];
-    f.hole_vertex[std::size_t(inner[i])] = rid[std::size_t(i)];
+  f.hole_vertex.assign(f.ring, -1);
+  for (int j = 0; j < k; ++j) {
+    f.node.push_back(r[std::size_t(j)]);
+    f.hole_vertex.push_back(rid[std::size_t(j)]);
+  }
+  const int n = 3 * k;
+  auto B = [n](int i) { return ((i % n) + n) % n; };
+  for (int j = 0; j < k; ++j) {
+    const int rj = n + j, rn = n + (j + 1) % k;
+    f.quads.push_back({B(3 * j - 1), B(3 * j), B(3 * j + 1), rj});
+    f.quads.push_back({B(3 * j + 1), B(3 * j + 2), rn, rj});
   }
   return f;
 }
 
-/// The frame's 8 quads (grid node indices, counter-clockwise).
-std::vector<std::array<int, 4>> frame_quads() {
-  std::vector<std::array<int, 4>> qs;
-  for (int v = 0; v < 3; ++v)
-    for (int u = 0; u < 3; ++u)
-      if (u != 1 || v != 1) qs.push_back({4 * v + u, 4 * v + u + 1, 4 * v + u + 5, 4 * v + u + 4});
-  return qs;
-}
-
 }  // namespace
 
-FramedHoles frame_small_holes(const Domain2D& domain) {
+/// Smallest gap between a frame's ring and the other loops and rings, in ring segments.
+constexpr double kFrameGap = 1.5;
+
+FramedHoles frame_small_holes(const Domain2D& domain, const std::vector<std::size_t>& sizes) {
   FramedHoles out;
   out.domain = domain;
   std::vector<std::vector<Vec2>> rings;  // rings placed so far (closed polylines)
   for (std::size_t l = 1; l < domain.loops.size(); ++l) {
     const auto& hole = domain.loops[l].points;
-    if (hole.size() != 4 || signed_area(hole) >= 0) continue;
-    // Round rings first (see make_frame), square ones where a round one does not fit (an
+    if (hole.size() != 4 && hole.size() != 6) continue;  // (make_frame's quads need k >= 4)
+    if (std::find(sizes.begin(), sizes.end(), hole.size()) == sizes.end()) continue;
+    if (signed_area(hole) >= 0) continue;
+    // Round rings first (see make_frame), polygonal ones where a round one does not fit (an
     // elongated hole).
-    for (const auto& [k, round] :
-         {std::pair{3.0, true}, std::pair{3.0, false}, std::pair{2.2, true}, std::pair{2.2, false},
-          std::pair{1.6, true}, std::pair{1.6, false}}) {
+    // A frame without the gap comes last: a 4-segment hole without one cannot be coarsened.
+    for (int t = 0; t < 12; ++t) {
+      const double k = t % 6 < 2 ? 3.0 : t % 6 < 4 ? 2.2 : 1.6;
+      const bool round = t % 2 == 0;
+      const double gap = t < 6 ? kFrameGap : 0.0;
       const auto f = make_frame(hole, l, k, round);
       bool ok = true;
-      for (const auto& q : frame_quads())
+      for (const auto& q : f.quads)
         ok &= fuzzy::quad_scaled_jacobian({f.node[std::size_t(q[0])], f.node[std::size_t(q[1])],
                                            f.node[std::size_t(q[2])], f.node[std::size_t(q[3])]}) >
               0.2;
+      // The ring as the domain's hole loop: clockwise (the region lies outside the frame).
       std::vector<Vec2> ring;
-      for (int g : kRing) ring.push_back(f.node[std::size_t(g)]);
+      for (std::size_t j = f.ring; j-- > 0;) ring.push_back(f.node[j]);
       // The ring must lie in the region: inside the outer loop, outside every other hole and
       // frame, crossing none of their segments.
       for (const Vec2& p : ring) ok &= point_in_polygon(domain.loops[0].points, p);
@@ -356,14 +362,25 @@ FramedHoles frame_small_holes(const Domain2D& domain) {
       for (std::size_t m = 0; m < domain.loops.size(); ++m)
         if (m != l) others.push_back(&domain.loops[m].points);
       for (const auto& r : rings) others.push_back(&r);
+      // And keep a gap of `gap` ring segments to them: the coarse pass meshes that gap at
+      // twice the size, and a gap narrower than its elements folds (two scale-3 frames almost
+      // touching in a random domain of tests/unit/test_last_resort.cpp).
+      double seg = 0;
+      for (std::size_t j = 0; j < ring.size(); ++j)
+        seg += norm(ring[(j + 1) % ring.size()] - ring[j]) / double(ring.size());
+      const double gap2 = gap * gap * seg * seg;
       for (const auto* o : others) {
         if (!ok) break;
         if (o != &domain.loops[0].points)
           for (const Vec2& p : *o) ok &= !point_in_polygon(ring, p);
         for (std::size_t i = 0; i < o->size() && ok; ++i)
-          for (std::size_t j = 0; j < 12 && ok; ++j)
-            ok &= !geom::segments_intersect((*o)[i], (*o)[(i + 1) % o->size()], ring[j],
-                                            ring[(j + 1) % 12]);
+          for (std::size_t j = 0; j < ring.size() && ok; ++j) {
+            const Vec2 a = (*o)[i], b = (*o)[(i + 1) % o->size()];
+            const Vec2 c = ring[j], d = ring[(j + 1) % ring.size()];
+            ok &= !geom::segments_intersect(a, b, c, d) &&
+                  geom::dist2_point_segment(a, c, d) >= gap2 &&
+                  geom::dist2_point_segment(c, a, b) >= gap2;
+          }
       }
       if (!ok) continue;
       BoundaryLoop b;
@@ -382,21 +399,19 @@ void unframe(const FramedHoles& framed, const Domain2D& original, Outcome& o) {
   for (const auto& f : framed.frames) {
     // The ring's nodes are the outcome's boundary nodes of that loop (same positions; the loop
     // may have been rotated to start elsewhere).
-    std::array<Index, 16> id;
-    id.fill(kNone);
+    std::vector<Index> id(f.node.size(), kNone);
     for (Index n : o.boundary[f.loop])
-      for (int g : kRing)
-        if (o.nodes[std::size_t(n)] == f.node[std::size_t(g)]) id[std::size_t(g)] = n;
-    std::vector<Index> hole(4, kNone);
-    for (int g = 0; g < 16; ++g)
-      if (f.hole_vertex[std::size_t(g)] >= 0) {
-        o.nodes.push_back(f.node[std::size_t(g)]);
-        id[std::size_t(g)] = Index(o.nodes.size() - 1);
-        hole[std::size_t(f.hole_vertex[std::size_t(g)])] = id[std::size_t(g)];
-      }
+      for (std::size_t g = 0; g < f.ring; ++g)
+        if (o.nodes[std::size_t(n)] == f.node[g]) id[g] = n;
+    std::vector<Index> hole(f.node.size() - f.ring, kNone);
+    for (std::size_t g = f.ring; g < f.node.size(); ++g) {
+      o.nodes.push_back(f.node[g]);
+      id[g] = Index(o.nodes.size() - 1);
+      hole[std::size_t(f.hole_vertex[g])] = id[g];
+    }
     for (Index n : id)
       if (n == kNone) throw MeshingError(original.source + ": a hole frame lost its ring");
-    for (const auto& q : frame_quads())
+    for (const auto& q : f.quads)
       o.quads.push_back({id[std::size_t(q[0])], id[std::size_t(q[1])], id[std::size_t(q[2])],
                          id[std::size_t(q[3])]});
     o.boundary[f.loop] = std::move(hole);

@@ -51,8 +51,8 @@ Domain2D random_domain(std::mt19937& rng, double& h) {
 // Measured 2026-12-18 on the first 300 domains of this sequence (ILA_LAST_RESORT_DOMAINS=300):
 // the last resort failed on 217 of them before the flat-corner re-split, the Coons centres of the
 // split cells, the coarse pass without regeneration and the round frames (with max_regenerations
-// = 0 for that count), and fails on 6 now (every success a valid mesh of the domain's area). On
-// the 80 below it fails on 1. The bound (8) keeps room for small changes; the state before would
+// = 0 for that count), on 6 before the hexagon frames (second attempt) and on 2 now (every
+// success a valid mesh of the domain's area). On the 80 below it fails on 1. The bound (8) keeps room for small changes; the state before would
 // fail on about 58 of them.
 TEST(LastResort, FinishesAloneOnMostRandomDomains) {
   std::mt19937 rng(7);
@@ -75,14 +75,42 @@ TEST(LastResort, FinishesAloneOnMostRandomDomains) {
       const QualityReport rep = check_mesh(r.mesh, qo);
       EXPECT_TRUE(rep.valid) << "domain " << k << ": "
                              << (rep.problems.empty() ? "" : rep.problems.front());
-    } catch (const MeshingError&) {
+    } catch (const MeshingError& e) {
       ++failed;  // a clean failure: counted
+      if (count) {  // the measurement run names its failures (hole segment counts, the reason)
+        std::string holes;
+        for (std::size_t l = 1; l < d.loops.size(); ++l)
+          holes += " " + std::to_string(d.loops[l].points.size());
+        std::fprintf(stderr, "domain %d (holes:%s) failed: %s\n", k, holes.c_str(), e.what());
+      }
     }
   }
   std::fprintf(stderr, "last resort alone: %d of %d domains failed\n", failed, tried);
   if (count) return;
   EXPECT_GT(tried, 60);
   EXPECT_LE(failed, 8) << "of " << tried;
+}
+
+// The second attempt of the last resort (6-segment holes framed too) finishes domain 280 of the
+// sequence (a hexagonal and an octagonal hole), where the first (4-segment holes only) leaves a
+// split quad inverted next to the hexagon's coarse triangle.
+TEST(LastResort, SecondAttemptFramesAHexagonalHole) {
+  std::mt19937 rng(7);
+  double h = 0;
+  Domain2D d;
+  for (int k = 0; k <= 280; ++k) d = random_domain(rng, h);
+  ASSERT_EQ(d.loops.size(), 3u);
+  ASSERT_EQ(d.loops[1].points.size(), 6u);
+  QuadOptions opt;
+  opt.last_resort_only = true;
+  const QuadResult r = mesh_quad(d, Fields::constant(h, bounding_box(d), 2), opt);
+  EXPECT_TRUE(r.stats.subdivision_closure);
+  EXPECT_EQ(r.stats.last_resort_attempts, 2);
+  QualityOptions qo;
+  qo.expect_area = domain_area(d);
+  const QualityReport rep = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  EXPECT_GT(rep.scaled_jacobian.min, 0.0);
 }
 
 }  // namespace
