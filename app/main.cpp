@@ -84,8 +84,11 @@ int main(int argc, char** argv) {
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = root.exit(e);
-    return rc == 0 ? 0 : 2;
+    // --help and --version end here with exit code 0 (CLI11 prints them); a usage error is one
+    // line like every other bad input (CLI11's own print takes two).
+    if (e.get_exit_code() == 0) return root.exit(e);
+    std::fprintf(stderr, "ila: error: %s (see ila --help)\n", one_line(e.what()).c_str());
+    return 2;
   }
   for (auto& c : commands) {
     if (!c.sub->parsed()) continue;
