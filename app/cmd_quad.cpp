@@ -41,7 +41,7 @@ struct QuadArgs {
   double repair_below = 0.8;              ///< --repair-below X: repair quads below X (0 = off)
   int grid_points = QuadOptions{}.grid_points;            ///< --grid-points N (section 3.5 (3a))
   int grid_refinements = QuadOptions{}.grid_refinements;  ///< --grid-refinements N
-  bool no_fallback = false;               ///< --no-fallback: fail where the ILA front sticks
+  bool no_fallback = false;  ///< --no-fallback: fail where the ILA front sticks
 };
 
 }  // namespace
@@ -113,17 +113,7 @@ Fields build_fields(const Domain2D& domain, const FieldsConfig& cfg, const QuadA
 /// mean of 1/h^2 over a 32x32 lattice on the bounding box), exceeds --max-elements. Done on
 /// the boundary as written in the file, before the boundary is split with a tiny size.
 void check_element_budget(const Domain2D& probe, const Fields& fields, const QuadArgs& a) {
-  const Box box = bounding_box(probe);
-  const int n = 32;
-  double inv = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Vec3 p{box.lo.x + (i + 0.5) * (box.hi.x - box.lo.x) / n,
-                   box.lo.y + (j + 0.5) * (box.hi.y - box.lo.y) / n, 0};
-      const double h = fields.size(p) * std::sqrt(std::max(1e-6, fields.aspect(p)));
-      inv += 1.0 / (h * h);
-    }
-  const double estimate = std::fabs(domain_area(probe)) * inv / (n * n);
+  const double estimate = estimate_quad_count(probe, fields);
   if (!(estimate <= static_cast<double>(a.max_elements)))
     throw InputError(
         fmt::format("{}: {} elements would be made (limit {}); use a "
@@ -201,7 +191,10 @@ Command add_quad(CLI::App& root, const Common& common) {
       ->capture_default_str()
       ->check(CLI::Range(3, 201) & CLI::Validator(
                                        [](std::string& s) {
-                                         return std::stoi(s) % 2 ? "" : "must be odd";
+                                         // Runs after the range check passed (so s is a small
+                                         // integer); the last digit decides, nothing throws.
+                                         const char d = s.empty() ? '0' : s.back();
+                                         return (d - '0') % 2 ? std::string() : "must be odd";
                                        },
                                        "ODD"));
   c.sub

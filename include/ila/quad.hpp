@@ -83,6 +83,11 @@ struct QuadResult {
   QuadStats stats;  ///< counts of what was done
 };
 
+/// About how many quads `domain` gets under `fields` with every size scaled by `scale`: the
+/// domain's area times the mean of 1 / (h^2 aspect) over a 32 x 32 grid on its bounding box
+/// (the budget check of mesh_quad and of the CLI, before the boundary is discretised).
+double estimate_quad_count(const Domain2D& domain, const Fields& fields, double scale = 1.0);
+
 /// Mesh `domain` with all quads following `fields`. Throws InputError for an invalid domain (odd
 /// segment count, ...) and MeshingError (with place and reason) when it cannot finish.
 QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options);

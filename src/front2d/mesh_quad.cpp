@@ -64,7 +64,6 @@ Mesh assemble(const Domain2D& d, const Outcome& o) {
   return m;
 }
 
-
 /// One attempt of the last resort (docs/algorithm.md "Closure and regeneration"): the holes of
 /// `frame_sizes` segments framed, ILA at twice the size on every other boundary vertex, the
 /// leftovers triangulated, everything split (subdivide_coarse), the flat boundary corners

@@ -88,9 +88,9 @@ class NodeQuads {
   }
 
  private:
-  static constexpr std::uint8_t kInline = 6;             ///< ids held in place
-  static constexpr std::uint8_t kSpilled = 255;          ///< count_ of a list kept in spill_
-  static constexpr unsigned kChunkBits = 12;             ///< 4096 lists per chunk
+  static constexpr std::uint8_t kInline = 6;     ///< ids held in place
+  static constexpr std::uint8_t kSpilled = 255;  ///< count_ of a list kept in spill_
+  static constexpr unsigned kChunkBits = 12;     ///< 4096 lists per chunk
   static constexpr std::size_t kChunk = std::size_t(1) << kChunkBits;  ///< lists per chunk
   static constexpr std::size_t kChunkMask = kChunk - 1;                ///< v's place in its chunk
   /// In-place lists in fixed chunks: stable on add_node (views stay valid), and indexed by a

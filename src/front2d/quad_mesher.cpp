@@ -5,6 +5,7 @@
 #include "front2d/quad_mesher.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -133,16 +134,7 @@ void QuadMesher::init() {
 }
 
 std::size_t QuadMesher::estimate_elements() const {
-  const int n = 32;
-  double inv = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Vec3 p{extent_.lo.x + (i + 0.5) * (extent_.hi.x - extent_.lo.x) / n,
-                   extent_.lo.y + (j + 0.5) * (extent_.hi.y - extent_.lo.y) / n, 0};
-      const double hp = scale_ * fields_.size(p) * std::sqrt(std::max(1e-6, fields_.aspect(p)));
-      inv += 1.0 / (hp * hp);
-    }
-  const double e = std::fabs(domain_area(domain_)) * inv / (n * n);
+  const double e = estimate_quad_count(domain_, fields_, scale_);
   return e > 1e15 ? std::size_t(1e15) : std::size_t(e) + 1;
 }
 
@@ -443,3 +435,21 @@ Outcome run_front(const Domain2D& domain, const Fields& fields, const QuadOption
 }
 
 }  // namespace ila::front2d
+
+namespace ila {
+
+double estimate_quad_count(const Domain2D& domain, const Fields& fields, double scale) {
+  const Box box = bounding_box(domain);
+  const int n = 32;
+  double inv = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec3 p{box.lo.x + (i + 0.5) * (box.hi.x - box.lo.x) / n,
+                   box.lo.y + (j + 0.5) * (box.hi.y - box.lo.y) / n, 0};
+      const double h = scale * fields.size(p) * std::sqrt(std::max(1e-6, fields.aspect(p)));
+      inv += 1.0 / (h * h);
+    }
+  return std::fabs(domain_area(domain)) * inv / (n * n);
+}
+
+}  // namespace ila

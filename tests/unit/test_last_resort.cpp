@@ -18,6 +18,7 @@
 #include "ila/fields.hpp"
 #include "ila/quad.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 namespace {
 
@@ -52,8 +53,8 @@ Domain2D random_domain(std::mt19937& rng, double& h) {
 // the last resort failed on 217 of them before the flat-corner re-split, the Coons centres of the
 // split cells, the coarse pass without regeneration and the round frames (with max_regenerations
 // = 0 for that count), on 6 before the hexagon frames (second attempt) and on 2 now (every
-// success a valid mesh of the domain's area). On the 80 below it fails on 1. The bound (8) keeps room for small changes; the state before would
-// fail on about 58 of them.
+// success a valid mesh of the domain's area). On the 80 below it fails on 1. The bound (8) keeps
+// room for small changes; the state before would fail on about 58 of them.
 TEST(LastResort, FinishesAloneOnMostRandomDomains) {
   std::mt19937 rng(7);
   int tried = 0, failed = 0;
@@ -62,7 +63,7 @@ TEST(LastResort, FinishesAloneOnMostRandomDomains) {
   const int domains = count ? std::atoi(count) : 80;
   for (int k = 0; k < domains; ++k) {
     double h = 0;
-    const Domain2D d = random_domain(rng, h);
+    Domain2D d = random_domain(rng, h);
     if (d.segment_count() % 2) continue;
     ++tried;
     QuadOptions opt;
@@ -70,13 +71,10 @@ TEST(LastResort, FinishesAloneOnMostRandomDomains) {
     try {
       const QuadResult r = mesh_quad(d, Fields::constant(h, bounding_box(d), 2), opt);
       EXPECT_TRUE(r.stats.subdivision_closure) << k;
-      QualityOptions qo;
-      qo.expect_area = domain_area(d);
-      const QualityReport rep = check_mesh(r.mesh, qo);
-      EXPECT_TRUE(rep.valid) << "domain " << k << ": "
-                             << (rep.problems.empty() ? "" : rep.problems.front());
+      d.source = "last-resort domain " + std::to_string(k);
+      test_support::expect_valid_cover(d, r.mesh);
     } catch (const MeshingError& e) {
-      ++failed;  // a clean failure: counted
+      ++failed;     // a clean failure: counted
       if (count) {  // the measurement run names its failures (hole segment counts, the reason)
         std::string holes;
         for (std::size_t l = 1; l < d.loops.size(); ++l)
@@ -106,11 +104,7 @@ TEST(LastResort, SecondAttemptFramesAHexagonalHole) {
   const QuadResult r = mesh_quad(d, Fields::constant(h, bounding_box(d), 2), opt);
   EXPECT_TRUE(r.stats.subdivision_closure);
   EXPECT_EQ(r.stats.last_resort_attempts, 2);
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(r.mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
-  EXPECT_GT(rep.scaled_jacobian.min, 0.0);
+  EXPECT_GT(test_support::expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.0);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "ila/io.hpp"
 #include "ila/quad.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 namespace {
 
@@ -29,14 +30,7 @@ Domain2D read_json(const std::string& name, const std::string& json, const SizeF
   return domain;
 }
 
-/// The quality report of a mesh of d, checked to be valid and to cover d's area.
-QualityReport expect_valid_cover(const Domain2D& d, const Mesh& mesh) {
-  QualityOptions qo;
-  qo.expect_area = domain_area(d);
-  const QualityReport rep = check_mesh(mesh, qo);
-  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
-  return rep;
-}
+using ila::test_support::expect_valid_cover;
 
 /// Meshes a JSON polygon at constant size h with the given options, as the CLI and the fuzz
 /// target do; returns the quality report of the result (throws MeshingError on failure).
