@@ -66,6 +66,7 @@ struct QuadStats {
   std::size_t smoothed_nodes = 0;     ///< node moves accepted by smoothing
   std::size_t repaired_nodes = 0;     ///< node moves accepted by the repair of poor quads
   double min_sj_before_repair = 1;    ///< worst scaled Jacobian before that repair
+  std::size_t refilled_pairs = 0;     ///< poor quad pairs re-filled by hexagon templates
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
   std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
@@ -126,6 +127,14 @@ std::size_t smooth_quads(Mesh& mesh, int iterations);
 /// one moves nothing) over the nodes within three rings of them (sheared bands). Returns the
 /// number of accepted moves.
 std::size_t repair_quads(Mesh& mesh, double below, int passes = 4);
+
+/// Re-fill of poor quads that moving nodes cannot mend (all four on the boundary, or held by it):
+/// each quad below `below` and one neighbour across an edge form a hexagon, which gets the best
+/// template of the 6-segment closure (two quads along another diagonal, or three around a new
+/// interior node placed by the grid search) when that raises the pair's worst scaled Jacobian by
+/// more than `min_gain`. No node moves, so the mesh's minimum never drops. Up to 3 passes.
+/// Returns the number of pairs re-filled.
+std::size_t refill_poor_quads(Mesh& mesh, double below, double min_gain = 0.05);
 
 /// Untangle inverted (or nearly inverted) quads: each free node of such a quad goes to the point
 /// of a local grid (the fuzzy placement's grid search) that maximises the worst scaled Jacobian

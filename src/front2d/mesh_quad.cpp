@@ -185,6 +185,23 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       r.stats.min_sj_before_repair = w;
       if (w < options.repair_below)
         r.stats.repaired_nodes = repair_quads(r.mesh, options.repair_below);
+      // Quads still poor are mostly held by the boundary (a single row across a narrow gap, a
+      // boundary node whose angle one interior edge splits badly): re-fill the worst of them
+      // with a neighbour, repair again around the new interior nodes, and go on while the
+      // minimum rises. Only the worst: re-filling every quad below the threshold changed the
+      // topology of hilbert --size 0.5 in 8 places (irregular vertices 0.8 -> 1.8 %) without
+      // raising its minimum.
+      double worst = min_scaled_jacobian(r.mesh);
+      for (int round = 0; round < 16 && worst < options.repair_below; ++round) {
+        const std::size_t k =
+            refill_poor_quads(r.mesh, std::min(worst + 0.01, options.repair_below));
+        if (k == 0) break;
+        r.stats.refilled_pairs += k;
+        r.stats.repaired_nodes += repair_quads(r.mesh, options.repair_below);
+        const double now = min_scaled_jacobian(r.mesh);
+        if (!(now > worst)) break;
+        worst = now;
+      }
     }
   }
   {

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "front2d/closure.hpp"
 #include "front2d/free_edges.hpp"
 #include "fuzzy/grid_search.hpp"
 #include "fuzzy/quad_shape.hpp"
@@ -187,6 +189,113 @@ std::size_t repair_quads(Mesh& mesh, double below, int passes) {
     }
   }
   return moves;
+}
+
+std::size_t refill_poor_quads(Mesh& mesh, double below, double min_gain) {
+  auto key = [](Index a, Index b) {
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+  };
+  auto at = [&](Index n) { return xy(mesh.nodes[std::size_t(n)]); };
+  auto sj = [&](const Quad& q) {
+    return fuzzy::quad_scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])});
+  };
+  std::size_t made = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    std::unordered_map<std::uint64_t, std::size_t> owner;  // directed quad edge -> its quad
+    auto own = [&](std::size_t q, bool add) {
+      for (int k = 0; k < 4; ++k) {
+        const std::uint64_t e =
+            key(mesh.quads[q][std::size_t(k)], mesh.quads[q][std::size_t((k + 1) % 4)]);
+        if (add)
+          owner[e] = q;
+        else
+          owner.erase(e);
+      }
+    };
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q) own(q, true);
+    std::vector<char> touched(mesh.quads.size(), 0);
+    std::size_t changed = 0;
+    const std::size_t nq = mesh.quads.size();
+    for (std::size_t q = 0; q < nq; ++q) {
+      if (touched[q]) continue;
+      const double sq = sj(mesh.quads[q]);
+      if (!(sq < below)) continue;
+      // The best hexagon of q and a neighbour across one of its edges: q = (a b c d) and
+      // r = (b a e f) share a -> b, their union is b c d a e f (counter-clockwise).
+      double best_gain = min_gain;
+      std::size_t best_r = 0;
+      std::array<Index, 6> best_h{};
+      std::optional<front2d::Fill> best_fill;
+      for (int i = 0; i < 4; ++i) {
+        const Quad& Q = mesh.quads[q];
+        const Index a = Q[std::size_t(i)], b = Q[std::size_t((i + 1) % 4)],
+                    c = Q[std::size_t((i + 2) % 4)], d = Q[std::size_t((i + 3) % 4)];
+        const auto it = owner.find(key(b, a));
+        if (it == owner.end() || touched[it->second]) continue;
+        const std::size_t r = it->second;
+        const Quad& R = mesh.quads[r];
+        int j = 0;
+        while (R[std::size_t(j)] != b) ++j;
+        const Index e = R[std::size_t((j + 2) % 4)], f = R[std::size_t((j + 3) % 4)];
+        const std::array<Index, 6> h = {b, c, d, a, e, f};
+        bool distinct = true;
+        for (int u = 0; u < 6; ++u)
+          for (int v = u + 1; v < 6; ++v) distinct &= h[std::size_t(u)] != h[std::size_t(v)];
+        if (!distinct) continue;
+        std::vector<Vec2> pts;
+        for (Index n : h) pts.push_back(at(n));
+        auto fill = front2d::close_hexagon(pts);
+        if (!fill) continue;
+        // A two-quad fill's diagonal must be a new edge (else two quads would share two edges).
+        bool fresh = true;
+        for (const auto& fq : fill->quads)
+          for (int k = 0; k < 4; ++k) {
+            const int u = fq[std::size_t(k)], v = fq[std::size_t((k + 1) % 4)];
+            if (u < 6 && v < 6 && (v - u + 6) % 6 != 1 && (u - v + 6) % 6 != 1)
+              fresh &= !owner.count(key(h[std::size_t(u)], h[std::size_t(v)])) &&
+                       !owner.count(key(h[std::size_t(v)], h[std::size_t(u)]));
+          }
+        if (!fresh) continue;
+        const double gain = fill->min_sj - std::min(sq, sj(R));
+        if (gain > best_gain) {
+          best_gain = gain;
+          best_r = r;
+          best_h = h;
+          best_fill = std::move(fill);
+        }
+      }
+      if (!best_fill) continue;
+      own(q, false);
+      own(best_r, false);
+      const Index first_new = Index(mesh.nodes.size());
+      for (const Vec2& p : best_fill->new_points) mesh.add_node(lift(p));
+      std::vector<Quad> quads;
+      for (const auto& fq : best_fill->quads) {
+        Quad m;
+        for (int k = 0; k < 4; ++k) {
+          const int id = fq[std::size_t(k)];
+          m[std::size_t(k)] = id < 6 ? best_h[std::size_t(id)] : first_new + Index(id - 6);
+        }
+        quads.push_back(m);
+      }
+      mesh.quads[q] = quads[0];
+      mesh.quads[best_r] = quads[1];
+      own(q, true);
+      own(best_r, true);
+      touched[q] = touched[best_r] = 1;
+      for (std::size_t k = 2; k < quads.size(); ++k) {
+        mesh.quads.push_back(quads[k]);
+        if (mesh.quad_tags.size() + 1 == mesh.quads.size())
+          mesh.quad_tags.push_back(mesh.quad_tags[q]);
+        own(mesh.quads.size() - 1, true);
+        touched.push_back(1);
+      }
+      ++changed;
+    }
+    made += changed;
+    if (changed == 0) break;
+  }
+  return made;
 }
 
 }  // namespace ila

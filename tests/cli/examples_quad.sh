@@ -19,17 +19,20 @@ polys=${ILA_SHARED:-$src/../shared}/data/polygons
 mkdir -p "$ILA_TMP"
 
 # name | geometry | fields file ("-" = none) | extra arguments | expected area ("poly" = shoelace
-# area of the JSON polygon, exact; a number = true area of a curved domain, 1 % tolerance)
+# area of the JSON polygon, exact; a number = true area of a curved domain, 1 % tolerance) |
+# floor of the minimum scaled Jacobian (the measured value less about 0.01, 2026-12-18: a drop
+# below it is a regression of the mesher's quality, e.g. dude's gap quad was 0.131 before the
+# re-fill of poor quads and is 0.657 with it)
 EXAMPLES=(
-  "plate-with-hole|$ex/plate-with-hole.geo|-||100-4*pi"
-  "plate-several-holes|$ex/plate-several-holes.geo|$ex/plate-several-holes.fields.json||288-pi*(4+2.25+1+1.44+0.64)"
-  "spur-gear|$ex/spur-gear.json|-||poly"
-  "l-shape-slots|$ex/l-shape-slots.json|-||poly"
-  "boundary-layer|$ex/boundary-layer.json|$ex/boundary-layer.fields.json||poly"
-  "httr-block|$ex/httr-block.geo|-||sqrt(3)/2*36**2-pi*(2.3**2+33*2.05**2+3*0.75**2)"
-  "dude|$polys/dude.json|-|--size 6|poly"
-  "hilbert|$polys/hilbert.json|-|--size 0.5|poly"
-  "hilbert-0.25|$polys/hilbert.json|-|--size 0.25|poly"
+  "plate-with-hole|$ex/plate-with-hole.geo|-||100-4*pi|0.79"
+  "plate-several-holes|$ex/plate-several-holes.geo|$ex/plate-several-holes.fields.json||288-pi*(4+2.25+1+1.44+0.64)|0.70"
+  "spur-gear|$ex/spur-gear.json|-||poly|0.79"
+  "l-shape-slots|$ex/l-shape-slots.json|-||poly|0.81"
+  "boundary-layer|$ex/boundary-layer.json|$ex/boundary-layer.fields.json||poly|0.79"
+  "httr-block|$ex/httr-block.geo|-||sqrt(3)/2*36**2-pi*(2.3**2+33*2.05**2+3*0.75**2)|0.72"
+  "dude|$polys/dude.json|-|--size 6|poly|0.64"
+  "hilbert|$polys/hilbert.json|-|--size 0.5|poly|0.69"
+  "hilbert-0.25|$polys/hilbert.json|-|--size 0.25|poly|0.79"
 )
 # Examples the mesher cannot do yet (each one a bug report: "front stuck ... after N
 # regenerations", exit 1, as of 2026-12-12); skipped, and listed in the log. Set
@@ -42,7 +45,7 @@ echo "KNOWN_FAILING: ${KNOWN_FAILING[*]:-(none)}"
 fail=0
 failed=()
 for entry in "${EXAMPLES[@]}"; do
-  IFS='|' read -r name geo fields extra area <<<"$entry"
+  IFS='|' read -r name geo fields extra area floor <<<"$entry"
   skip=0
   for k in "${KNOWN_FAILING[@]}"; do [ "$k" = "$name" ] && skip=1; done
   if [ $skip = 1 ]; then
@@ -69,9 +72,9 @@ for entry in "${EXAMPLES[@]}"; do
   rc_m=$?
   "$ILA" check "$d/x.msh" --json "$d/c.json" >"$d/check.txt" 2>&1
   rc_c=$?
-  if ! "$PY" - "$name" "$geo" "$area" "$rc_m" "$rc_c" "$d" <<'PYEOF'; then
+  if ! "$PY" - "$name" "$geo" "$area" "$rc_m" "$rc_c" "$d" "$floor" <<'PYEOF'; then
 import json, math, sys
-name, geo, area_spec, rc_m, rc_c, d = sys.argv[1:]
+name, geo, area_spec, rc_m, rc_c, d, floor = sys.argv[1:]
 errs = []
 def load(p):
     try:
@@ -97,6 +100,9 @@ for s in ("min", "mean"):
     y = m.get("scaled_jacobian", {}).get(s)
     if x is None or y is None or abs(x - y) > 1e-6:
         errs.append(f"scaled Jacobian {s}: ila check {x!r} vs meshcheck {y!r}")
+ym = m.get("scaled_jacobian", {}).get("min")
+if ym is None or ym < float(floor):
+    errs.append(f"scaled Jacobian min {ym!r} (meshcheck) is below this example's floor {floor}")
 am, ac = m.get("area"), c.get("area")
 if am is None or ac is None or abs(am - ac) > 1e-9 * abs(am):
     errs.append(f"area: ila check {ac!r} vs meshcheck {am!r}")

@@ -310,3 +310,47 @@ TEST(Cleanup, SplitsAValenceSixNode) {
   EXPECT_GE(min_sj(m), sj0);
   EXPECT_EQ(boundary(m), b0);
 }
+
+namespace {
+
+/// The hexagon (0,0) (4,0) (5,1) (4,2) (0,2) (-1,1), all six nodes on the boundary, as two quads
+/// split along the diagonal (0,0)-(4,2): both have a 26.6-degree corner (scaled Jacobian 0.447)
+/// that no node move can mend.
+Mesh poor_hexagon_pair() {
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  for (const Vec3& p :
+       {Vec3{0, 0, 0}, Vec3{4, 0, 0}, Vec3{5, 1, 0}, Vec3{4, 2, 0}, Vec3{0, 2, 0}, Vec3{-1, 1, 0}})
+    m.add_node(p);
+  m.quads = {{0, 1, 2, 3}, {3, 4, 5, 0}};
+  m.quad_tags = {1, 1};
+  for (Index i = 0; i < 6; ++i) {
+    m.segs.push_back({i, Index((i + 1) % 6)});
+    m.seg_tags.push_back(1);
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(Refill, ReFillsAPoorPairHeldByTheBoundary) {
+  Mesh m = poor_hexagon_pair();
+  const Mesh before = m;
+  ASSERT_NEAR(min_sj(m), 0.447, 1e-3);
+  EXPECT_EQ(repair_quads(m, 0.8), 0u);       // every node is on the boundary
+  EXPECT_EQ(refill_poor_quads(m, 0.3), 0u);  // nothing below the threshold
+  EXPECT_EQ(refill_poor_quads(m, 0.8), 1u);
+  // The best template of the hexagon: 0.707 along the other long diagonal, more with a centre
+  // node; either way well above the pair's 0.447.
+  EXPECT_GE(min_sj(m), 0.7);
+  for (std::size_t u = 0; u < before.nodes.size(); ++u) EXPECT_EQ(m.nodes[u], before.nodes[u]);
+  EXPECT_EQ(m.segs, before.segs);
+  QualityOptions qo;
+  qo.expect_area = 10.0;  // 4 x 2 plus the two side triangles
+  const QualityReport rep = check_mesh(m, qo);
+  EXPECT_TRUE(rep.valid) << (rep.problems.empty() ? "" : rep.problems.front());
+  // Nothing left to gain: a second call changes nothing.
+  const Mesh after = m;
+  EXPECT_EQ(refill_poor_quads(m, 0.8, 0.05), 0u);
+  EXPECT_EQ(m.quads, after.quads);
+}
