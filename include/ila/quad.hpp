@@ -74,7 +74,8 @@ struct QuadStats {
   bool subdivision_closure = false;   ///< the run finished by the last resort (coarse ILA + split)
   std::size_t flat_corner_swaps = 0;  ///< last resort: flat split quads at boundary nodes re-split
   int last_resort_attempts = 0;       ///< last resort: attempts made (1: 4-segment holes framed,
-                                      ///< 2: 6-segment ones too); 0 when not used
+                                      ///< 2: 6-segment ones too, 3 and 4: coarse pass at 3 and
+                                      ///< 1.6 times the size); 0 when not used
 };
 
 /// Result of a run: the mesh (planar, counter-clockwise quads, boundary segments tagged by curve)

@@ -65,7 +65,8 @@ Mesh assemble(const Domain2D& d, const Outcome& o) {
 }
 
 /// One attempt of the last resort (docs/algorithm.md "Closure and regeneration"): the holes of
-/// `frame_sizes` segments framed, ILA at twice the size on every other boundary vertex, the
+/// `frame_sizes` segments framed, ILA at `scale` times the size on every other boundary vertex
+/// (2: the coarse boundary's segments are twice the fine ones), the
 /// leftovers triangulated, everything split (subdivide_coarse), the flat boundary corners
 /// re-split and the split untangled. Throws MeshingError (after `primary`, the front's own
 /// failure) when a piece fails or an inverted quad is left; with `dump`, the state goes to
@@ -73,7 +74,8 @@ Mesh assemble(const Domain2D& d, const Outcome& o) {
 QuadResult subdivision_closure(const Domain2D& domain, const Fields& fields,
                                const QuadOptions& first, const QuadOptions& options,
                                const std::string& primary,
-                               const std::vector<std::size_t>& frame_sizes, bool dump) {
+                               const std::vector<std::size_t>& frame_sizes, double scale,
+                               bool dump) {
   const front2d::FramedHoles framed = front2d::frame_small_holes(domain, frame_sizes);
   Domain2D aligned = front2d::align_for_coarsening(framed.domain);
   const Domain2D coarse = front2d::coarsen(aligned);
@@ -89,7 +91,7 @@ QuadResult subdivision_closure(const Domain2D& domain, const Fields& fields,
   // regeneration limit, 17 with 3, 11 with none).
   QuadOptions coarse_opt = first;
   coarse_opt.max_regenerations = 0;
-  const Outcome c = front2d::run_front(coarse, fields, coarse_opt, 2.0, true);
+  const Outcome c = front2d::run_front(coarse, fields, coarse_opt, scale, true);
   if (std::getenv("ILA_DEBUG")) {
     double a = 0;
     for (const Quad& q : c.quads)
@@ -155,17 +157,21 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     } catch (const MeshingError& e) {
       if (!options.fallback) throw;
       if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
-      // The last resort, in two attempts: 4-segment holes framed (every other vertex of 4 is no
-      // polygon), then 6-segment ones too (every other vertex of 6 is a triangle whose sides
-      // cut the skipped vertices off by half a segment). On the 300 random domains of
-      // tests/unit/test_last_resort.cpp the first alone fails on 6, the second alone on 2, both
-      // in turn on the same 2; the first is kept first because the second alone fails where it
-      // finishes (QuadRegression.SubdivisionClosureFlatCornersAtASpike).
-      const std::vector<std::vector<std::size_t>> attempts = {{4}, {4, 6}};
+      // The last resort, in up to four attempts, each cheap (a coarse run): 4-segment holes
+      // framed (every other vertex of 4 is no polygon); then 6-segment ones too (every other
+      // vertex of 6 is a triangle whose sides cut the skipped vertices off by half a segment);
+      // then the coarse pass at 3 and at 1.6 times the size instead of 2 (another coarse mesh
+      // where the first ones left a sliver that folds when split). On the 300 random domains of
+      // tests/unit/test_last_resort.cpp the first alone fails on 6, the first two in turn on 2,
+      // all four on none; the first is kept first because the second alone fails where it
+      // finishes (QuadRegression.SubdivisionClosureFlatCornersAtASpike), and the third finishes
+      // the full-precision version of that domain (QuadRegression.LastResortCoarserAttempt).
+      const std::vector<std::pair<std::vector<std::size_t>, double>> attempts = {
+          {{4}, 2.0}, {{4, 6}, 2.0}, {{4, 6}, 3.0}, {{4, 6}, 1.6}};
       for (std::size_t k = 0; k < attempts.size(); ++k) {
         try {
-          r = subdivision_closure(domain, fields, first, options, e.what(), attempts[k],
-                                  k + 1 == attempts.size());
+          r = subdivision_closure(domain, fields, first, options, e.what(), attempts[k].first,
+                                  attempts[k].second, k + 1 == attempts.size());
           r.stats.last_resort_attempts = int(k + 1);
           break;
         } catch (const MeshingError&) {

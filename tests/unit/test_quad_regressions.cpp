@@ -206,4 +206,26 @@ TEST(QuadRegression, CoarseSquareHoleNearTheBoundary) {
   EXPECT_GT(rep.scaled_jacobian.min, 0.2);
 }
 
+/// The full-precision version of SubdivisionClosureFlatCornersAtASpike's domain (the property
+/// run RandomGradedDomainsWithHolesGiveValidAllQuadMeshes, RC_PARAMS="seed=101
+/// max_success=5000", dumped with ILA_PROPERTY_DUMP): the front sticks, and the last resort's
+/// first two attempts (coarse pass at twice the size) leave a sliver triangle in the coarse
+/// leftover next to the small square hole that folds when split; the coarse pass at three
+/// times the size (third attempt) finishes. Failed from 2026-12-18 (session 7) until then.
+TEST(QuadRegression, LastResortCoarserAttempt) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/graded-spike-full-precision.json";
+  auto size = [](Vec2 p) { return 0.8 * (1.0 + (p.x + 10) / 20); };
+  const Domain2D d = read_geometry_2d(path, size);
+  FieldsConfig cfg;
+  cfg.size.kind = FieldSpec::Kind::Expression;
+  cfg.size.expression = "0.8*(1+(x+10)/20)";
+  const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 0.8);
+  const QuadResult r = mesh_quad(d, f, QuadOptions{});
+  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
+  EXPECT_EQ(r.stats.last_resort_attempts, 3);
+  const QualityReport rep = expect_valid_cover(d, r.mesh);
+  EXPECT_GT(rep.scaled_jacobian.min, 0.3);
+}
+
 }  // namespace
