@@ -52,9 +52,10 @@ Domain2D random_domain(std::mt19937& rng, double& h) {
 // Measured 2026-12-18 on the first 300 domains of this sequence (ILA_LAST_RESORT_DOMAINS=300):
 // the last resort failed on 217 of them before the flat-corner re-split, the Coons centres of the
 // split cells, the coarse pass without regeneration and the round frames (with max_regenerations
-// = 0 for that count), on 6 before the hexagon frames (second attempt) and on 2 now (every
-// success a valid mesh of the domain's area). On the 80 below it fails on 1. The bound (8) keeps
-// room for small changes; the state before would fail on about 58 of them.
+// = 0 for that count), on 6 before the hexagon frames (second attempt), on 2 before the coarse
+// passes at 3 and 1.6 times the size (third and fourth attempts) and on none now (every success
+// a valid mesh of the domain's area). On the 80 below it failed on 1 with two attempts and fails
+// on none now. The bound (1) keeps room for one; the state of 2026-12-17 failed on about 58.
 TEST(LastResort, FinishesAloneOnMostRandomDomains) {
   std::mt19937 rng(7);
   int tried = 0, failed = 0;
@@ -86,7 +87,7 @@ TEST(LastResort, FinishesAloneOnMostRandomDomains) {
   std::fprintf(stderr, "last resort alone: %d of %d domains failed\n", failed, tried);
   if (count) return;
   EXPECT_GT(tried, 60);
-  EXPECT_LE(failed, 8) << "of " << tried;
+  EXPECT_LE(failed, 1) << "of " << tried;
 }
 
 // The second attempt of the last resort (6-segment holes framed too) finishes domain 280 of the
