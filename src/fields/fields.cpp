@@ -259,6 +259,45 @@ RuleGeometry rule_geometry(const Domain2D& domain) {
   return g;
 }
 
+namespace {
+
+/// Largest growth of the default size per unit distance (h(p) <= h(q) + g |p - q|): neighbouring
+/// elements differ by at most about 1 + g. The weighted mean alone grew from a 0.05-radius hole's
+/// 0.045 to the plate's 1.4 within one unit (a factor 30), and the front stuck there.
+constexpr double kDefaultGradation = 0.3;
+
+/// Lower the grid values h (nx x ny, x fastest, spacing step) until h_i <= h_j + g d_ij between
+/// neighbouring grid points.
+void limit_gradation(std::vector<double>& h, int nx, int ny, double step, double g) {
+  // Alternating forward and backward sweeps over the 8-neighbourhood (a Gauss-Seidel fast sweep
+  // of h_i = min(h_i, h_j + g d_ij)); each only lowers values, so it ends, usually in 2 or 3.
+  const double axis = g * step, diag = g * step * std::sqrt(2.0);
+  auto at = [&](int x, int y) -> double& { return h[std::size_t(y) * std::size_t(nx) + x]; };
+  for (int it = 0; it < 64; ++it) {
+    bool changed = false;
+    for (int dir : {1, -1}) {
+      const int y0 = dir > 0 ? 0 : ny - 1, x0 = dir > 0 ? 0 : nx - 1;
+      for (int y = y0; y >= 0 && y < ny; y += dir)
+        for (int x = x0; x >= 0 && x < nx; x += dir) {
+          double v = at(x, y);
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const int u = x + dx, w = y + dy;
+              if ((dx == 0 && dy == 0) || u < 0 || w < 0 || u >= nx || w >= ny) continue;
+              v = std::min(v, at(u, w) + (dx != 0 && dy != 0 ? diag : axis));
+            }
+          if (v < at(x, y)) {
+            at(x, y) = v;
+            changed = true;
+          }
+        }
+    }
+    if (!changed) break;
+  }
+}
+
+}  // namespace
+
 GridField boundary_size_field(const Domain2D& domain, int cells) {
   /// A boundary segment prepared for the weighted mean.
   struct Segment {
@@ -348,6 +387,7 @@ GridField boundary_size_field(const Domain2D& domain, int cells) {
       g.values_[static_cast<std::size_t>(iy) * g.n_[0] + ix] = lsum / wsum;
     }
   });
+  limit_gradation(g.values_, g.n_[0], g.n_[1], g.step_, kDefaultGradation);
   return g;
 }
 

@@ -70,9 +70,34 @@ Rectangle(4) = {6, 4, 0, 3, 0.6};
 BooleanDifference(5) = { Surface{1}; Delete; }{ Surface{2,3,4}; Delete; };
 Mesh.MeshSizeMax = 0.35; Mesh.MeshSizeMin = 0.35;
 GEO
+# A flange (6 bolt holes around a bore with a key) and a gasket (8 holes and an elliptic one),
+# written without any mesh size (Gmsh's defaults: long edges, small circles with few
+# segments). The flange stuck at the file sizes until the default size field's gradation was
+# limited (2026-12-18).
+cat >flange.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Disk(1) = {0, 0, 0, 6};
+Disk(2) = {0, 0, 0, 2};
+For i In {0:5}
+  Disk(10+i) = {4*Cos(i*Pi/3), 4*Sin(i*Pi/3), 0, 0.6};
+EndFor
+Rectangle(20) = {-0.4, 1.8, 0, 0.8, 0.6};
+BooleanDifference{ Surface{1}; Delete; }{ Surface{2, 10:15}; Delete; }
+BooleanUnion{ Surface{1}; Delete; }{ Surface{20}; Delete; }
+GEO
+cat >gasket.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {0, 0, 0, 10, 6, 1.0};
+For i In {0:3}
+  Disk(10+i) = {1.5 + i*2.3, 1.5, 0, 0.5};
+  Disk(20+i) = {1.5 + i*2.3, 4.5, 0, 0.35};
+EndFor
+Disk(30) = {5, 3, 0, 1.2, 0.6};
+BooleanDifference{ Surface{1}; Delete; }{ Surface{10:13, 20:23, 30}; Delete; }
+GEO
 fail=0
 for entry in t1.geo:0.15 ellipse_slot.geo:0.15 star.geo:0.15 bracket.geo:0.1 wedge.json:0.1 \
-  comb.json:0.1 plate_cuts.geo:0.1; do
+  comb.json:0.1 plate_cuts.geo:0.1 flange.geo:0.3 gasket.geo:0.3; do
   file=${entry%%:*}
   g=${file%.*}
   for size in "" "${entry##*:}"; do

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "domains.hpp"
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
 
@@ -304,4 +305,29 @@ TEST(FieldsJson, MultiLineInputStillGivesOneLine) {
   EXPECT_NE(e.find("size expression"), std::string::npos) << e;
   const std::string j = error_of([] { size_config("{\"size\":\n\n  [1,\n  }"); });
   EXPECT_EQ(j.find('\n'), std::string::npos) << j;
+}
+
+TEST(Fields, DefaultSizeGrowsAtMostThreeTenthsPerUnit) {
+  // A 10 x 10 square (segments 1.25) with a hole of radius 0.05 (8 segments of 0.04): the
+  // weighted mean of the segment lengths alone grows from 0.04 to ~1 within one unit of the
+  // hole; the default field's gradation limit keeps h(p) <= h(q) + 0.3 |p - q| on its grid, so
+  // between any two points of the bilinear field within 0.3 sqrt(2) |p - q|.
+  Domain2D d;
+  d.source = "tiny-hole";
+  d.loops.push_back(shapes::polygon_loop({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 1.25, 1));
+  d.loops.push_back(shapes::circle_loop({3, 3}, 0.05, 8, true, 2));
+  const Fields f = Fields::from_boundary(d, FieldsConfig{});
+  EXPECT_LT(f.size({3.1, 3.0, 0}), 0.2);
+  EXPECT_GT(f.size({9.5, 9.5, 0}), 1.0);
+  double worst = 0;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) {
+      const Vec3 p{0.25 * i, 0.25 * j, 0};
+      for (const Vec3& q : {Vec3{p.x + 0.25, p.y, 0}, Vec3{p.x, p.y + 0.25, 0}}) {
+        if (q.x > 10 || q.y > 10) continue;
+        worst = std::max(worst, std::fabs(f.size(p) - f.size(q)) / 0.25);
+      }
+    }
+  EXPECT_LE(worst, 0.3 * std::sqrt(2.0) + 1e-9);
+  EXPECT_GT(worst, 0.2);  // the limit is reached: the unlimited field is steeper here
 }

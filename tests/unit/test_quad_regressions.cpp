@@ -194,16 +194,21 @@ TEST(QuadRegression, SubdivisionClosureFlatCornersAtASpike) {
 /// straight stretches of the boundary (now re-split, swap_flat_boundary_corners) and split cells
 /// folded over boundary vertices off their coarse segments (now Coons centres). Weak but valid:
 /// min scaled Jacobian 0.30, size conformity 42 % (the hole's 2.5-long segments meet 0.4-long
-/// ones 1.2 away).
+/// ones 1.2 away). Since the default size field's gradation is limited (2026-12-18) the front
+/// finishes it by itself (min 0.58 after the repair); the last resort is still checked alone.
 TEST(QuadRegression, CoarseSquareHoleNearTheBoundary) {
   const std::string path =
       std::string(ILA_TEST_DATA) + "/geometry/regressions/coarse-square-hole.json";
   const Domain2D d = read_geometry_2d(path, {});
   const Fields f = Fields::from_boundary(d, FieldsConfig{});
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
-  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
-  const QualityReport rep = expect_valid_cover(d, r.mesh);
-  EXPECT_GT(rep.scaled_jacobian.min, 0.2);
+  EXPECT_FALSE(r.stats.subdivision_closure) << "the graded default field lets the front finish";
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.5);
+  QuadOptions alone;
+  alone.last_resort_only = true;
+  const QuadResult lr = mesh_quad(d, f, alone);
+  EXPECT_TRUE(lr.stats.subdivision_closure);
+  EXPECT_GT(expect_valid_cover(d, lr.mesh).scaled_jacobian.min, 0.2);
 }
 
 /// The full-precision version of SubdivisionClosureFlatCornersAtASpike's domain (the property
