@@ -73,18 +73,28 @@ class Cleaner {
   CleanupStats run(int max_passes) {
     CleanupStats st;
     st.deviation_before = deviation();
+    want_.clear();
+    next_.assign(m_.nodes.size(), 0);
+    // After the first pass an operation is tried only near a change (kDependRings rings of a
+    // node changed since its last try, in this pass or the one before): anything farther is as
+    // it was when it failed, so it fails again (every test reads at most a few rings: lookahead
+    // swaps, the re-placed patch and its ring, the quads around them). Outputs are the same as
+    // trying everything; the passes after the first cost a third of the cleanup before (plate
+    // at 102k quads: 0.36 of 0.67 s for 23 changes).
     for (int pass = 0; pass < max_passes; ++pass) {
       std::size_t changed = 0;
       for (std::size_t v = 0; v < around_.size(); ++v)
-        if (try_doublet(Index(v))) ++st.doublets, ++changed;
+        if (near(Index(v)) && try_doublet(Index(v))) ++st.doublets, ++changed;
       for (std::size_t q = 0; q < m_.quads.size(); ++q)
-        if (alive_[q] && try_collapse(Index(q))) ++st.collapses, ++changed;
+        if (alive_[q] && quad_near(q) && try_collapse(Index(q))) ++st.collapses, ++changed;
       for (std::size_t v = 0; v < around_.size(); ++v)
-        if (try_split(Index(v))) ++st.splits, ++changed;
+        if (near(Index(v)) && try_split(Index(v))) ++st.splits, ++changed;
       for (std::size_t q = 0; q < m_.quads.size(); ++q)
-        for (int e = 0; e < 4 && alive_[q]; ++e)
+        for (int e = 0; e < 4 && alive_[q] && quad_near(q); ++e)
           if (try_swap(Index(q), e)) ++st.swaps, ++changed;
       if (!changed) break;
+      want_.swap(next_);
+      next_.assign(m_.nodes.size(), 0);
     }
     st.deviation_after = deviation();
     // The per-node state is done with: freed before compacting (the peak of a large run).
@@ -93,6 +103,8 @@ class Cleaner {
     std::vector<int>().swap(ideal_);
     std::vector<double>().swap(angle_);
     std::vector<Rec>().swap(log_);
+    std::vector<char>().swap(want_);
+    std::vector<char>().swap(next_);
     compact();
     return st;
   }
@@ -179,8 +191,51 @@ class Cleaner {
       }
     }
   }
-  /// Keep the changes since the last mark.
-  void commit() { log_.clear(); }
+  /// Keep the changes since the last mark; the nodes they touched, grown by kDependRings rings,
+  /// are tried again (in this pass after them, and in the next pass).
+  void commit() {
+    std::vector<Index> seeds;
+    for (const Rec& r : log_) {
+      if (r.kind == Rec::Move) {
+        seeds.push_back(r.i);
+        continue;
+      }
+      if (r.kind == Rec::Set) seeds.insert(seeds.end(), r.q.begin(), r.q.end());
+      const Quad& now = m_.quads[std::size_t(r.i)];
+      seeds.insert(seeds.end(), now.begin(), now.end());
+    }
+    log_.clear();
+    if (next_.size() < m_.nodes.size()) next_.resize(m_.nodes.size(), 0);
+    if (!want_.empty() && want_.size() < m_.nodes.size()) want_.resize(m_.nodes.size(), 1);
+    std::vector<Index> ring = seeds, grown;
+    for (Index v : seeds) mark(v);
+    for (int k = 0; k < kDependRings && !ring.empty(); ++k) {
+      grown.clear();
+      for (Index v : ring)
+        for (Index q : around_[std::size_t(v)])
+          for (Index w : m_.quads[std::size_t(q)])
+            if (!next_[std::size_t(w)]) {
+              mark(w);
+              grown.push_back(w);
+            }
+      ring.swap(grown);
+    }
+  }
+  /// Node v is to be tried again (this pass, if still ahead, and the next).
+  void mark(Index v) {
+    next_[std::size_t(v)] = 1;
+    if (!want_.empty()) want_[std::size_t(v)] = 1;
+  }
+  /// Node v is to be tried in this pass (every node in the first).
+  bool near(Index v) const {
+    return want_.empty() || std::size_t(v) >= want_.size() || want_[std::size_t(v)];
+  }
+  /// Some node of quad q is to be tried.
+  bool quad_near(std::size_t q) const {
+    for (Index v : m_.quads[q])
+      if (near(v)) return true;
+    return false;
+  }
 
   /// Sum of the corner angles at v of the quads around it.
   double fan_angle(Index v) const {
@@ -618,6 +673,10 @@ class Cleaner {
   std::vector<double> angle_;  ///< angle of the node's fan (2 pi inside)
   std::vector<Rec> log_;       ///< undo log of the operation being tried
   bool ring_ = true;           ///< re-place the patch's neighbours too
+  /// Rings around a changed node within which an operation's outcome may differ.
+  static constexpr int kDependRings = 8;
+  std::vector<char> want_;  ///< nodes to try in this pass (empty: all, the first pass)
+  std::vector<char> next_;  ///< nodes to try in the next pass
   int lookahead_ = 2;  ///< zero-gain swaps before a gaining one (2: measured best for its cost)
 };
 
