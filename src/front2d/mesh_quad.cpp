@@ -208,6 +208,18 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
         if (!(now > worst)) break;
         worst = now;
       }
+      // The re-filled pairs changed the topology where the cleanup had finished: a second
+      // cleanup (guarded: never lowers a patch's minimum) and repair there lower the valence
+      // deviation again and lift the minimum further (plate-several-holes 0.713 -> 0.752,
+      // irregular 11.0 -> 10.4 %; hilbert --size 0.5 irregular 1.9 -> 1.3 %).
+      if (r.stats.refilled_pairs > 0) {
+        const CleanupStats again = cleanup_quads(r.mesh);
+        r.stats.cleanup_doublets += again.doublets;
+        r.stats.cleanup_collapses += again.collapses;
+        r.stats.cleanup_swaps += again.swaps;
+        r.stats.cleanup_splits += again.splits;
+        r.stats.repaired_nodes += repair_quads(r.mesh, options.repair_below);
+      }
     }
   }
   {

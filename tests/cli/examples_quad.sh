@@ -25,7 +25,7 @@ mkdir -p "$ILA_TMP"
 # re-fill of poor quads and is 0.657 with it)
 EXAMPLES=(
   "plate-with-hole|$ex/plate-with-hole.geo|-||100-4*pi|0.79"
-  "plate-several-holes|$ex/plate-several-holes.geo|$ex/plate-several-holes.fields.json||288-pi*(4+2.25+1+1.44+0.64)|0.70"
+  "plate-several-holes|$ex/plate-several-holes.geo|$ex/plate-several-holes.fields.json||288-pi*(4+2.25+1+1.44+0.64)|0.74"
   "spur-gear|$ex/spur-gear.json|-||poly|0.79"
   "l-shape-slots|$ex/l-shape-slots.json|-||poly|0.81"
   "boundary-layer|$ex/boundary-layer.json|$ex/boundary-layer.fields.json||poly|0.79"
