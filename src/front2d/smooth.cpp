@@ -212,7 +212,23 @@ std::size_t refill_poor_quads(Mesh& mesh, double below, double min_gain) {
           owner.erase(e);
       }
     };
-    for (std::size_t q = 0; q < mesh.quads.size(); ++q) own(q, true);
+    // Only the quads around the poor ones' nodes are entered: their neighbours across an edge
+    // and every edge a template's diagonal could repeat (from a poor quad's corner) are among
+    // them. A map of every edge held 4 entries per quad (+22 MB at 513k quads).
+    std::vector<char> seed(mesh.nodes.size(), 0);
+    bool any = false;
+    for (const Quad& Q : mesh.quads)
+      if (sj(Q) < below) {
+        any = true;
+        for (Index v : Q) seed[std::size_t(v)] = 1;
+      }
+    if (!any) break;
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+      for (Index v : mesh.quads[q])
+        if (seed[std::size_t(v)]) {
+          own(q, true);
+          break;
+        }
     std::vector<char> touched(mesh.quads.size(), 0);
     std::size_t changed = 0;
     const std::size_t nq = mesh.quads.size();
