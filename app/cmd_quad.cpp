@@ -323,7 +323,11 @@ Command add_quad(CLI::App& root, const Common& common) {
           "regenerations %zu%s\n",
           st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3], st.seams, st.collapses,
           st.closures, st.regenerations,
-          st.subdivision_closure ? ", finished by the subdivision closure" : "");
+          st.subdivision_closure
+              ? fmt::format(", finished by the subdivision closure (attempt {} of 4)",
+                            st.last_resort_attempts)
+                    .c_str()
+              : "");
       if (!a->no_cleanup) {
         std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps, %zu splits\n",
                     st.cleanup_doublets, st.cleanup_collapses, st.cleanup_swaps, st.cleanup_splits);
