@@ -158,6 +158,30 @@ void smooth_fill(const std::vector<Vec2>& loop, Fill& f) {
 
 }  // namespace
 
+std::vector<Quad> place_hexagon_fill(Mesh& mesh, const std::array<Index, 6>& h, const Fill& fill) {
+  const Index first_new = Index(mesh.nodes.size());
+  for (const Vec2& p : fill.new_points) mesh.add_node(lift(p));
+  std::vector<Quad> quads;
+  for (const auto& fq : fill.quads) {
+    Quad m;
+    for (int k = 0; k < 4; ++k) {
+      const int id = fq[std::size_t(k)];
+      m[std::size_t(k)] = id < 6 ? h[std::size_t(id)] : first_new + Index(id - 6);
+    }
+    quads.push_back(m);
+  }
+  return quads;
+}
+
+void replace_quad_pair(Mesh& mesh, std::size_t q, std::size_t r, const std::vector<Quad>& made) {
+  mesh.quads[q] = made[0];
+  mesh.quads[r] = made[1];
+  for (std::size_t k = 2; k < made.size(); ++k) {
+    mesh.quads.push_back(made[k]);
+    if (mesh.quad_tags.size() + 1 == mesh.quads.size()) mesh.quad_tags.push_back(mesh.quad_tags[q]);
+  }
+}
+
 std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop) {
   if (loop.size() != 6 || !simple_vertices(loop)) return std::nullopt;
   std::optional<Fill> best;

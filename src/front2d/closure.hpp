@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ila/geometry.hpp"
+#include "ila/mesh.hpp"
 
 namespace ila::front2d {
 
@@ -19,6 +20,14 @@ struct Fill {
 /// Best template fill of a 6-segment loop (counter-clockwise): one diagonal into two quads, or one
 /// interior node and three quads. Empty when no template gives valid quads.
 std::optional<Fill> close_hexagon(const std::vector<Vec2>& loop);
+
+/// The quads of a hexagon fill over mesh nodes: corner k < 6 is h[k], k >= 6 the fill's new point
+/// k - 6, appended to the mesh's nodes here (in order).
+std::vector<Quad> place_hexagon_fill(Mesh& mesh, const std::array<Index, 6>& h, const Fill& fill);
+
+/// Quads q and r (whose union the quads `made` tile) become made[0] and made[1]; the others are
+/// appended, tagged as q.
+void replace_quad_pair(Mesh& mesh, std::size_t q, std::size_t r, const std::vector<Quad>& made);
 
 /// Fill any simple even loop of 2m segments with quads, keeping its segments: the m-gon of every
 /// other vertex is triangulated (ear clipping), the skipped vertices serve as the midpoints of its

@@ -70,7 +70,8 @@ Mesh assemble(const Domain2D& d, const Outcome& o) {
 /// leftovers triangulated, everything split (subdivide_coarse), the flat boundary corners
 /// re-split and the split untangled. Throws MeshingError (after `primary`, the front's own
 /// failure) when a piece fails or an inverted quad is left; with `dump`, the state goes to
-/// first.on_failure then. Runs in the caller's TBB arena.
+/// options.on_failure then (`first`, the options of the coarse pass, has none). Runs in the
+/// caller's TBB arena.
 QuadResult subdivision_closure(const Domain2D& domain, const Fields& fields,
                                const QuadOptions& first, const QuadOptions& options,
                                const std::string& primary,

@@ -283,27 +283,14 @@ std::size_t refill_poor_quads(Mesh& mesh, double below, double min_gain) {
       if (!best_fill) continue;
       own(q, false);
       own(best_r, false);
-      const Index first_new = Index(mesh.nodes.size());
-      for (const Vec2& p : best_fill->new_points) mesh.add_node(lift(p));
-      std::vector<Quad> quads;
-      for (const auto& fq : best_fill->quads) {
-        Quad m;
-        for (int k = 0; k < 4; ++k) {
-          const int id = fq[std::size_t(k)];
-          m[std::size_t(k)] = id < 6 ? best_h[std::size_t(id)] : first_new + Index(id - 6);
-        }
-        quads.push_back(m);
-      }
-      mesh.quads[q] = quads[0];
-      mesh.quads[best_r] = quads[1];
+      const std::size_t before = mesh.quads.size();
+      front2d::replace_quad_pair(mesh, q, best_r,
+                                 front2d::place_hexagon_fill(mesh, best_h, *best_fill));
       own(q, true);
       own(best_r, true);
       touched[q] = touched[best_r] = 1;
-      for (std::size_t k = 2; k < quads.size(); ++k) {
-        mesh.quads.push_back(quads[k]);
-        if (mesh.quad_tags.size() + 1 == mesh.quads.size())
-          mesh.quad_tags.push_back(mesh.quad_tags[q]);
-        own(mesh.quads.size() - 1, true);
+      for (std::size_t k = before; k < mesh.quads.size(); ++k) {
+        own(k, true);
         touched.push_back(1);
       }
       ++changed;

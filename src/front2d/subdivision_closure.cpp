@@ -239,29 +239,13 @@ std::size_t swap_flat_boundary_corners(Mesh& mesh) {
             for (Index h : H) pts.push_back(at(h));
             const auto fill = close_hexagon(pts);
             if (!fill) continue;
-            Index extra = kNone;
-            for (const Vec2& x : fill->new_points) {
-              extra = mesh.add_node(lift(x));
-              on_boundary.push_back(0);
-            }
-            for (const auto& f : fill->quads) {
-              Quad m;
-              for (int k = 0; k < 4; ++k)
-                m[std::size_t(k)] =
-                    f[std::size_t(k)] < 6 ? H[std::size_t(f[std::size_t(k)])] : extra;
-              made.push_back(m);
-            }
+            made = place_hexagon_fill(mesh, H, *fill);
+            on_boundary.resize(mesh.nodes.size(), 0);
           }
           for (const Quad& old : {Q, R})
             for (int k = 0; k < 4; ++k)
               owner.erase(key(old[std::size_t(k)], old[std::size_t((k + 1) % 4)]));
-          mesh.quads[q] = made[0];
-          mesh.quads[r] = made[1];
-          for (std::size_t k = 2; k < made.size(); ++k) {
-            mesh.quads.push_back(made[k]);
-            if (mesh.quad_tags.size() + 1 == mesh.quads.size())
-              mesh.quad_tags.push_back(mesh.quad_tags[q]);
-          }
+          replace_quad_pair(mesh, q, r, made);
           own(q);
           own(r);
           for (std::size_t k = 2; k < made.size(); ++k) own(mesh.quads.size() - made.size() + k);
