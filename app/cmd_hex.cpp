@@ -19,6 +19,7 @@
 #include "ila/fields.hpp"
 #include "ila/hex.hpp"
 #include "ila/io.hpp"
+#include "ila/quad.hpp"
 #include "ila/quality.hpp"
 
 namespace ila::app {
@@ -38,6 +39,16 @@ struct HexArgs {
   int smooth = 0;              ///< --smooth N
   int inward_layers = 2;       ///< --inward-layers N (general front)
   bool validate = false;       ///< --validate: replay every hex against the front (debug)
+  std::string write_surface;   ///< --write-surface FILE: the quad surface made from CAD input
+};
+
+/// What the CAD route did before the hex meshing (reported).
+struct CadInput {
+  PrismSolid prism;              ///< the extrusion found in the file
+  std::size_t cap_quads = 0;     ///< quads of the source cap's 2-D mesh
+  double cap_min_sj = 0;         ///< its minimum scaled Jacobian
+  std::size_t cap_segments = 0;  ///< boundary segments of the cap
+  int layers = 0;                ///< quads along the sweep on the sides
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -122,13 +133,112 @@ Fields hex_fields(const HexArgs& a, const Mesh& surface) {
   }
 }
 
+/// Bounding box of a prism: its cap's boundary points in space, and those moved by the sweep.
+Box prism_box(const PrismSolid& p) {
+  Mesh pts;
+  for (const BoundaryLoop& l : p.cap.loops)
+    for (const Vec2 q : l.points) {
+      const Vec3 x = p.origin + q.x * p.e1 + q.y * p.e2;
+      pts.nodes.push_back(x);
+      pts.nodes.push_back(x + p.sweep);
+    }
+  return mesh_box(pts);
+}
+
+/// The CAD route of `ila hex`: a solid that is an extrusion of a planar face. Its source cap is
+/// meshed with 2-D ILA in the cap's plane (sizes from --size / --size-expr / --fields sampled in
+/// space through the plane frame, or the file's own sizes), swept through graded levels into a
+/// closed quad surface whose quads carry the CAD face tags; that surface is what mesh_hex fills.
+Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
+  FieldsConfig cfg;
+  if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
+  if (a.size)
+    cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
+  else if (!a.size_expr.empty()) {
+    validate_expression(a.size_expr, "--size-expr");
+    cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
+  }
+  if (cfg.size.kind == FieldSpec::Kind::Rules)
+    throw InputError(a.fields +
+                     ": size rules refer to surfaces of a quad mesh; for a CAD solid give the "
+                     "size as a constant or an expression (or mesh its surface first)");
+  std::optional<Fields> f3;
+  SizeFunction3 size3;
+  if (cfg.size.kind != FieldSpec::Kind::Unset) {
+    // The box of the size field comes from a first read at the file's own sizes.
+    const PrismSolid probe = read_prism_solid(a.surface, {});
+    FieldsConfig only_size;
+    only_size.size = cfg.size;
+    only_size.grid_cells = cfg.grid_cells;
+    try {
+      f3 = Fields::build(only_size, prism_box(probe), 3, {}, 1.0);
+    } catch (const InputError& e) {
+      const std::string from =
+          !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
+      throw InputError(from + ": " + e.what());
+    }
+    size3 = [&f3](Vec3 p) { return f3->size(p); };
+  }
+  cad.prism = read_prism_solid(a.surface, size3);
+  const PrismSolid& prism = cad.prism;
+  // The cap's 2-D fields: the size in space seen through the plane frame (or, unset, the
+  // boundary-interpolated default of `ila quad`); aspect and priority as given, in the cap's
+  // plane coordinates, rules on its curve tags.
+  FieldsConfig cfg2 = cfg;
+  cfg2.size = {};
+  Fields f2;
+  try {
+    if (f3) {
+      const Box box2 = bounding_box(prism.cap);
+      const GridField g = GridField::sample(box2, cfg.grid_cells, 2, [&](Vec3 q) {
+        return f3->size(prism.origin + q.x * prism.e1 + q.y * prism.e2);
+      });
+      f2 = Fields::build(cfg2, box2, 2, rule_geometry(prism.cap), g);
+    } else {
+      f2 = Fields::from_boundary(prism.cap, cfg2);
+    }
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    if (!a.fields.empty() && msg.rfind(a.fields, 0) != 0) throw InputError(a.fields + ": " + msg);
+    throw;
+  }
+  QuadOptions qo;
+  qo.threads = common.threads;
+  QuadResult cap;
+  try {
+    cap = mesh_quad(prism.cap, f2, qo);
+  } catch (const MeshingError& e) {
+    throw MeshingError(fmt::format("{}: the 2-D mesh of the cap (face {}) failed: {}", a.surface,
+                                   prism.source_tag, e.what()));
+  }
+  if (a.smooth > 0) smooth_quads(cap.mesh, a.smooth);
+  QualityOptions q2;
+  q2.file = a.surface;
+  cad.cap_min_sj = check_mesh(cap.mesh, q2).scaled_jacobian.min;
+  cad.cap_quads = cap.mesh.quads.size();
+  cad.cap_segments = prism.cap.segment_count();
+  double mean_seg = 0;
+  for (const BoundaryLoop& l : prism.cap.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
+  mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
+  const std::vector<double> levels = prism_levels(prism, size3, mean_seg);
+  cad.layers = int(levels.size()) - 1;
+  Mesh surface = prism_surface(cap.mesh, prism, levels);
+  if (!a.write_surface.empty()) write_mesh(surface, a.write_surface);
+  return surface;
+}
+
 }  // namespace
 
 Command add_hex(CLI::App& root, const Common& common) {
   auto a = std::make_shared<HexArgs>();
   Command c;
   c.sub = root.add_subcommand("hex", "All-hexahedral mesh inside a closed all-quad surface (3-D)");
-  c.sub->add_option("SURFACE", a->surface, "Closed quad surface (.msh, .vtk, .vtu, .obj, .off)")
+  c.sub
+      ->add_option("INPUT", a->surface,
+                   "Closed quad surface (.msh, .vtk, .vtu, .obj, .off), or a CAD / .geo solid "
+                   "that is an extrusion of a planar face (.geo, .step, .iges, .brep)")
       ->required();
   c.sub->add_option("-o,--output", a->out, "Output hex mesh (.msh, .vtu, .vtk, .inp)")->required();
   auto* size = c.sub->add_option(
@@ -146,6 +256,8 @@ Command add_hex(CLI::App& root, const Common& common) {
       ->add_option("--inward-layers", a->inward_layers,
                    "General front: inward ILA layers tried before the mapped core (default 2)")
       ->check(CLI::Range(0, 8));
+  c.sub->add_option("--write-surface", a->write_surface,
+                    "CAD input: also write the closed quad surface made from the solid");
   c.sub->add_flag("--validate", a->validate,
                   "Replay every hex against the front: no crossing, no node inside (slow)");
   c.sub->add_flag("--allow-boundary-change", a->allow_change,
@@ -155,7 +267,17 @@ Command add_hex(CLI::App& root, const Common& common) {
     check_volume_output(a->out);
     if (a->size && (!(*a->size > 0) || !std::isfinite(*a->size)))
       throw InputError(fmt::format("--size: must be a finite number > 0, got {:g}", *a->size));
-    Mesh surface = read_mesh(a->surface);
+    std::optional<CadInput> cad;
+    if (!a->write_surface.empty() && !is_cad_file(a->surface))
+      throw InputError("--write-surface: only for CAD / .geo input (" + a->surface +
+                       " is already a surface)");
+    Mesh surface;
+    if (is_cad_file(a->surface)) {
+      cad.emplace();
+      surface = cad_surface(*a, common, *cad);
+    } else {
+      surface = read_mesh(a->surface);
+    }
     // The surface is checked here once so that its problems name the file.
     try {
       prepare_hex_surface(surface, [&](const std::string& w) {
@@ -202,6 +324,14 @@ Command add_hex(CLI::App& root, const Common& common) {
       throw MeshingError(a->surface + ": " + e.what());
     }
     if (opt.progress) std::fprintf(stderr, "\r              \r");
+    if (cad) {
+      // The hexes belong to the CAD volume: its tag and physical name.
+      result.mesh.hex_tags.assign(result.mesh.hexes.size(), cad->prism.volume_tag);
+      const auto name = cad->prism.names.find({3, cad->prism.volume_tag});
+      result.mesh.names.erase({3, 1});
+      result.mesh.names[{3, cad->prism.volume_tag}] =
+          name != cad->prism.names.end() ? name->second : "volume";
+    }
     QualityOptions qo;
     qo.file = a->out;
     const QualityReport q = check_mesh(result.mesh, qo);
@@ -231,10 +361,32 @@ Command add_hex(CLI::App& root, const Common& common) {
                             {"scaled_jacobian", qj["scaled_jacobian"]},
                             {"edge_ratio", qj.value("edge_ratio", nlohmann::json())},
                             {"volume", q.measure}}}};
+      if (cad) {
+        const PrismSolid& p = cad->prism;
+        j["cad"] = {
+            {"kind", "extrusion"},
+            {"volume_tag", p.volume_tag},
+            {"source_face", p.source_tag},
+            {"target_face", p.target_tag},
+            {"faces", p.faces},
+            {"sweep", {p.sweep.x, p.sweep.y, p.sweep.z}},
+            {"sweep_cosine", dot(p.sweep, cross(p.e1, p.e2)) / norm(p.sweep)},
+            {"cap_segments", cad->cap_segments},
+            {"cap_quads", cad->cap_quads},
+            {"cap_min_scaled_jacobian", cad->cap_min_sj},
+            {"layers", cad->layers},
+            {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
+      }
       write_file_atomic(a->report, j.dump(1) + "\n");
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
+      if (cad)
+        std::printf(
+            "  CAD solid: extrusion of face %d to face %d (%zu faces); cap %zu quads, min "
+            "scaled Jacobian %.3f; %d layers\n",
+            cad->prism.source_tag, cad->prism.target_tag, cad->prism.faces, cad->cap_quads,
+            cad->cap_min_sj, cad->layers);
       std::printf("  %s\n", st.strategy.c_str());
       std::printf("  nodes %zu, hexes %zu, boundary quads %zu, %.3f s\n", result.mesh.nodes.size(),
                   result.mesh.hexes.size(), result.mesh.quads.size(), secs);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ila/fields.hpp"
+#include "ila/io.hpp"
 #include "ila/mesh.hpp"
 
 namespace ila {
@@ -91,6 +92,19 @@ std::size_t smooth_hexes(Mesh& mesh, Index first_free, int iterations);
 /// top cap = a copy at z = height (tag 2), sides = boundary edges x `layers` (tag 3). Throws
 /// InputError for a mesh that is not planar with quads, height <= 0 or layers < 1.
 Mesh extrude_surface(const Mesh& planar, double height, int layers);
+
+/// The closed quad surface of a CAD extrusion (read_prism_solid) from a 2-D quad mesh of its
+/// source cap in the cap's plane coordinates: the mesh at levels[0] = 0 is the source cap (its
+/// CAD tag), at levels.back() = 1 the target cap, and each boundary segment swept through the
+/// levels (fractions of prism.sweep) is tagged with the side face of its curve. Node positions
+/// are exact for a translational sweep. Throws InputError for levels that do not run 0 -> 1.
+Mesh prism_surface(const Mesh& planar, const PrismSolid& prism, const std::vector<double>& levels);
+
+/// Levels of a prism's sweep (0 < ... < 1): as many layers as the size integral along the line
+/// from the cap's centre says (at least 1), spaced by equal integrals, so that a size field
+/// graded along the sweep grades the layers. `size` empty or invalid: default_size everywhere.
+std::vector<double> prism_levels(const PrismSolid& prism, const std::function<double(Vec3)>& size,
+                                 double default_size);
 
 /// A closed quad surface made by revolving a planar quad mesh (in the x-y plane) about the line
 /// x = axis_x: the 2-D point (x, y) at angle t goes to ((x - axis_x) cos t, (x - axis_x) sin t,

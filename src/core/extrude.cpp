@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
+#include "ila/io.hpp"
 
 namespace ila {
 
@@ -68,38 +70,105 @@ void compact(Mesh& s, std::map<std::pair<int, int>, std::string> names) {
   s.normalise_tags();
 }
 
-}  // namespace
-
-Mesh extrude_surface(const Mesh& planar, double height, int layers) {
-  if (!(height > 0) || !std::isfinite(height))
-    throw InputError(fmt::format("--height: must be a finite number > 0, got {:g}", height));
-  if (layers < 1) throw InputError(fmt::format("--layers: must be >= 1, got {}", layers));
+/// The closed surface of a planar mesh swept through layers + 1 levels: node v of level k is
+/// place(v's point, k); the bottom cap faces backwards (tag bottom), the top cap is the mesh at
+/// the last level (tag top), and boundary edge (a, b) x level k is a side quad tagged side(a, b).
+/// The caller's `place` must keep the orientation (the sweep leaves the plane on the +z side).
+Mesh sweep_to_surface(const Mesh& planar, int layers, const std::function<Vec3(Vec3, int)>& place,
+                      int bottom, int top, const std::function<int(Index, Index)>& side,
+                      std::map<std::pair<int, int>, std::string> names) {
   const PlanarBoundary pb = planar_boundary(planar);
   const std::vector<Quad>& quads = pb.quads;
-  const auto& boundary = pb.boundary;
   // Nodes: layer k of node v is v + k * N (only boundary nodes are used in the middle layers,
   // unused ones are dropped at the end).
   const Index n = Index(planar.nodes.size());
   Mesh s;
   s.kind = MeshKind::Surface;
   for (int k = 0; k <= layers; ++k)
-    for (const Vec3& p : planar.nodes) s.nodes.push_back({p.x, p.y, height * k / layers});
+    for (const Vec3& p : planar.nodes) s.nodes.push_back(place(p, k));
   for (const Quad& q : quads) {
     s.quads.push_back({q[0], q[3], q[2], q[1]});  // bottom faces -z
-    s.quad_tags.push_back(1);
+    s.quad_tags.push_back(bottom);
   }
   for (const Quad& q : quads) {
     s.quads.push_back({q[0] + layers * n, q[1] + layers * n, q[2] + layers * n, q[3] + layers * n});
-    s.quad_tags.push_back(2);
+    s.quad_tags.push_back(top);
   }
   for (int k = 0; k < layers; ++k)
-    for (const auto& [a, b] : boundary) {
+    for (const auto& [a, b] : pb.boundary) {
       // The domain is on the left of a -> b, so (a, b, b', a') faces outwards.
       s.quads.push_back({a + k * n, b + k * n, b + (k + 1) * n, a + (k + 1) * n});
-      s.quad_tags.push_back(3);
+      s.quad_tags.push_back(side(a, b));
     }
-  compact(s, {{{2, 1}, "bottom"}, {{2, 2}, "top"}, {{2, 3}, "side"}});
+  compact(s, std::move(names));
   return s;
+}
+
+}  // namespace
+
+Mesh extrude_surface(const Mesh& planar, double height, int layers) {
+  if (!(height > 0) || !std::isfinite(height))
+    throw InputError(fmt::format("--height: must be a finite number > 0, got {:g}", height));
+  if (layers < 1) throw InputError(fmt::format("--layers: must be >= 1, got {}", layers));
+  return sweep_to_surface(
+      planar, layers,
+      [&](Vec3 p, int k) {
+        return Vec3{p.x, p.y, height * k / layers};
+      },
+      1, 2, [](Index, Index) { return 3; },
+      {{{2, 1}, "bottom"}, {{2, 2}, "top"}, {{2, 3}, "side"}});
+}
+
+Mesh prism_surface(const Mesh& planar, const PrismSolid& prism, const std::vector<double>& levels) {
+  if (levels.size() < 2 || levels.front() != 0 || levels.back() != 1)
+    throw InputError("prism levels must run from 0 to 1");
+  for (std::size_t i = 0; i + 1 < levels.size(); ++i)
+    if (!(levels[i] < levels[i + 1])) throw InputError("prism levels must increase");
+  // Side tag of each boundary edge: the side face swept from the curve of its segment.
+  std::map<std::pair<Index, Index>, int> curve_of;
+  for (std::size_t i = 0; i < planar.segs.size(); ++i) {
+    const auto [a, b] = planar.segs[i];
+    const int tag = i < planar.seg_tags.size() ? planar.seg_tags[i] : 0;
+    curve_of[{std::min(a, b), std::max(a, b)}] = tag;
+  }
+  auto side = [&](Index a, Index b) {
+    const auto c = curve_of.find({std::min(a, b), std::max(a, b)});
+    if (c == curve_of.end()) return 0;
+    const auto f = prism.side_of_curve.find(c->second);
+    return f == prism.side_of_curve.end() ? 0 : f->second;
+  };
+  return sweep_to_surface(
+      planar, int(levels.size()) - 1,
+      [&](Vec3 p, int k) {
+        return prism.origin + p.x * prism.e1 + p.y * prism.e2 + levels[k] * prism.sweep;
+      },
+      prism.source_tag, prism.target_tag, side, prism.names);
+}
+
+std::vector<double> prism_levels(const PrismSolid& prism, const std::function<double(Vec3)>& size,
+                                 double default_size) {
+  // ∫ dt |sweep| / h along the line from the cap's centre, sampled finely enough for fields
+  // that vary along the sweep (the paper's cylinder: 1.0 below, 1.5 above).
+  constexpr int kSamples = 512;
+  const double length = norm(prism.sweep);
+  std::vector<double> cum(1, 0.0);
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = (i + 0.5) / kSamples;
+    double h = size ? size(prism.cap_center + t * prism.sweep) : default_size;
+    if (!(h > 0) || !std::isfinite(h)) h = default_size;
+    cum.push_back(cum.back() + length / kSamples / h);
+  }
+  const int layers = std::max(1, int(std::lround(cum.back())));
+  std::vector<double> levels(1, 0.0);
+  std::size_t i = 0;
+  for (int k = 1; k < layers; ++k) {
+    const double want = cum.back() * k / layers;
+    while (cum[i + 1] < want) ++i;
+    const double f = (want - cum[i]) / (cum[i + 1] - cum[i]);
+    levels.push_back((double(i) + f) / kSamples);
+  }
+  levels.push_back(1.0);
+  return levels;
 }
 
 Mesh revolve_surface(const Mesh& planar, double axis_x, double angle_deg, int slices) {

@@ -455,6 +455,12 @@ Domain2D discretise_polygon(PolygonInput in, const SizeFunction& size, const std
 
 }  // namespace geometry
 
+bool is_cad_file(const std::string& path) {
+  const std::string ext = geometry::extension(path);
+  return ext == ".geo" || ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" ||
+         ext == ".brep" || ext == ".brp";
+}
+
 Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size) {
   const std::string ext = geometry::extension(path);
   std::error_code ec;
@@ -465,9 +471,7 @@ Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size) {
     geometry::check_and_orient(in.rings, path, "edge", false);
     return geometry::discretise_polygon(std::move(in), size, path);
   }
-  if (ext == ".geo" || ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" ||
-      ext == ".brep" || ext == ".brp")
-    return geometry::read_geometry_gmsh(path, size);
+  if (is_cad_file(path)) return geometry::read_geometry_gmsh(path, size);
   throw InputError(
       fmt::format("{}: unknown geometry format \"{}\" (expected .json, .geo, "
                   ".step, .stp, .iges, .igs or .brep)",

@@ -5,6 +5,7 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -17,8 +18,9 @@ namespace ila::geometry {
 
 namespace {
 
-/// The adapter's entry point (see the end of geometry_gmsh.cpp).
+/// The adapter's entry points (see the end of geometry_gmsh.cpp).
 using ReadFn = int (*)(const char*, const SizeFunction*, Domain2D*, std::string*);
+using ReadPrismFn = int (*)(const char*, const SizeFunction3*, PrismSolid*, std::string*);
 
 /// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
 std::vector<std::string> plugin_candidates() {
@@ -33,9 +35,9 @@ std::vector<std::string> plugin_candidates() {
   return c;
 }
 
-/// The entry point of the first candidate that loads. The library stays loaded for the rest of
-/// the process (dlopen counts references; the SDK is not made to be unloaded).
-ReadFn load(const std::string& path) {
+/// The entry point `symbol` of the first candidate that loads. The library stays loaded for the
+/// rest of the process (dlopen counts references; the SDK is not made to be unloaded).
+void* load(const std::string& path, const char* symbol) {
   std::string tried, last_error;
   for (const std::string& file : plugin_candidates()) {
     void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -45,9 +47,9 @@ ReadFn load(const std::string& path) {
       tried += (tried.empty() ? "" : ", ") + file;
       continue;
     }
-    if (void* f = dlsym(handle, "ila_gmsh_read_geometry_2d")) return reinterpret_cast<ReadFn>(f);
+    if (void* f = dlsym(handle, symbol)) return f;
     tried += (tried.empty() ? "" : ", ") + file;
-    last_error = file + " has no entry point ila_gmsh_read_geometry_2d";
+    last_error = file + " has no entry point " + symbol;
   }
   throw InputError(path +
                    ": reading CAD and .geo files needs the Gmsh plugin libilamesh_gmsh.so, "
@@ -55,15 +57,11 @@ ReadFn load(const std::string& path) {
                    tried + "; " + last_error + "); set ILA_GMSH_PLUGIN to its path");
 }
 
-}  // namespace
-
-Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
-  const ReadFn read = load(path);
-  Domain2D d;
-  std::string message;
-  switch (read(path.c_str(), &size, &d, &message)) {
+/// Turn an entry point's return code into the result or the matching exception.
+void check_code(int code, const std::string& path, const std::string& message) {
+  switch (code) {
     case 0:
-      return d;
+      return;
     case 2:
       throw InputError(message);
     case 3:
@@ -73,7 +71,33 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
   }
 }
 
+}  // namespace
+
+Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
+  const auto read = reinterpret_cast<ReadFn>(load(path, "ila_gmsh_read_geometry_2d"));
+  Domain2D d;
+  std::string message;
+  check_code(read(path.c_str(), &size, &d, &message), path, message);
+  return d;
+}
+
 }  // namespace ila::geometry
+
+namespace ila {
+
+PrismSolid read_prism_solid(const std::string& path, const SizeFunction3& size) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": cannot open (no such file)");
+  const auto read =
+      reinterpret_cast<geometry::ReadPrismFn>(geometry::load(path, "ila_gmsh_read_prism"));
+  PrismSolid p;
+  std::string message;
+  geometry::check_code(read(path.c_str(), &size, &p, &message), path, message);
+  return p;
+}
+
+}  // namespace ila
 
 // GCC says __SANITIZE_ADDRESS__; clang (the fuzz build) says __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)

@@ -1,0 +1,176 @@
+#!/usr/bin/env bash
+# `ila hex` on CAD solids (.geo, STEP) that are extrusions of a planar face, as a user would give
+# them: the source cap is meshed with 2-D ILA, swept into a closed quad surface (written with
+# --write-surface) and filled with hexes.
+# Asserted per case: exit 0; meshcheck VALID with every quad of the written surface kept; `ila
+# check` agrees (hex count, min/mean scaled Jacobian within 1e-6); the volume equals the CAD
+# volume (exactly for straight-sided solids, within TOL relative for curved ones, whose sides are
+# chords); the hex mesh's min scaled Jacobian is at least MIN and never below the cap's 2-D mesh
+# times the cosine of the sweep's slant (exact for a sheared prism);
+# the report's layer count; the physical names of the file reach the output .msh.
+# Then solids that are not extrusions and files without one solid exit 2 with a one-line reason.
+set -uo pipefail
+: "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
+PY=${PYTHON:-/usr/bin/python3}
+src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
+rm -rf "$ILA_TMP"
+mkdir -p "$ILA_TMP"
+cd "$ILA_TMP" || exit 1
+
+# The paper's cylinder (Figure 13 (a)): radius 5, height 8, size 1.0 below z = 4 and 1.5 above.
+cat >cylinder.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Cylinder(1) = {0, 0, 0, 0, 0, 8, 5};
+Physical Surface("bottom") = {3};
+Physical Surface("top") = {2};
+Physical Surface("wall") = {1};
+Physical Volume("steel") = {1};
+GEO
+# An L profile extruded obliquely by the built-in kernel (no CAD volume: checked exactly, 4 x 2).
+cat >oblique-l.geo <<'GEO'
+lc = 0.3;
+Point(1) = {0, 0, 0, lc}; Point(2) = {3, 0, 0, lc}; Point(3) = {3, 1, 0, lc};
+Point(4) = {1, 1, 0, lc}; Point(5) = {1, 2, 0, lc}; Point(6) = {0, 2, 0, lc};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6};
+Line(6) = {6, 1};
+Curve Loop(1) = {1, 2, 3, 4, 5, 6};
+Plane Surface(1) = {1};
+out[] = Extrude {0.5, 0.2, 2} { Surface{1}; };
+Physical Volume("bracket") = {out[1]};
+GEO
+# A plate with two holes standing upright (cap normal along y), made by OpenCASCADE.
+cat >upright-plate.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 0.8, 2};
+Cylinder(2) = {1, 0, 1, 0, 0.8, 0, 0.4};
+Cylinder(3) = {3, 0, 1, 0, 0.8, 0, 0.5};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2, 3}; Delete; }
+GEO
+fail=0
+# name | input | ila hex arguments | expected volume | TOL | MIN | layers (- = any)
+CASES=(
+  "cylinder|cylinder.geo|--size-expr z<4?1.0:1.5 --smooth 20|-|0.01|0.5|7"
+  "cylinder-step|$src/tests/data/cad/cylinder-r3-h8.step|--size 0.6 --smooth 20|226.19467105846511|0.01|0.5|13"
+  "oblique-l|oblique-l.geo||8|1e-9|0.5|7"
+  "upright-plate|upright-plate.geo|--size 0.2 --smooth 10|-|0.01|0.3|4"
+)
+for entry in "${CASES[@]}"; do
+  IFS='|' read -r name input args vol tol min layers <<<"$entry"
+  # shellcheck disable=SC2086
+  if ! "$ILA" hex "$input" -o "$name.msh" --write-surface "$name-surface.msh" \
+    --report "$name.json" $args >"$name.txt" 2>&1; then
+    echo "FAIL $name: ila hex exited non-zero:"
+    cat "$name.txt"
+    fail=1
+    continue
+  fi
+  "$PY" "$MESHCHECK" "$name.msh" --boundary "$name-surface.msh" --json "$name-m.json" \
+    >/dev/null 2>&1
+  rc_m=$?
+  "$ILA" check "$name.msh" --json "$name-c.json" >/dev/null 2>&1
+  rc_c=$?
+  if ! "$PY" - "$name" "$rc_m" "$rc_c" "$vol" "$tol" "$min" "$layers" <<'PYEOF'; then
+import json, sys
+name, rc_m, rc_c, vol, tol, min_sj, layers = sys.argv[1:]
+m = json.load(open(f"{name}-m.json"))
+c = json.load(open(f"{name}-c.json"))
+r = json.load(open(f"{name}.json"))
+errs = []
+if rc_m != "0" or not m.get("valid"):
+    errs.append(f"meshcheck: exit {rc_m}, problems {m.get('problems')}")
+kept = m.get("boundary_quads_kept")
+if not isinstance(kept, str) or kept.split("/")[0] != kept.split("/")[1]:
+    errs.append(f"boundary quads kept: {kept}")
+if rc_c != "0" or c.get("elements") != m.get("elements") or r["hexes"] != m.get("elements"):
+    errs.append(f"hexes: report {r['hexes']}, ila check {c.get('elements')}, meshcheck {m.get('elements')}")
+for s in ("min", "mean"):
+    if abs(c["scaled_jacobian"][s] - m["scaled_jacobian"][s]) > 1e-6:
+        errs.append(f"scaled Jacobian {s}: ila check {c['scaled_jacobian'][s]} vs meshcheck {m['scaled_jacobian'][s]}")
+cad = r.get("cad") or {}
+want = float(vol) if vol != "-" else cad.get("cad_volume")
+if want is None:
+    errs.append("no volume to compare with (the report has no cad_volume)")
+elif abs(m["volume"] - want) > float(tol) * want:
+    errs.append(f"volume {m['volume']!r}, CAD volume {want!r} (tolerance {tol})")
+sj = m["scaled_jacobian"]["min"]
+if sj < float(min_sj):
+    errs.append(f"min scaled Jacobian {sj:.4f} < {min_sj}")
+# A straight sweep keeps the cap's quality, times the cosine of an oblique sweep's slant.
+floor = cad.get("cap_min_scaled_jacobian", 2) * cad.get("sweep_cosine", 1)
+if sj < floor - 1e-6:
+    errs.append(f"min scaled Jacobian {sj:.4f} below the cap's times the sweep's cosine {floor:.4f}")
+if layers != "-" and cad.get("layers") != int(layers):
+    errs.append(f"layers {cad.get('layers')}, want {layers}")
+print(f"  {name}: {m['elements']} hexes, scaled Jacobian min {sj:.3f} mean "
+      f"{m['scaled_jacobian']['mean']:.3f}, volume {m['volume']:.6g}, layers {cad.get('layers')}, "
+      f"boundary kept {kept}")
+for e in errs:
+    print(f"FAIL {name}: {e}")
+sys.exit(1 if errs else 0)
+PYEOF
+    fail=1
+  fi
+done
+
+# Physical names: the CAD groups name the boundary faces and the volume in the output.
+for want in '"steel"' '"wall"' '"bottom"' '"top"'; do
+  grep -q "$want" cylinder.msh || { echo "FAIL cylinder: physical name $want missing"; fail=1; }
+done
+# The graded size: the side's layers are ~1.0 high below z = 4 and ~1.5 above.
+if ! "$PY" - <<'PYEOF'; then
+import meshio, numpy as np
+m = meshio.read("cylinder-surface.msh")
+z = np.unique(np.round(m.points[:, 2], 9))  # the levels (every node lies on one)
+dz = np.diff(z)
+low, high = dz[z[1:] <= 4 + 1e-9], dz[z[:-1] >= 4 - 1e-9]
+print(f"  cylinder layers: {np.round(dz, 3).tolist()}")
+ok = len(low) and len(high) and abs(low.mean() - 1.0) < 0.2 and abs(high.mean() - 1.5) < 0.25
+raise SystemExit(0 if ok else 1)
+PYEOF
+  echo "FAIL cylinder: the layers do not follow the size expression"
+  fail=1
+fi
+
+# Inputs that are not one extruded solid: exit 2, one line naming the file and the reason.
+cat >sphere.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Sphere(1) = {0, 0, 0, 1};
+GEO
+cat >two-boxes.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 1, 1, 1};
+Box(2) = {2, 0, 0, 1, 1, 1};
+GEO
+cat >grooved.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 2, 2, 2};
+Box(2) = {-0.1, 0.8, 0.8, 0.3, 0.4, 0.4};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+GEO
+cat >flat.geo <<'GEO'
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0}; Point(4) = {0, 1, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+GEO
+# file | words the message must hold
+BAD=(
+  "sphere.geo|not an extrusion of a planar face"
+  "two-boxes.geo|has 2 volumes"
+  "grooved.geo|not an extrusion"
+  "flat.geo|has no volume"
+)
+for entry in "${BAD[@]}"; do
+  IFS='|' read -r file words <<<"$entry"
+  "$ILA" hex "$file" -o bad.msh >bad.txt 2>&1
+  rc=$?
+  lines=$(wc -l <bad.txt)
+  if [ "$rc" != 2 ] || [ "$lines" != 1 ] || ! grep -q "^ila: error: $file: .*$words" bad.txt || [ -e bad.msh ]; then
+    echo "FAIL $file: want exit 2 and one line with '$words', got exit $rc:"
+    cat bad.txt
+    fail=1
+  else
+    echo "  $file: $(cat bad.txt)"
+  fi
+done
+exit $fail
