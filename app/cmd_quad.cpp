@@ -306,6 +306,7 @@ Command add_quad(CLI::App& root, const Common& common) {
             {"repair_below", opt.cleanup ? a->repair_below : 0.0},
             {"repair_moves", st.repaired_nodes},
             {"refilled_pairs", st.refilled_pairs},
+            {"remeshed_flat_corner_patches", st.remeshed_patches},
             {"min_scaled_jacobian_before_repair", st.min_sj_before_repair}}},
           {"quality", quality_json(raw)}};
       if (smoothed) {
@@ -331,11 +332,12 @@ Command add_quad(CLI::App& root, const Common& common) {
       if (!a->no_cleanup) {
         std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps, %zu splits\n",
                     st.cleanup_doublets, st.cleanup_collapses, st.cleanup_swaps, st.cleanup_splits);
-        if (st.repaired_nodes > 0 || st.refilled_pairs > 0)
+        if (st.repaired_nodes > 0 || st.refilled_pairs > 0 || st.remeshed_patches > 0)
           std::printf(
-              "  repair of quads below %.2f: %zu node moves, %zu pairs re-filled (min scaled "
-              "Jacobian %.3f before)\n",
-              a->repair_below, st.repaired_nodes, st.refilled_pairs, st.min_sj_before_repair);
+              "  repair of quads below %.2f: %zu node moves, %zu pairs re-filled, %zu "
+              "flat-corner patches re-meshed (min scaled Jacobian %.3f before)\n",
+              a->repair_below, st.repaired_nodes, st.refilled_pairs, st.remeshed_patches,
+              st.min_sj_before_repair);
       }
       auto line = [](const char* what, const QualityReport& r) {
         std::printf("  %s: scaled Jacobian min %.3f mean %.3f, irregular %.1f%%, size ok %.1f%%\n",

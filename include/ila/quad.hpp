@@ -42,6 +42,9 @@ struct QuadOptions {
   /// (repair_quads; 0 = off). Guarded and targeted, unlike smoothing: only nodes of poor quads
   /// and their neighbourhood move (0.8: docs/algorithm.md "Repair of poor quads").
   double repair_below = 0.8;
+  /// After the repair, re-mesh the patch around every quad that holds two consecutive boundary
+  /// segments at a nearly straight boundary node (remesh_flat_boundary_corners).
+  bool remesh_flat_corners = true;
   bool validate = false;  ///< run front/mesh validators between steps (debug)
   /// Do not try again a place that failed while nothing it reads has changed (the same run,
   /// faster); false retries every failed place, the reference the tests compare against.
@@ -67,6 +70,7 @@ struct QuadStats {
   std::size_t repaired_nodes = 0;     ///< node moves accepted by the repair of poor quads
   double min_sj_before_repair = 1;    ///< worst scaled Jacobian before that repair
   std::size_t refilled_pairs = 0;     ///< poor quad pairs re-filled by hexagon templates
+  std::size_t remeshed_patches = 0;   ///< patches around flat boundary corners meshed again
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
   std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
@@ -93,6 +97,14 @@ double estimate_quad_count(const Domain2D& domain, const Fields& fields, double 
 /// Mesh `domain` with all quads following `fields`. Throws InputError for an invalid domain (odd
 /// segment count, ...) and MeshingError (with place and reason) when it cannot finish.
 QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options);
+
+/// Quads holding two consecutive boundary segments at a boundary node whose angle exceeds 150
+/// degrees keep that angle as a corner whatever the nodes do. The patch of quads around such a
+/// quad's nodes (then one ring more) is meshed again by mesh_quad on its loop and swapped in when
+/// its worst quad beats both the patch's and the bad quad's by more than 0.05. Returns the
+/// patches replaced. The mesh must be planar with its boundary segments in `segs`.
+std::size_t remesh_flat_boundary_corners(Mesh& mesh, const Fields& fields,
+                                         const QuadOptions& options);
 
 /// What cleanup_quads did.
 struct CleanupStats {

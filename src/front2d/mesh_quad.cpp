@@ -221,6 +221,11 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
         r.stats.cleanup_splits += again.splits;
         r.stats.repaired_nodes += repair_quads(r.mesh, options.repair_below);
       }
+      if (options.remesh_flat_corners) {
+        r.stats.remeshed_patches = remesh_flat_boundary_corners(r.mesh, fields, options);
+        if (r.stats.remeshed_patches > 0)
+          r.stats.repaired_nodes += repair_quads(r.mesh, options.repair_below);
+      }
     }
   }
   {

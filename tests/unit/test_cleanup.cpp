@@ -2,8 +2,10 @@
 // each cleanup operation on a hand-made mesh where it must apply (a doublet, a swapped edge, a
 // diamond), validity and boundary kept; smoothing and the repair of poor quads never lower the
 // worst quad.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "domains.hpp"
@@ -12,6 +14,7 @@
 #include "ila/fields.hpp"
 #include "ila/quad.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 using namespace ila;
 
@@ -353,4 +356,41 @@ TEST(Refill, ReFillsAPoorPairHeldByTheBoundary) {
   const Mesh after = m;
   EXPECT_EQ(refill_poor_quads(m, 0.8, 0.05), 0u);
   EXPECT_EQ(m.quads, after.quads);
+}
+
+// A coarse disk (a regular n-gon, each boundary node at 180 - 360/n degrees) meshed at about one
+// element per boundary segment: the front leaves quads holding two boundary segments at one
+// node, whose corner is the boundary's own angle (sin 162 deg = 0.31 for n = 20). The mirrored
+// 32-gon (the loop started the other way, as a CAD cap seen from below) did the same at 0.195.
+TEST(Refill, RemeshesTheFlatBoundaryCornersOfCoarseDisks) {
+  struct Case {
+    int n;        ///< polygon vertices on the circle of radius 3
+    double size;  ///< target size
+    bool mirror;  ///< y -> -y (the loop is reversed and starts elsewhere)
+  };
+  for (const Case c : {Case{20, 1.0, false}, Case{24, 0.8, false}, Case{32, 0.6, true}}) {
+    Domain2D d;
+    d.source = fmt::format("{}-gon at {}{}", c.n, c.size, c.mirror ? ", mirrored" : "");
+    BoundaryLoop l;
+    for (int k = 0; k < c.n; ++k) {
+      const double t = 2 * M_PI * k / c.n;
+      l.points.push_back({3 * std::cos(t), (c.mirror ? -3 : 3) * std::sin(t)});
+      l.curve_tags.push_back(1);
+    }
+    if (c.mirror) std::reverse(l.points.begin(), l.points.end());
+    d.loops.push_back(l);
+    FieldsConfig cfg;
+    cfg.size = {FieldSpec::Kind::Constant, c.size, {}, {}};
+    const Fields f = Fields::from_boundary(d, cfg);
+    QuadOptions off;
+    off.remesh_flat_corners = false;
+    const QuadResult without = mesh_quad(d, f, off);
+    const QuadResult with = mesh_quad(d, f, QuadOptions{});
+    const double w0 = check_mesh(without.mesh, {}).scaled_jacobian.min;
+    const QualityReport rep = ila::test_support::expect_valid_cover(d, with.mesh);
+    EXPECT_LT(w0, 0.35) << d.source << ": no flat corner left to mend (the test lost its point)";
+    EXPECT_GT(with.stats.remeshed_patches, 0u) << d.source;
+    EXPECT_GE(rep.scaled_jacobian.min, 0.75) << d.source;
+    EXPECT_EQ(with.mesh.segs.size(), std::size_t(c.n)) << d.source << ": the boundary changed";
+  }
 }
