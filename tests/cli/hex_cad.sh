@@ -8,6 +8,8 @@
 # chords); the hex mesh's min scaled Jacobian is at least MIN and never below the cap's 2-D mesh
 # times the cosine of the sweep's slant (exact for a sheared prism);
 # the report's layer count; the physical names of the file reach the output .msh.
+# (cylinder-step-coarse: 20 boundary segments on the cap, where 2-D ILA once left quads holding
+# two of them at one node, min 0.31, until the flat-corner patches were re-meshed.)
 # Then solids that are not extrusions and files without one solid exit 2 with a one-line reason.
 set -uo pipefail
 : "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
@@ -51,6 +53,7 @@ fail=0
 CASES=(
   "cylinder|cylinder.geo|--size-expr z<4?1.0:1.5 --smooth 20|-|0.01|0.5|7"
   "cylinder-step|$src/tests/data/cad/cylinder-r3-h8.step|--size 0.6 --smooth 20|226.19467105846511|0.01|0.5|13"
+  "cylinder-step-coarse|$src/tests/data/cad/cylinder-r3-h8.step|--size 1.0|226.19467105846511|0.02|0.5|8"
   "oblique-l|oblique-l.geo||8|1e-9|0.5|7"
   "upright-plate|upright-plate.geo|--size 0.2 --smooth 10|-|0.01|0.3|4"
 )

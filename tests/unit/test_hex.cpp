@@ -498,3 +498,69 @@ TEST(HexValidation, QuadFoldedOntoItsNeighbour) {
   EXPECT_TRUE(front3d::find_self_intersection(x, {{0, 1, 2, 3}, {1, 0, 4, 5}}));
   EXPECT_FALSE(front3d::find_self_intersection(x, {{0, 1, 2, 3}, {1, 0, 6, 7}}));  // flat, fine
 }
+
+// The CAD route's sweep (`ila hex` of an extruded solid): a 3 x 2 cap in a tilted plane frame,
+// swept obliquely through graded levels, makes a closed surface whose quads carry the CAD tags
+// (source cap, target cap, the side face of each boundary curve) and whose hexes fill exactly
+// area x height.
+TEST(PrismSweep, SurfaceIsClosedTaggedAndFillsTheVolume) {
+  Mesh cap = grid2d(3, 2);
+  // Boundary segments tagged by curve: bottom 11, right 12, top 13, left 14.
+  auto id = [](int i, int j) { return Index(j * 4 + i); };
+  for (int i = 0; i < 3; ++i) {
+    cap.segs.push_back({id(i, 0), id(i + 1, 0)});
+    cap.seg_tags.push_back(11);
+    cap.segs.push_back({id(i + 1, 2), id(i, 2)});
+    cap.seg_tags.push_back(13);
+  }
+  for (int j = 0; j < 2; ++j) {
+    cap.segs.push_back({id(3, j), id(3, j + 1)});
+    cap.seg_tags.push_back(12);
+    cap.segs.push_back({id(0, j + 1), id(0, j)});
+    cap.seg_tags.push_back(14);
+  }
+  PrismSolid p;
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  p.origin = {1, 2, 3};
+  p.e1 = {c, s, 0};
+  p.e2 = {0, 0, 1};  // the cap stands upright; e1 x e2 = (s, -c, 0) points into the solid
+  p.sweep = 2.0 * Vec3{s, -c, 0} + Vec3{0, 0, 0.5};  // height 2, slanted along z
+  p.source_tag = 5;
+  p.target_tag = 6;
+  p.side_of_curve = {{11, 21}, {12, 22}, {13, 23}, {14, 24}};
+  p.names = {{{2, 21}, "floor"}};
+  const std::vector<double> levels = {0, 0.1, 0.4, 1};
+  const Mesh surf = prism_surface(cap, p, levels);
+  EXPECT_EQ(surf.quads.size(), 2u * 6 + 3u * 10);
+  std::map<int, int> count;
+  for (int t : surf.quad_tags) ++count[t];
+  EXPECT_EQ(count, (std::map<int, int>{{5, 6}, {6, 6}, {21, 9}, {22, 6}, {23, 9}, {24, 6}}));
+  EXPECT_EQ(surf.names.at({2, 21}), "floor");
+  Mesh checked = surf;
+  EXPECT_EQ(prepare_hex_surface(checked, {}), 0u);  // closed, outward already
+  const HexResult r = mesh_hex(surf, unit_fields(1), {});
+  const QualityReport q = check_mesh(r.mesh, {});
+  EXPECT_TRUE(q.valid);
+  EXPECT_NEAR(q.measure, 6.0 * 2.0, 1e-9);
+  EXPECT_EQ(r.mesh.hexes.size(), 18u);
+  // Levels must run from 0 to 1 and increase.
+  EXPECT_THROW(prism_surface(cap, p, {0, 0.5}), InputError);
+  EXPECT_THROW(prism_surface(cap, p, {0, 0.6, 0.5, 1}), InputError);
+}
+
+// Layers follow the size along the sweep: 4 units at size 1 and 4 at size 2 make 4 + 2 layers,
+// the lower four 1 high and the upper two 2 high.
+TEST(PrismSweep, LevelsFollowTheSizeAlongTheSweep) {
+  PrismSolid p;
+  p.sweep = {0, 0, 8};
+  p.cap_center = {0, 0, 0};
+  const auto size = [](Vec3 x) { return x.z < 4 ? 1.0 : 2.0; };
+  const std::vector<double> lv = prism_levels(p, size, 1.0);
+  ASSERT_EQ(lv.size(), 7u);
+  const double want[] = {0, 1, 2, 3, 4, 6, 8};
+  for (std::size_t k = 0; k < lv.size(); ++k) EXPECT_NEAR(8 * lv[k], want[k], 0.02) << k;
+  // No size: the default everywhere (8 / 1.5 = 5.33 -> 5 equal layers).
+  const std::vector<double> flat = prism_levels(p, {}, 1.5);
+  ASSERT_EQ(flat.size(), 6u);
+  for (std::size_t k = 0; k < flat.size(); ++k) EXPECT_NEAR(flat[k], double(k) / 5.0, 1e-12);
+}
