@@ -109,9 +109,8 @@ RuleGeometry surface_rules(const Mesh& m) {
   return g;
 }
 
-/// The fields of a run: --fields, then --size / --size-expr on top; an unset size is the
-/// surface's mean edge. Messages name where a bad field came from.
-Fields hex_fields(const HexArgs& a, const Mesh& surface) {
+/// Fields config from --fields, then --size / --size-expr on top (the flags override the file).
+FieldsConfig hex_fields_config(const HexArgs& a) {
   FieldsConfig cfg;
   if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
   if (a.size)
@@ -120,6 +119,13 @@ Fields hex_fields(const HexArgs& a, const Mesh& surface) {
     validate_expression(a.size_expr, "--size-expr");
     cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
   }
+  return cfg;
+}
+
+/// The fields of a run: --fields, then --size / --size-expr on top; an unset size is the
+/// surface's mean edge. Messages name where a bad field came from.
+Fields hex_fields(const HexArgs& a, const Mesh& surface) {
+  const FieldsConfig cfg = hex_fields_config(a);
   try {
     return Fields::build(cfg, mesh_box(surface), 3, surface_rules(surface), mean_edge(surface));
   } catch (const InputError& e) {
@@ -150,14 +156,7 @@ Box prism_box(const PrismSolid& p) {
 /// space through the plane frame, or the file's own sizes), swept through graded levels into a
 /// closed quad surface whose quads carry the CAD face tags; that surface is what mesh_hex fills.
 Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
-  FieldsConfig cfg;
-  if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
-  if (a.size)
-    cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
-  else if (!a.size_expr.empty()) {
-    validate_expression(a.size_expr, "--size-expr");
-    cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
-  }
+  const FieldsConfig cfg = hex_fields_config(a);
   if (cfg.size.kind == FieldSpec::Kind::Rules)
     throw InputError(a.fields +
                      ": size rules refer to surfaces of a quad mesh; for a CAD solid give the "

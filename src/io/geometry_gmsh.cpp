@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -300,6 +301,44 @@ void check_size_budget(const std::vector<int>& curves, const SizeFunction& size,
                      "segments");
 }
 
+/// Mesh the model's curves in 1-D, with `size` (in space) when given, else the file's own sizes,
+/// and return the meshes of `tags` in `frame`'s plane coordinates. A bad size names the first
+/// point where it is bad (dim 2: as x, y; 3: as x, y, z).
+std::vector<CurveMesh> mesh_curves(const std::string& path, const std::vector<int>& tags,
+                                   const std::function<double(double, double, double)>& size,
+                                   const PlaneFrame& frame, int dim) {
+  std::optional<std::string> bad_size;
+  if (size) {
+    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+    gmsh::model::mesh::setSizeCallback([&](int, int, double x, double y, double z) {
+      const double h = size(x, y, z);
+      if (std::isfinite(h) && h > 0) return h;
+      if (!bad_size)
+        bad_size = dim == 2 ? fmt::format(
+                                  "{}: size is {:g} at ({:g}, {:g}); it must be finite "
+                                  "and > 0",
+                                  path, h, x, y)
+                            : fmt::format(
+                                  "{}: size is {:g} at ({:g}, {:g}, {:g}); it must be "
+                                  "finite and > 0",
+                                  path, h, x, y, z);
+      return 1e22;
+    });
+  }
+  gmsh::model::mesh::generate(1);
+  if (bad_size) throw InputError(*bad_size);
+  if (const std::string e = Session::first_error(); !e.empty())
+    throw InputError(path + ": " + without_path(e, path));
+  std::vector<CurveMesh> curves;
+  for (const int c : tags) {
+    CurveMesh m = curve_mesh(c, path, frame);
+    if (m.points.size() >= 2) curves.push_back(std::move(m));
+  }
+  return curves;
+}
+
 /// Everything under one session; SDK failures surface as non-InputError exceptions.
 Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
   gmsh::open(path);
@@ -310,30 +349,10 @@ Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
   gmsh::model::getBoundary({{2, surface}}, boundary, false, false, false);
   std::vector<int> curve_tags;
   for (const auto& [dim, tag] : boundary) curve_tags.push_back(std::abs(tag));
-  std::optional<std::string> bad_size;
-  if (size) {
-    check_size_budget(curve_tags, size, path);
-    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-    gmsh::model::mesh::setSizeCallback([&](int, int, double x, double y, double) {
-      const double h = size({x, y});
-      if (std::isfinite(h) && h > 0) return h;
-      if (!bad_size)
-        bad_size = fmt::format("{}: size is {:g} at ({:g}, {:g}); it must be finite and > 0", path,
-                               h, x, y);
-      return 1e22;
-    });
-  }
-  gmsh::model::mesh::generate(1);
-  if (bad_size) throw InputError(*bad_size);
-  if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + without_path(e, path));
-  std::vector<CurveMesh> curves;
-  for (const int c : curve_tags) {
-    CurveMesh m = curve_mesh(c, path);
-    if (m.points.size() >= 2) curves.push_back(std::move(m));
-  }
+  if (size) check_size_budget(curve_tags, size, path);
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double) { return size({x, y}); };
+  const std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, {}, 2);
   if (curves.empty()) throw InputError(path + ": the surface has no meshed boundary curve");
   // Physical names of curves, keyed by geometric curve tag (the lowest physical tag wins).
   std::map<int, std::string> names;
@@ -631,30 +650,10 @@ PrismSolid read_prism_in_session(const std::string& path, const SizeFunction3& s
   const std::vector<int> curve_tags = boundary_tags(2, p.source_tag);
   SizeFunction size2;
   if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
-  std::optional<std::string> bad_size;
-  if (size) {
-    check_size_budget(curve_tags, size2, path, frame);
-    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-    gmsh::model::mesh::setSizeCallback([&](int, int, double x, double y, double z) {
-      const double h = size({x, y, z});
-      if (std::isfinite(h) && h > 0) return h;
-      if (!bad_size)
-        bad_size = fmt::format("{}: size is {:g} at ({:g}, {:g}, {:g}); it must be finite and > 0",
-                               path, h, x, y, z);
-      return 1e22;
-    });
-  }
-  gmsh::model::mesh::generate(1);
-  if (bad_size) throw InputError(*bad_size);
-  if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + without_path(e, path));
-  std::vector<CurveMesh> curves;
-  for (const int c : curve_tags) {
-    CurveMesh m = curve_mesh(c, path, frame);
-    if (m.points.size() >= 2) curves.push_back(std::move(m));
-  }
+  if (size) check_size_budget(curve_tags, size2, path, frame);
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
+  const std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, frame, 3);
   if (curves.empty()) throw InputError(path + ": the cap has no meshed boundary curve");
   for (const int dim : {2, 3}) {
     gmsh::vectorpair groups;
@@ -677,48 +676,45 @@ PrismSolid read_prism_in_session(const std::string& path, const SizeFunction3& s
 
 }  // namespace
 
-/// read_geometry_gmsh's work, inside the plugin (the library's read_geometry_gmsh loads it).
-Domain2D read_geometry_sdk(const std::string& path, const SizeFunction& size) {
+/// Run `work` in one SDK session; SDK failures (thrown after logging) become one-line
+/// InputErrors with the logged message.
+template <class Work>
+auto in_session(const std::string& path, Work&& work) {
   Session session;
   try {
-    return read_in_session(path, size);
+    return work();
   } catch (const InputError&) {
     throw;
   } catch (const std::bad_alloc&) {
     throw;
   } catch (...) {
-    // The SDK throws after logging; its message is the useful part.
     std::string e = Session::first_error();
     if (e.empty()) e = "Gmsh could not read it";
     throw InputError(path + ": " + without_path(e, path));
   }
+}
+
+/// read_geometry_gmsh's work, inside the plugin (the library's read_geometry_gmsh loads it).
+Domain2D read_geometry_sdk(const std::string& path, const SizeFunction& size) {
+  return in_session(path, [&] { return read_in_session(path, size); });
 }
 
 /// read_prism_solid's work, inside the plugin.
 PrismSolid read_prism_sdk(const std::string& path, const SizeFunction3& size) {
-  Session session;
-  try {
-    return read_prism_in_session(path, size);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (...) {
-    std::string e = Session::first_error();
-    if (e.empty()) e = "Gmsh could not read it";
-    throw InputError(path + ": " + without_path(e, path));
-  }
+  return in_session(path, [&] { return read_prism_in_session(path, size); });
 }
 
 }  // namespace ila::geometry
 
-// The plugin's entry point (loaded by src/io/gmsh_plugin.cpp; see CMakeLists.txt). C linkage so
-// that dlsym finds it by name; errors come back as a code and a message, never as an exception
-// across the module boundary: 0 done, 2 bad input (message), 3 out of memory, 1 anything else.
-extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_geometry_2d(
-    const char* path, const ila::SizeFunction* size, ila::Domain2D* out, std::string* message) {
+namespace {
+
+/// An entry point's body: `read` fills the result; errors come back as a code and a message,
+/// never as an exception across the module boundary: 0 done, 2 bad input (message), 3 out of
+/// memory, 1 anything else.
+template <class Read>
+int guarded(std::string* message, Read&& read) {
   try {
-    *out = ila::geometry::read_geometry_sdk(path, *size);
+    read();
     return 0;
   } catch (const ila::InputError& e) {
     *message = e.what();
@@ -734,22 +730,17 @@ extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_geometry_2d(
   }
 }
 
-// The second entry point: a solid that is an extrusion (`ila hex` CAD input); same codes.
+}  // namespace
+
+// The plugin's entry points (loaded by src/io/gmsh_plugin.cpp; see CMakeLists.txt), with C
+// linkage so that dlsym finds them by name. A planar geometry for `ila quad`:
+extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_geometry_2d(
+    const char* path, const ila::SizeFunction* size, ila::Domain2D* out, std::string* message) {
+  return guarded(message, [&] { *out = ila::geometry::read_geometry_sdk(path, *size); });
+}
+
+// A solid that is an extrusion, for `ila hex`:
 extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_prism(
     const char* path, const ila::SizeFunction3* size, ila::PrismSolid* out, std::string* message) {
-  try {
-    *out = ila::geometry::read_prism_sdk(path, *size);
-    return 0;
-  } catch (const ila::InputError& e) {
-    *message = e.what();
-    return 2;
-  } catch (const std::bad_alloc&) {
-    return 3;
-  } catch (const std::exception& e) {
-    *message = e.what();
-    return 1;
-  } catch (...) {
-    *message = "unknown error in the Gmsh adapter";
-    return 1;
-  }
+  return guarded(message, [&] { *out = ila::geometry::read_prism_sdk(path, *size); });
 }
