@@ -25,6 +25,25 @@ int ideal_valence(double boundary_angle_rad) {
   return std::max(1, int(std::lround(boundary_angle_rad / (0.5 * M_PI))));
 }
 
+void drop_unused_nodes(Mesh& m) {
+  std::vector<char> used(m.nodes.size(), 0);
+  for (const Seg& s : m.segs) used[std::size_t(s[0])] = used[std::size_t(s[1])] = 1;
+  for (const Quad& q : m.quads)
+    for (Index n : q) used[std::size_t(n)] = 1;
+  std::vector<Index> map(m.nodes.size(), kNone);
+  std::size_t k = 0;
+  for (std::size_t v = 0; v < m.nodes.size(); ++v)
+    if (used[v]) {
+      map[v] = Index(k);
+      m.nodes[k++] = m.nodes[v];
+    }
+  m.nodes.resize(k);
+  for (Quad& q : m.quads)
+    for (Index& n : q) n = map[std::size_t(n)];
+  for (Seg& s : m.segs)
+    for (Index& n : s) n = map[std::size_t(n)];
+}
+
 }  // namespace front2d
 
 namespace {
@@ -636,33 +655,19 @@ class Cleaner {
     return false;
   }
 
-  /// Drop dead quads and unused nodes (kept nodes keep their order), in place: the arrays of a
-  /// large mesh are not built a second time.
+  /// Drop dead quads, then unused nodes (front2d::drop_unused_nodes), in place: the arrays of
+  /// a large mesh are not built a second time.
   void compact() {
-    std::vector<char> used(m_.nodes.size(), 0);
-    for (const Seg& s : m_.segs) used[std::size_t(s[0])] = used[std::size_t(s[1])] = 1;
     m_.quad_tags.resize(m_.quads.size(), 0);
     std::size_t k = 0;
     for (std::size_t q = 0; q < m_.quads.size(); ++q) {
       if (!alive_[q]) continue;
-      for (Index n : m_.quads[q]) used[std::size_t(n)] = 1;
       m_.quads[k] = m_.quads[q];
       m_.quad_tags[k++] = m_.quad_tags[q];
     }
     m_.quads.resize(k);
     m_.quad_tags.resize(k);
-    std::vector<Index> map(m_.nodes.size(), kNone);
-    k = 0;
-    for (std::size_t v = 0; v < m_.nodes.size(); ++v)
-      if (used[v]) {
-        map[v] = Index(k);
-        m_.nodes[k++] = m_.nodes[v];
-      }
-    m_.nodes.resize(k);
-    for (Quad& q : m_.quads)
-      for (Index& n : q) n = map[std::size_t(n)];
-    for (Seg& s : m_.segs)
-      for (Index& n : s) n = map[std::size_t(n)];
+    front2d::drop_unused_nodes(m_);
   }
 
   Mesh& m_;

@@ -13,6 +13,10 @@ namespace ila::front2d {
 /// (rounded, at least 1).
 int ideal_valence(double boundary_angle_rad);
 
+/// Drop the nodes no quad or boundary segment uses, in place; kept nodes keep their order and
+/// every index is renumbered (after quads leave a planar mesh).
+void drop_unused_nodes(Mesh& mesh);
+
 /// Sum over nodes of |valence - ideal| (interior ideal 4, boundary ideal from the angle).
 std::size_t valence_deviation(const Mesh& mesh);
 

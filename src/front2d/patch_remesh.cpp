@@ -12,6 +12,8 @@
 #include <set>
 #include <unordered_map>
 
+#include "front2d/cleanup.hpp"
+#include "front2d/rebuild.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
@@ -34,38 +36,16 @@ double quad_sj(const Mesh& m, const Quad& q) {
   return fuzzy::quad_scaled_jacobian({at(q[0]), at(q[1]), at(q[2]), at(q[3])});
 }
 
-/// Drop nodes no quad or segment uses, renumbering in order.
-void compact_nodes(Mesh& m) {
-  std::vector<Index> renum(m.nodes.size(), kNone);
-  for (const Quad& q : m.quads)
-    for (Index v : q) renum[std::size_t(v)] = 0;
-  for (const Seg& s : m.segs)
-    for (Index v : s) renum[std::size_t(v)] = 0;
-  std::vector<Vec3> kept;
-  for (std::size_t i = 0; i < m.nodes.size(); ++i)
-    if (renum[i] != kNone) {
-      renum[i] = Index(kept.size());
-      kept.push_back(m.nodes[i]);
-    }
-  for (Quad& q : m.quads)
-    for (Index& v : q) v = renum[std::size_t(v)];
-  for (Seg& s : m.segs)
-    for (Index& v : s) v = renum[std::size_t(v)];
-  m.nodes = std::move(kept);
-}
-
 /// The patch's boundary as one counter-clockwise loop of node ids, or empty when it is not a
 /// single simple loop (a pinch, a hole inside the patch).
 std::vector<Index> patch_loop(const Mesh& m, const std::vector<std::size_t>& patch) {
-  std::map<std::pair<Index, Index>, int> directed;
-  for (std::size_t q : patch)
-    for (int k = 0; k < 4; ++k)
-      ++directed[{m.quads[q][std::size_t(k)], m.quads[q][std::size_t((k + 1) % 4)]}];
+  // The region a patch's removal would leave is bounded by its quads' edges without a twin.
+  std::vector<Quad> quads;
+  for (std::size_t q : patch) quads.push_back(m.quads[q]);
   std::map<Index, Index> next;
-  for (const auto& [e, n] : directed) {
-    if (directed.count({e.second, e.first})) continue;
-    if (next.count(e.first)) return {};  // a node twice on the boundary
-    next[e.first] = e.second;
+  for (const auto& [a, b] : front2d::grown_region_edges({}, quads)) {
+    if (next.count(a)) return {};  // a node twice on the boundary
+    next[a] = b;
   }
   if (next.empty()) return {};
   std::vector<Index> loop{next.begin()->first};
@@ -216,7 +196,7 @@ std::size_t remesh_flat_boundary_corners(Mesh& mesh, const Fields& fields,
     }
     mesh.quads = std::move(quads);
     mesh.quad_tags = std::move(tags);
-    compact_nodes(mesh);
+    front2d::drop_unused_nodes(mesh);
   }
   return done;
 }
