@@ -203,6 +203,9 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   }
   QuadOptions qo;
   qo.threads = common.threads;
+  // The file's own sizes: small holes of the cap may be graded (QuadOptions::boundary_fields).
+  if (!f3)
+    qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
   QuadResult cap;
   try {
     cap = mesh_quad(prism.cap, f2, qo);

@@ -228,6 +228,10 @@ Command add_quad(CLI::App& root, const Common& common) {
     opt.grid_refinements = a->grid_refinements;
     opt.fallback = !a->no_fallback;
     opt.max_elements = a->max_elements;
+    // No size given: the size field is the boundary's own, and mesh_quad may rebuild it for the
+    // domain with its small holes framed (QuadOptions::boundary_fields).
+    if (cfg.size.kind == FieldSpec::Kind::Unset)
+      opt.boundary_fields = [&cfg, &a](const Domain2D& d) { return build_fields(d, cfg, *a); };
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const TraceStep& s) {
@@ -259,7 +263,10 @@ Command add_quad(CLI::App& root, const Common& common) {
     if (opt.progress) std::fprintf(stderr, "\r               \r");
     QualityOptions qo;
     qo.file = a->out;
-    qo.size = [&fields](Vec3 p) { return fields.size(p); };
+    // Sizes are judged against the field the mesh followed (the framed domain's, see
+    // QuadOptions::boundary_fields, when small holes were graded).
+    const Fields& followed = result.framed_fields ? *result.framed_fields : fields;
+    qo.size = [&followed](Vec3 p) { return followed.size(p); };
     const QualityReport raw = check_mesh(result.mesh, qo);
     std::optional<QualityReport> smoothed;
     if (a->smooth > 0) {
@@ -297,6 +304,8 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"flat_corner_swaps", st.flat_corner_swaps},
           {"last_resort_attempts", st.last_resort_attempts},
           {"removed_by_regeneration", st.removed},
+          {"graded_holes", {{"holes", st.graded_holes}, {"rings", st.graded_rings}}},
+          {"cut_tips", st.cut_tips},
           {"cleanup",
            {{"enabled", !a->no_cleanup},
             {"doublets", st.cleanup_doublets},
@@ -329,6 +338,12 @@ Command add_quad(CLI::App& root, const Common& common) {
                             st.last_resort_attempts)
                     .c_str()
               : "");
+      if (st.graded_holes > 0)
+        std::printf("  small holes: %zu wrapped in %zu graded rings before the front\n",
+                    st.graded_holes, st.graded_rings);
+      if (st.cut_tips > 0)
+        std::printf("  sharp corners: %zu cut off by quads of their own after the front stuck\n",
+                    st.cut_tips);
       if (!a->no_cleanup) {
         std::printf("  cleanup: %zu doublets, %zu collapses, %zu swaps, %zu splits\n",
                     st.cleanup_doublets, st.cleanup_collapses, st.cleanup_swaps, st.cleanup_splits);

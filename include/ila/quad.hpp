@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ struct QuadOptions {
   /// Do not try again a place that failed while nothing it reads has changed (the same run,
   /// faster); false retries every failed place, the reference the tests compare against.
   bool skip_unchanged_failures = true;
+  /// Set when the size field is the boundary's own (no size given): the fields of another
+  /// discretisation of the same domain, built as the caller built `fields`. mesh_quad then
+  /// wraps holes far finer than their surroundings in graded rings (grade_small_holes) and
+  /// meshes the rest under the fields of the domain so framed, and a domain whose sharp corners
+  /// were cut after the front stuck under the fields of the cut boundary; unset, holes stay as
+  /// they are and the caller's fields are used throughout.
+  std::function<Fields(const Domain2D&)> boundary_fields;
   std::size_t max_elements = 20'000'000;          ///< refuse beyond this estimated element count
   std::function<void(const TraceStep&)> trace;    ///< called after every step when set
   std::function<void(double fraction)> progress;  ///< called now and then with area done
@@ -62,15 +70,18 @@ struct QuadStats {
   std::size_t steps = 0;                  ///< generation steps
   std::size_t pattern[4] = {0, 0, 0, 0};  ///< quads made by patterns 0..3
   std::size_t collapses = 0;              ///< sharp front notches sewn shut (our rule below 45 deg)
-  std::size_t seams = 0;              ///< steps that joined the front to a non-adjacent front node
-  std::size_t closures = 0;           ///< loops closed by templates (4, 6 segments, fallback)
-  std::size_t regenerations = 0;      ///< regeneration events (hypothesis 5)
-  std::size_t removed = 0;            ///< quads removed by regeneration
-  std::size_t smoothed_nodes = 0;     ///< node moves accepted by smoothing
-  std::size_t repaired_nodes = 0;     ///< node moves accepted by the repair of poor quads
-  double min_sj_before_repair = 1;    ///< worst scaled Jacobian before that repair
-  std::size_t refilled_pairs = 0;     ///< poor quad pairs re-filled by hexagon templates
-  std::size_t remeshed_patches = 0;   ///< patches around flat boundary corners meshed again
+  std::size_t seams = 0;             ///< steps that joined the front to a non-adjacent front node
+  std::size_t closures = 0;          ///< loops closed by templates (4, 6 segments, fallback)
+  std::size_t regenerations = 0;     ///< regeneration events (hypothesis 5)
+  std::size_t removed = 0;           ///< quads removed by regeneration
+  std::size_t smoothed_nodes = 0;    ///< node moves accepted by smoothing
+  std::size_t repaired_nodes = 0;    ///< node moves accepted by the repair of poor quads
+  double min_sj_before_repair = 1;   ///< worst scaled Jacobian before that repair
+  std::size_t refilled_pairs = 0;    ///< poor quad pairs re-filled by hexagon templates
+  std::size_t remeshed_patches = 0;  ///< patches around flat boundary corners meshed again
+  std::size_t graded_holes = 0;      ///< small holes wrapped in graded rings before the front
+  std::size_t graded_rings = 0;      ///< rings of quads made around them
+  std::size_t cut_tips = 0;  ///< sharp corners cut off by their own quads after the front stuck
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
   std::size_t cleanup_swaps = 0;      ///< edge swaps made by the cleanup
@@ -87,6 +98,9 @@ struct QuadStats {
 struct QuadResult {
   Mesh mesh;        ///< the all-quad mesh
   QuadStats stats;  ///< counts of what was done
+  /// The fields the mesh followed when they were not the caller's: those of the domain with its
+  /// small holes framed or its sharp corners cut (QuadOptions::boundary_fields); else empty.
+  std::optional<Fields> framed_fields;
 };
 
 /// About how many quads `domain` gets under `fields` with every size scaled by `scale`: the

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "front2d/outcome.hpp"
@@ -145,6 +146,10 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
                      "); an all-quad mesh needs an even one");
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   QuadResult r;
+  // The fields the mesh was made under: the caller's, or those of the domain with its small
+  // holes framed (the flat-corner re-mesh below follows the same sizes as the front).
+  const Fields* used = &fields;
+  std::optional<Fields> graded_fields;
   arena.execute([&] {
     // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
     // its own pieces fail.
@@ -152,12 +157,64 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     if (options.fallback) first.on_failure = nullptr;  // else the stuck front is the state to dump
     try {
       if (options.last_resort_only) throw MeshingError(domain.source + ": last resort only");
-      const Outcome o = front2d::run_front(domain, fields, first);
-      r.mesh = assemble(domain, o);
-      r.stats = o.stats;
+      // Holes far finer than the default size around them: graded rings first, the front from
+      // the outermost ring under the sizes of the framed boundary. Should that run fail, the
+      // domain is meshed as it is (the front, then the last resort), as without the rings.
+      bool done = false;
+      if (options.boundary_fields && !fields.has_aspect() && !fields.has_priority()) {
+        const front2d::FramedHoles g = front2d::grade_small_holes(domain);
+        if (!g.frames.empty()) {
+          graded_fields = options.boundary_fields(g.domain);
+          QuadOptions inner = first;
+          inner.on_failure = nullptr;
+          try {
+            Outcome o = front2d::run_front(g.domain, *graded_fields, inner);
+            front2d::unframe(g, domain, o);
+            r.mesh = assemble(domain, o);
+            r.stats = o.stats;
+            r.stats.graded_holes = g.frames.size();
+            for (const auto& f : g.frames) r.stats.graded_rings += f.node.size() / f.ring - 1;
+            used = &*graded_fields;
+            done = true;
+          } catch (const MeshingError& e) {
+            if (std::getenv("ILA_DEBUG"))
+              std::fprintf(stderr, "graded-hole run failed: %s\n", e.what());
+          }
+        }
+      }
+      if (!done) {
+        const Outcome o = front2d::run_front(domain, fields, first);
+        r.mesh = assemble(domain, o);
+        r.stats = o.stats;
+      }
     } catch (const MeshingError& e) {
       if (!options.fallback) throw;
       if (std::getenv("ILA_DEBUG")) std::fprintf(stderr, "primary run failed: %s\n", e.what());
+      // Corners sharper than the front can take: cut off by quads of their own, and the front
+      // once more on what is left (front2d::cut_sharp_tips; star24's tips of 9.9 degrees).
+      if (!options.last_resort_only) {
+        const front2d::CutTips cut = front2d::cut_sharp_tips(domain);
+        if (!cut.tips.empty()) {
+          try {
+            // With the boundary's own sizes, those of the cut boundary (the tips' long sides
+            // are not the size of what is left).
+            if (options.boundary_fields && !fields.has_aspect() && !fields.has_priority()) {
+              graded_fields = options.boundary_fields(cut.domain);
+              used = &*graded_fields;
+            }
+            Outcome o = front2d::run_front(cut.domain, *used, first);
+            front2d::uncut(cut, o);
+            r.mesh = assemble(domain, o);
+            r.stats = o.stats;
+            r.stats.cut_tips = cut.tips.size();
+            return;
+          } catch (const MeshingError& e2) {
+            used = &fields;
+            if (std::getenv("ILA_DEBUG"))
+              std::fprintf(stderr, "run with cut tips failed: %s\n", e2.what());
+          }
+        }
+      }
       // The last resort, in up to four attempts, each cheap (a coarse run): 4-segment holes
       // framed (every other vertex of 4 is no polygon); then 6-segment ones too (every other
       // vertex of 6 is a triangle whose sides cut the skipped vertices off by half a segment);
@@ -222,7 +279,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
         r.stats.repaired_nodes += repair_quads(r.mesh, options.repair_below);
       }
       if (options.remesh_flat_corners) {
-        r.stats.remeshed_patches = remesh_flat_boundary_corners(r.mesh, fields, options);
+        r.stats.remeshed_patches = remesh_flat_boundary_corners(r.mesh, *used, options);
         if (r.stats.remeshed_patches > 0)
           r.stats.repaired_nodes += repair_quads(r.mesh, options.repair_below);
       }
@@ -246,6 +303,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
   }
   if (options.smooth_iterations > 0)
     r.stats.smoothed_nodes = smooth_quads(r.mesh, options.smooth_iterations);
+  if (used != &fields) r.framed_fields = std::move(graded_fields);
   return r;
 }
 

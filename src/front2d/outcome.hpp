@@ -42,11 +42,11 @@ struct FramedHoles {
   Domain2D domain;  ///< the input with each framed hole replaced by its ring (3k segments)
   /// One frame of a k-segment hole: ring nodes, then hole nodes, and the quads between them.
   struct Frame {
-    std::size_t loop = 0;                   ///< index of the hole loop
-    std::size_t ring = 0;                   ///< ring nodes (3k): the first `ring` of `node`
-    std::vector<Vec2> node;                 ///< ring (counter-clockwise), then the hole (ccw)
+    std::size_t loop = 0;    ///< index of the hole loop
+    std::size_t ring = 0;    ///< ring nodes (3k; graded: k): the first of `node`
+    std::vector<Vec2> node;  ///< ring (ccw), [graded: inner rings, outside in,] the hole (ccw)
     std::vector<int> hole_vertex;           ///< per node: its vertex of the hole loop, or -1
-    std::vector<std::array<int, 4>> quads;  ///< the 2k frame quads (node indices, ccw)
+    std::vector<std::array<int, 4>> quads;  ///< the frame quads (2k; graded: k per ring), ccw
   };
   std::vector<Frame> frames;  ///< one per framed hole
 };
@@ -57,6 +57,48 @@ struct FramedHoles {
 /// room stay as they are.
 FramedHoles frame_small_holes(const Domain2D& domain,
                               const std::vector<std::size_t>& sizes = {4, 6});
+
+/// True when `ring` (a closed polyline around hole `l`) lies inside the outer loop, outside every
+/// other hole and every ring of `rings`, crosses none of their segments and keeps a distance of
+/// `gap` times its mean segment to all of them (shared by both kinds of hole frames).
+bool ring_fits(const Domain2D& domain, std::size_t l, const std::vector<Vec2>& ring,
+               const std::vector<std::vector<Vec2>>& rings, double gap);
+
+/// The small holes of a domain whose boundary is much finer than what surrounds them, each
+/// wrapped in graded rings of quads (an O-grid: the hole's k segments on every ring, each ring
+/// 1 + 2 sin(pi/k) times the last about the hole's centroid, so that the ring quads are about
+/// square) until the ring's segments reach 0.7 of the size around (the length-weighted mean of
+/// the other loops' segments, weighted by distance like boundary_size_field), the next ring
+/// would come within 1.5 of its segments of another loop or ring, or a ring quad would fall
+/// below a scaled Jacobian of 0.5. Holes with room for no ring stay as they are. Why: the
+/// front cannot grade from a hole of 0.04-long segments to a plate of 1.25 within the few
+/// layers the boundary-inward order gives it (tests/data/geometry/known-failing, tinyhole).
+FramedHoles grade_small_holes(const Domain2D& domain);
+
+/// A domain with its sharp corners cut off: each vertex under 30 degrees whose neighbours are not
+/// cut is moved to X on its bisector (the quad p v q X has right angles at p and q for equal
+/// sides), when X lies inside, the new sides cross nothing, X keeps 0.25 of its distance to p and q
+/// from every segment not at p or q and the corners left at p and q stay above 15 degrees. The
+/// quads p v q X are unavoidable wherever a corner that sharp is a boundary vertex (scaled Jacobian
+/// sin of its angle); the front then meets no corner it cannot take. Loop lengths and vertex order
+/// are kept.
+struct CutTips {
+  Domain2D domain;  ///< the input with each cut vertex replaced by its X
+  /// One cut corner.
+  struct Tip {
+    std::size_t loop = 0;    ///< loop index
+    std::size_t vertex = 0;  ///< vertex index in the loop
+    Vec2 tip;                ///< the corner's position (X is domain.loops[loop].points[vertex])
+  };
+  std::vector<Tip> tips;  ///< the corners cut, in loop order
+};
+
+/// The sharp corners of `domain` cut off (see CutTips); none when none qualifies.
+CutTips cut_sharp_tips(const Domain2D& domain);
+
+/// Put the cut corners back into an outcome of cut.domain: the tip becomes a node, its quad
+/// p v q X is added, and the loop passes through the tip again.
+void uncut(const CutTips& cut, Outcome& o);
 
 /// Put the framed holes back into an outcome of framed.domain: the hole vertices become nodes,
 /// the frame quads are added, and the framed loops' boundary is the original holes' again.

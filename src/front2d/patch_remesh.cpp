@@ -118,6 +118,7 @@ std::size_t remesh_flat_boundary_corners(Mesh& mesh, const Fields& fields,
         d.loops.push_back(std::move(bl));
         QuadOptions o = options;
         o.remesh_flat_corners = false;  // no patches inside a patch
+        o.boundary_fields = nullptr;    // the patch's sizes are given below
         o.trace = nullptr;
         o.progress = nullptr;
         o.on_failure = nullptr;

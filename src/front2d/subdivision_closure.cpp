@@ -314,6 +314,36 @@ FramedHoles::Frame make_frame(const std::vector<Vec2>& hole, std::size_t loop, d
 /// Smallest gap between a frame's ring and the other loops and rings, in ring segments.
 constexpr double kFrameGap = 1.5;
 
+bool ring_fits(const Domain2D& domain, std::size_t l, const std::vector<Vec2>& ring,
+               const std::vector<std::vector<Vec2>>& rings, double gap) {
+  // The ring must lie in the region: inside the outer loop, outside every other hole and
+  // ring, crossing none of their segments.
+  for (const Vec2& p : ring)
+    if (!point_in_polygon(domain.loops[0].points, p)) return false;
+  std::vector<const std::vector<Vec2>*> others;
+  for (std::size_t m = 0; m < domain.loops.size(); ++m)
+    if (m != l) others.push_back(&domain.loops[m].points);
+  for (const auto& r : rings) others.push_back(&r);
+  double seg = 0;
+  for (std::size_t j = 0; j < ring.size(); ++j)
+    seg += norm(ring[(j + 1) % ring.size()] - ring[j]) / double(ring.size());
+  const double gap2 = gap * gap * seg * seg;
+  for (const auto* o : others) {
+    if (o != &domain.loops[0].points)
+      for (const Vec2& p : *o)
+        if (point_in_polygon(ring, p)) return false;
+    for (std::size_t i = 0; i < o->size(); ++i)
+      for (std::size_t j = 0; j < ring.size(); ++j) {
+        const Vec2 a = (*o)[i], b = (*o)[(i + 1) % o->size()];
+        const Vec2 c = ring[j], d = ring[(j + 1) % ring.size()];
+        if (geom::segments_intersect(a, b, c, d) || geom::dist2_point_segment(a, c, d) < gap2 ||
+            geom::dist2_point_segment(c, a, b) < gap2)
+          return false;
+      }
+  }
+  return true;
+}
+
 FramedHoles frame_small_holes(const Domain2D& domain, const std::vector<std::size_t>& sizes) {
   FramedHoles out;
   out.domain = domain;
@@ -339,33 +369,10 @@ FramedHoles frame_small_holes(const Domain2D& domain, const std::vector<std::siz
       // The ring as the domain's hole loop: clockwise (the region lies outside the frame).
       std::vector<Vec2> ring;
       for (std::size_t j = f.ring; j-- > 0;) ring.push_back(f.node[j]);
-      // The ring must lie in the region: inside the outer loop, outside every other hole and
-      // frame, crossing none of their segments.
-      for (const Vec2& p : ring) ok &= point_in_polygon(domain.loops[0].points, p);
-      std::vector<const std::vector<Vec2>*> others;
-      for (std::size_t m = 0; m < domain.loops.size(); ++m)
-        if (m != l) others.push_back(&domain.loops[m].points);
-      for (const auto& r : rings) others.push_back(&r);
-      // And keep a gap of `gap` ring segments to them: the coarse pass meshes that gap at
-      // twice the size, and a gap narrower than its elements folds (two scale-3 frames almost
-      // touching in a random domain of tests/unit/test_last_resort.cpp).
-      double seg = 0;
-      for (std::size_t j = 0; j < ring.size(); ++j)
-        seg += norm(ring[(j + 1) % ring.size()] - ring[j]) / double(ring.size());
-      const double gap2 = gap * gap * seg * seg;
-      for (const auto* o : others) {
-        if (!ok) break;
-        if (o != &domain.loops[0].points)
-          for (const Vec2& p : *o) ok &= !point_in_polygon(ring, p);
-        for (std::size_t i = 0; i < o->size() && ok; ++i)
-          for (std::size_t j = 0; j < ring.size() && ok; ++j) {
-            const Vec2 a = (*o)[i], b = (*o)[(i + 1) % o->size()];
-            const Vec2 c = ring[j], d = ring[(j + 1) % ring.size()];
-            ok &= !geom::segments_intersect(a, b, c, d) &&
-                  geom::dist2_point_segment(a, c, d) >= gap2 &&
-                  geom::dist2_point_segment(c, a, b) >= gap2;
-          }
-      }
+      // And keep a gap of `gap` ring segments to the other loops and frames: the coarse pass
+      // meshes that gap at twice the size, and a gap narrower than its elements folds (two
+      // scale-3 frames almost touching in a random domain of tests/unit/test_last_resort.cpp).
+      ok = ok && ring_fits(domain, l, ring, rings, gap);
       if (!ok) continue;
       BoundaryLoop b;
       for (const Vec2& p : ring)
@@ -387,11 +394,12 @@ void unframe(const FramedHoles& framed, const Domain2D& original, Outcome& o) {
     for (Index n : o.boundary[f.loop])
       for (std::size_t g = 0; g < f.ring; ++g)
         if (o.nodes[std::size_t(n)] == f.node[g]) id[g] = n;
-    std::vector<Index> hole(f.node.size() - f.ring, kNone);
+    // Nodes past the ring: inner rings (hole_vertex -1, graded frames) and the hole itself.
+    std::vector<Index> hole(original.loops[f.loop].points.size(), kNone);
     for (std::size_t g = f.ring; g < f.node.size(); ++g) {
       o.nodes.push_back(f.node[g]);
       id[g] = Index(o.nodes.size() - 1);
-      hole[std::size_t(f.hole_vertex[g])] = id[g];
+      if (f.hole_vertex[g] >= 0) hole[std::size_t(f.hole_vertex[g])] = id[g];
     }
     for (Index n : id)
       if (n == kNone) throw MeshingError(original.source + ": a hole frame lost its ring");

@@ -48,6 +48,15 @@ Cylinder(2) = {1, 0, 1, 0, 0.8, 0, 0.4};
 Cylinder(3) = {3, 0, 1, 0, 0.8, 0, 0.5};
 BooleanDifference{ Volume{1}; Delete; }{ Volume{2, 3}; Delete; }
 GEO
+# A plate with a hole of radius 0.05 and no sizes (Gmsh's ~1.25 edges): the cap's hole is
+# wrapped in graded rings (its 2-D mesh failed before 2026-12-19).
+cat >plate-tiny-hole.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {0, 0, 0, 10, 10};
+Disk(2) = {3, 3, 0, 0.05};
+BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
+Extrude {0, 0, 3} { Surface{1}; }
+GEO
 fail=0
 # name | input | ila hex arguments | expected volume | TOL | MIN | layers (- = any)
 CASES=(
@@ -56,6 +65,7 @@ CASES=(
   "cylinder-step-coarse|$src/tests/data/cad/cylinder-r3-h8.step|--size 1.0|226.19467105846511|0.02|0.5|8"
   "oblique-l|oblique-l.geo||8|1e-9|0.5|7"
   "upright-plate|upright-plate.geo|--size 0.2 --smooth 10|-|0.01|0.3|4"
+  "plate-tiny-hole|plate-tiny-hole.geo||299.97643805510254|0.001|0.75|-"
 )
 for entry in "${CASES[@]}"; do
   IFS='|' read -r name input args vol tol min layers <<<"$entry"

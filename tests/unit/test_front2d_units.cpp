@@ -323,6 +323,109 @@ TEST(SubdivisionClosure, FourSegmentHolesGetAFrame) {
   EXPECT_TRUE(front2d::frame_small_holes(tight).frames.empty());
 }
 
+TEST(SubdivisionClosure, SmallHolesInACoarseFieldGetGradedRings) {
+  // An 8-segment hole of radius 0.05 in a 10 x 10 plate of 1.25 segments: rings of 8 quads,
+  // each 1 + 2 sin(pi/8) = 1.765 times the last, until the ring's segment would pass
+  // 0.7 x 1.25: the hole's 0.0383 segments grow to 0.0383 x 1.765^5 = 0.65 in 5 rings.
+  Domain2D d;
+  d.source = "graded";
+  d.loops.push_back(shapes::polygon_loop({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 1.25, 1));
+  d.loops.push_back(shapes::circle_loop({3, 3}, 0.05, 8, true, 5));
+  const front2d::FramedHoles fr = front2d::grade_small_holes(d);
+  ASSERT_EQ(fr.frames.size(), 1u);
+  const auto& f = fr.frames[0];
+  EXPECT_EQ(f.ring, 8u);
+  EXPECT_EQ(f.node.size(), 6u * 8u);  // outer ring, 4 inner rings, the hole
+  EXPECT_EQ(f.quads.size(), 5u * 8u);
+  const auto& ring = fr.domain.loops[1].points;
+  ASSERT_EQ(ring.size(), 8u);
+  EXPECT_LT(signed_area(ring), 0);  // still a hole
+  const double seg = norm(ring[1] - ring[0]);
+  EXPECT_LE(seg, 0.7 * 1.25);
+  EXPECT_GT(seg, 0.7 * 1.25 / (1 + 2 * std::sin(M_PI / 8)));
+  // unframe adds the 40 ring quads (about square: trapezoids of 67.5 / 112.5 degrees) that fill
+  // the area between hole and ring, and makes loop 1 the hole again.
+  front2d::Outcome o;
+  for (const auto& l : fr.domain.loops) {
+    o.boundary.emplace_back();
+    for (const Vec2& p : l.points) {
+      o.nodes.push_back(p);
+      o.boundary.back().push_back(Index(o.nodes.size() - 1));
+    }
+  }
+  front2d::unframe(fr, d, o);
+  ASSERT_EQ(o.quads.size(), 40u);
+  double area = 0;
+  for (const Quad& q : o.quads) {
+    const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
+                                   o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
+    EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p), std::sin(67.5 * M_PI / 180), 1e-9);
+    area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
+  }
+  EXPECT_NEAR(area, domain_area(d) - domain_area(fr.domain), 1e-9);
+  ASSERT_EQ(o.boundary[1].size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i)
+    EXPECT_EQ(o.nodes[std::size_t(o.boundary[1][i])], d.loops[1].points[i]);
+  // Near the plate's edge the rings stop 1.5 of their segments short of it.
+  Domain2D near = d;
+  near.loops[1] = shapes::circle_loop({0.5, 3}, 0.05, 8, true, 5);
+  const front2d::FramedHoles fn = front2d::grade_small_holes(near);
+  ASSERT_EQ(fn.frames.size(), 1u);
+  EXPECT_LT(fn.frames[0].quads.size(), 5u * 8u);
+  for (const Vec2& p : fn.domain.loops[1].points) {
+    EXPECT_GT(p.x, 1.5 * norm(fn.domain.loops[1].points[1] - fn.domain.loops[1].points[0]));
+  }
+  // A hole as fine as its surroundings gets no ring.
+  Domain2D fine = d;
+  fine.loops[0] = shapes::polygon_loop({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 0.05, 1);
+  EXPECT_TRUE(front2d::grade_small_holes(fine).frames.empty());
+}
+
+TEST(SubdivisionClosure, SharpTipsAreCutOffByTheirOwnQuads) {
+  // A 12-point star (radii 4 and 1.2, tips of 22.9 degrees): every tip moves to X on its
+  // bisector; the notches stay. uncut puts the tips back with one quad each, p v q X, that has
+  // right angles at p and q.
+  Domain2D d;
+  d.source = "star";
+  BoundaryLoop star;
+  for (int k = 0; k < 12; ++k) {
+    const double a = M_PI * k / 6, r = k % 2 == 0 ? 4.0 : 1.2;
+    star.points.push_back({r * std::cos(a), r * std::sin(a)});
+    star.curve_tags.push_back(k + 1);
+  }
+  d.loops.push_back(star);
+  const front2d::CutTips cut = front2d::cut_sharp_tips(d);
+  ASSERT_EQ(cut.tips.size(), 6u);
+  for (const auto& t : cut.tips) {
+    EXPECT_EQ(t.vertex % 2, 0u);  // the tips, never two neighbours
+    const Vec2 x = cut.domain.loops[0].points[t.vertex];
+    EXPECT_LT(norm(x), 1.2);  // inside the notches' circle (0.92)
+  }
+  front2d::Outcome o;
+  o.boundary.emplace_back();
+  for (const Vec2& p : cut.domain.loops[0].points) {
+    o.nodes.push_back(p);
+    o.boundary.back().push_back(Index(o.nodes.size() - 1));
+  }
+  front2d::uncut(cut, o);
+  ASSERT_EQ(o.quads.size(), 6u);
+  double area = 0;
+  for (const Quad& q : o.quads) {
+    const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
+                                   o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
+    EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p), std::sin(22.92 * M_PI / 180), 0.01);  // the tip
+    EXPECT_NEAR(dot(p[0] - p[1], p[0] - p[3]) / 1e3, 0, 1e-9);  // right angle at p
+    area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
+  }
+  EXPECT_NEAR(area, domain_area(d) - domain_area(cut.domain), 1e-9);
+  for (std::size_t i = 0; i < 12; ++i)
+    EXPECT_EQ(o.nodes[std::size_t(o.boundary[0][i])], d.loops[0].points[i]);
+  // A square has no sharp corner.
+  Domain2D sq;
+  sq.loops.push_back(shapes::polygon_loop({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 1.0, 1));
+  EXPECT_TRUE(front2d::cut_sharp_tips(sq).tips.empty());
+}
+
 TEST(Refine, QuadsIntoFourHexesIntoEight) {
   Mesh m;
   m.kind = MeshKind::Planar;

@@ -2,6 +2,7 @@
 // valid all-quad mesh covering the domain's area, or a clean MeshingError.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -209,6 +210,56 @@ TEST(QuadRegression, CoarseSquareHoleNearTheBoundary) {
   const QuadResult lr = mesh_quad(d, f, alone);
   EXPECT_TRUE(lr.stats.subdivision_closure);
   EXPECT_GT(expect_valid_cover(d, lr.mesh).scaled_jacobian.min, 0.2);
+}
+
+/// Found 2026-12-18 (session 8) as a new user would write it: a 10 x 10 plate (OpenCASCADE, no
+/// sizes, so Gmsh's ~1.25-long edges) with holes of radius 0.05 and 0.2. The front stuck where
+/// the boundary-inward rows of the plate met the hole's few fine rows (a 30 x size jump), and
+/// the last resort's coarse pass folded there: exit 1 until 2026-12-19. Single holes of radius
+/// 0.01-0.05 failed the same way. Now each small hole is wrapped in graded rings first
+/// (grade_small_holes, used when the size field is the boundary's own).
+TEST(QuadRegression, TinyHolesInACoarsePlate) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/tiny-holes-coarse-plate.geo";
+  const Domain2D d = read_geometry_2d(path, {});
+  const Fields f = Fields::from_boundary(d, FieldsConfig{});
+  QuadOptions opt;
+  opt.boundary_fields = [](const Domain2D& x) { return Fields::from_boundary(x, FieldsConfig{}); };
+  const QuadResult r = mesh_quad(d, f, opt);
+  EXPECT_EQ(r.stats.graded_holes, 2u);
+  EXPECT_GE(r.stats.graded_rings, 6u);
+  EXPECT_FALSE(r.stats.subdivision_closure);
+  EXPECT_TRUE(r.framed_fields.has_value());
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.75);  // 0.807
+  // With sizes given (no boundary_fields), the holes stay as they are.
+  QuadOptions given;
+  const Domain2D d3 = read_geometry_2d(path, [](Vec2) { return 0.3; });
+  const QuadResult r3 = mesh_quad(d3, Fields::from_boundary(d3, FieldsConfig{}), given);
+  EXPECT_EQ(r3.stats.graded_holes, 0u);
+  EXPECT_FALSE(r3.framed_fields.has_value());
+  expect_valid_cover(d3, r3.mesh);
+}
+
+/// Found 2026-12-18 (session 8): a 24-point star (radii 5 and 2, tips of 9.9 degrees) as a JSON
+/// polygon without sizes, so its 48 edges of 3.3 are the boundary. The front made nothing, and
+/// the last resort's coarse pass (every other vertex: all tips or all notches) folded: exit 1
+/// until 2026-12-19. Now the tips are cut off by quads of their own after the front sticks
+/// (cut_sharp_tips) and the front meshes the 48-gon left, under the sizes of that boundary.
+TEST(QuadRegression, StarWithSharpTipsAtItsOwnSegments) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/star24-sharp-tips.json";
+  const Domain2D d = read_geometry_2d(path, {});
+  ASSERT_EQ(d.segment_count(), 48u);
+  QuadOptions opt;
+  opt.boundary_fields = [](const Domain2D& x) { return Fields::from_boundary(x, FieldsConfig{}); };
+  const QuadResult r = mesh_quad(d, Fields::from_boundary(d, FieldsConfig{}), opt);
+  EXPECT_EQ(r.stats.cut_tips, 24u);
+  EXPECT_FALSE(r.stats.subdivision_closure);
+  const QualityReport q = expect_valid_cover(d, r.mesh);
+  // The tip quads hold the boundary's 9.9-degree corners: sin 9.9 = 0.172 is the best any
+  // mesh of this boundary can have; the rest is good.
+  EXPECT_NEAR(q.scaled_jacobian.min, std::sin(9.9 * M_PI / 180), 0.01);
+  EXPECT_GT(q.scaled_jacobian.mean, 0.8);  // 0.842
 }
 
 /// The full-precision version of SubdivisionClosureFlatCornersAtASpike's domain (the property
