@@ -306,6 +306,7 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"removed_by_regeneration", st.removed},
           {"graded_holes", {{"holes", st.graded_holes}, {"rings", st.graded_rings}}},
           {"cut_tips", st.cut_tips},
+          {"mapped_annulus_layers", st.mapped_layers},
           {"cleanup",
            {{"enabled", !a->no_cleanup},
             {"doublets", st.cleanup_doublets},
@@ -341,6 +342,9 @@ Command add_quad(CLI::App& root, const Common& common) {
       if (st.graded_holes > 0)
         std::printf("  small holes: %zu wrapped in %zu graded rings before the front\n",
                     st.graded_holes, st.graded_rings);
+      if (st.mapped_layers > 0)
+        std::printf("  scheme: mapped annulus, %zu layer%s (two loops of %zu segments)\n",
+                    st.mapped_layers, st.mapped_layers == 1 ? "" : "s", domain.segment_count() / 2);
       if (st.cut_tips > 0)
         std::printf("  sharp corners: %zu cut off by quads of their own after the front stuck\n",
                     st.cut_tips);

@@ -81,6 +81,7 @@ struct QuadStats {
   std::size_t remeshed_patches = 0;  ///< patches around flat boundary corners meshed again
   std::size_t graded_holes = 0;      ///< small holes wrapped in graded rings before the front
   std::size_t graded_rings = 0;      ///< rings of quads made around them
+  std::size_t mapped_layers = 0;  ///< layers of the mapped annulus (0: not mapped, the front ran)
   std::size_t cut_tips = 0;  ///< sharp corners cut off by their own quads after the front stuck
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup

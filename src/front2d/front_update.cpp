@@ -83,6 +83,14 @@ Quad apply_plan(Front& front, const LocalInfo& li, const Plan& plan, NewNodes nn
       touched = {p2, p1, w, w2, wp, wn, n1, n2};
       return q;
     }
+    case PlanKind::P0Bridge: {  // quad v n1 a b: fronts ... p1 -> v -> b ... and ... a -> n1 ...
+      const Index a = plan.seam, b = front[a].next;
+      const Quad q = {node(v), node(n1), node(a), node(b)};
+      front.link(v, b);
+      front.link(a, n1);
+      touched = {p1, v, b, front[b].next, front[a].prev, a, n1, n2};
+      return q;
+    }
     case PlanKind::P3Next: {  // quad v n1 Y X: front v -> X -> Y -> n1
       const Quad q = {node(v), node(n1), nn.y, nn.x};
       const Index fx = front.make_vertex(nn.x, layer), fy = front.make_vertex(nn.y, layer);

@@ -161,7 +161,16 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
       // the outermost ring under the sizes of the framed boundary. Should that run fail, the
       // domain is meshed as it is (the front, then the last resort), as without the rings.
       bool done = false;
-      if (options.boundary_fields && !fields.has_aspect() && !fields.has_priority()) {
+      // Scheme selection: an annulus of two equal loops is mapped (map_annulus), unless an
+      // aspect or priority field asks for what only the front gives.
+      if (!fields.has_aspect() && !fields.has_priority()) {
+        if (auto m = front2d::map_annulus(domain, fields)) {
+          r.mesh = assemble(domain, *m);
+          r.stats = m->stats;
+          done = true;
+        }
+      }
+      if (!done && options.boundary_fields && !fields.has_aspect() && !fields.has_priority()) {
         const front2d::FramedHoles g = front2d::grade_small_holes(domain);
         if (!g.frames.empty()) {
           graded_fields = options.boundary_fields(g.domain);

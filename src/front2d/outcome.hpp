@@ -1,6 +1,7 @@
 // The raw result of one run of the 2-D mesher, before it becomes an ila::Mesh.
 #pragma once
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "ila/domain.hpp"
@@ -99,6 +100,17 @@ CutTips cut_sharp_tips(const Domain2D& domain);
 /// Put the cut corners back into an outcome of cut.domain: the tip becomes a node, its quad
 /// p v q X is added, and the loop passes through the tip again.
 void uncut(const CutTips& cut, Outcome& o);
+
+/// The mapped mesh of an annulus: a domain of one outer loop and one hole with equally many
+/// segments. Outer vertex i pairs with the hole vertex nearest in turn (the offset of least
+/// squared distance), and round(mean gap / mean size) layers of linearly interpolated nodes
+/// join the pairs. None when the domain is not such an annulus or the worst quad is below 0.7
+/// (then the front does better); `quality`, when given, receives that worst scaled Jacobian.
+/// Why: a ring of equal loops is mappable, and mapping it is what an engineer (and Cubit's
+/// automatic scheme choice) does; the front gave a ring 5 / 4.5 at Gmsh's default 1.4 edges
+/// 0.51 with 40 % irregular nodes, and cannot bridge a ring thinner than its size at all.
+std::optional<Outcome> map_annulus(const Domain2D& domain, const Fields& fields,
+                                   double* quality = nullptr);
 
 /// Put the framed holes back into an outcome of framed.domain: the hole vertices become nodes,
 /// the frame quads are added, and the framed loops' boundary is the original holes' again.

@@ -11,6 +11,7 @@ namespace ila::front2d {
 int pattern_number(PlanKind k) {
   switch (k) {
     case PlanKind::P0:
+    case PlanKind::P0Bridge:
       return 0;
     case PlanKind::P1Prev:
     case PlanKind::P1Next:
@@ -172,6 +173,65 @@ Plan pattern2_seam(const Ctx& c, Vec2 around, double radius) {
   return best;
 }
 
+/// Pattern 0 across a gap (ours, a rescue): the segment v -> n1 and a front segment a -> b
+/// facing it make the quad v n1 a b, with the two new edges n1 - a and b - v and no new node.
+/// Found by a thin ring (annulus 5 / 4.8 at Gmsh's default 1.4 edges): across a gap of a seventh
+/// of the size no pattern 2 or 3 node fits, and the front made nothing. Taken only where no
+/// other pattern is feasible, once the run would otherwise fail (stall.cpp); after it,
+/// pattern 1 zips the gap shut. A split keeps both loops
+/// even; the quad must sit inside the open angles at its four corners and keep a scaled
+/// Jacobian of kBridgeMinQuality; its cross edges are at most two sizes long. Scored by shape (no
+/// size term: the gap sets it) and the four angles it leaves. The bridge's quad must keep this
+/// scaled Jacobian: it is a rescue, and a poor quad there (e.g. across a sewn notch) costs more
+/// downstream than waiting for the neighbourhood to change.
+constexpr double kBridgeMinQuality = 0.5;
+
+Plan pattern0_bridge(const Ctx& c) {
+  Plan best;
+  const Index fv = c.li.at(0), fn = c.li.at(1);
+  const Vec2 v = c.P(0), n1 = c.P(1), p1 = c.P(-1), n2 = c.P(2);
+  const double reach = 2.0 * c.li.size;
+  for (Index s : c.li.nearby) {
+    if (!c.f[s].alive) continue;
+    const Index b = c.f[s].next;
+    bool adjacent = false;
+    for (int o = -2; o <= 2; ++o) {
+      const Index n = c.f[c.li.at(o)].node;
+      adjacent |= c.f[s].node == n || c.f[b].node == n;
+    }
+    if (adjacent) continue;
+    const Vec2 a = c.f.pos(s), bb = c.f.pos(b);
+    if (norm(a - n1) > reach || norm(bb - v) > reach) continue;
+    // Same loop: the loop n1 .. a -> n1 has k + 1 segments (k from n1 to a) and must be even.
+    const long k = c.f.distance(fn, s);
+    if (k >= 0 && (k + 1) % 2 != 0) continue;
+    const std::array<Vec2, 4> q = {v, n1, a, bb};
+    ElementCheck e{q, (1u << 1) | (1u << 3), {fv, s, kNone, kNone}};
+    if (!feasible(c.f, c.li, e) || fuzzy::quad_scaled_jacobian(q) < kBridgeMinQuality) continue;
+    // Inside the open angle at each corner: quad corner + angle left = the front's angle there.
+    const Vec2 ap = c.f.pos(c.f[s].prev), bn = c.f.pos(c.f[b].next);
+    const double left_v = front_angle(p1, v, bb), left_n = front_angle(a, n1, n2);
+    const double left_a = front_angle(ap, a, n1), left_b = front_angle(v, bb, bn);
+    auto fits = [](double corner, double left, double whole) {
+      return std::fabs(corner + left - whole) < 1e-6;
+    };
+    if (!fits(front_angle(bb, v, n1), left_v, c.f.angle(fv)) ||
+        !fits(front_angle(v, n1, a), left_n, c.f.angle(fn)) ||
+        !fits(front_angle(n1, a, bb), left_a, c.f.angle(s)) ||
+        !fits(front_angle(a, bb, v), left_b, c.f.angle(b)))
+      continue;
+    fuzzy::ShapeTarget t = c.target;
+    t.weight_size = false;
+    double mu = fuzzy::quad_membership(q, t, c.pp.widths);
+    mu *= c.mu_angle(left_v) * c.mu_angle(left_n) * c.mu_angle(left_a) * c.mu_angle(left_b);
+    if (mu > best.score) {
+      best = make(PlanKind::P0Bridge, q, std::max(mu, 1e-12));
+      best.seam = s;
+    }
+  }
+  return best;
+}
+
 /// Pattern 3: divide the angle at v into `k` parts; make the sub-element next to segment v -> n1
 /// (side > 0) or p1 -> v (side < 0). X on the dividing ray, Y next to the far end; both placed by
 /// the fuzzy grid, X first with Y following as the parallelogram, then Y with X fixed.
@@ -289,6 +349,8 @@ Plan plan_step(const Front& front, const LocalInfo& li, const PlanParams& params
                              0.8 * li.size));
     }
   }
+  // Nothing else fits: bridge a narrow gap to the front facing v -> n1.
+  if (best.kind == PlanKind::None && params.allow_bridges) consider(pattern0_bridge(c));
   best.category = cat;
   return best;
 }

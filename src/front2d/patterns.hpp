@@ -20,6 +20,9 @@ enum class PlanKind {
   P1Next,  ///< pattern 1: quad p1 v n1 n2 (edge n2-p1 added)
   P2,      ///< pattern 2: quad p1 v n1 X, X new
   P2Seam,  ///< pattern 2 closed on an existing front vertex w: quad p1 v n1 w (splits/merges loops)
+  /// Pattern 0 across a gap (ours): quad v n1 a b of the segment v -> n1 and a facing front
+  /// segment a -> b (seam = a); two new edges, no new node; splits or merges loops.
+  P0Bridge,
   P3Next,  ///< pattern 3: divide v's angle; quad v n1 Y X with X on the dividing ray, Y new
   P3Prev   ///< pattern 3 on the other side: quad p1 v X Y
 };
@@ -34,7 +37,7 @@ struct Plan {
   std::array<Vec2, 4> quad{};        ///< corner positions, counter-clockwise
   Vec2 x;                            ///< first new node (P2, P3)
   Vec2 y;                            ///< second new node (P3)
-  Index seam = kNone;                ///< P2Seam: the front vertex joined
+  Index seam = kNone;                ///< P2Seam: the front vertex joined; P0Bridge: a
   double score = 0;                  ///< superposed membership of the element
 };
 
@@ -46,6 +49,9 @@ struct PlanParams {
   double front_angle_good = 75.0;  ///< remaining front angles below this (deg) are penalised
   double clearance_good = 2.0;     ///< gaps beyond this * l0 are fine whatever their size
   bool allow_seams = true;         ///< may join to non-adjacent front vertices
+  /// May bridge a narrow gap where nothing else fits (P0Bridge): off until the run would
+  /// otherwise fail, so that every run that finishes without bridges is unchanged.
+  bool allow_bridges = false;
 };
 
 /// Choose and place the element at li.v (Table 2 priority with the fuzzy quality guard).

@@ -97,7 +97,7 @@ Outcome QuadMesher::advance() {
     commit(li, plan);
     // A seam splits or joins loops, which changes the loop parities that seams elsewhere read
     // (pattern2_seam): every parked place may have a new answer.
-    if (plan.kind == PlanKind::P2Seam) parked_->wake_all();
+    if (plan.kind == PlanKind::P2Seam || plan.kind == PlanKind::P0Bridge) parked_->wake_all();
     wake();
     if (opt_.validate) validate();
     if (opt_.progress && (stats_.steps & 1023) == 0)
@@ -241,7 +241,7 @@ void QuadMesher::commit(const front2d::LocalInfo& li, const Plan& plan) {
   add_quad(q);
   ++stats_.steps;
   ++stats_.pattern[front2d::pattern_number(plan.kind)];
-  if (plan.kind == PlanKind::P2Seam) ++stats_.seams;
+  if (plan.kind == PlanKind::P2Seam || plan.kind == PlanKind::P0Bridge) ++stats_.seams;
   for (Index t : touched)
     if ((*front_)[t].alive) push(t);
   if (opt_.trace) {
@@ -249,6 +249,7 @@ void QuadMesher::commit(const front2d::LocalInfo& li, const Plan& plan) {
     s.step = stats_.steps;
     s.action = "pattern" + std::to_string(front2d::pattern_number(plan.kind));
     if (plan.kind == PlanKind::P2Seam) s.action += "-seam";
+    if (plan.kind == PlanKind::P0Bridge) s.action += "-bridge";
     s.category = name(plan.category);
     s.angle_deg = li.angle_at(0);
     s.place = nodes_[std::size_t(

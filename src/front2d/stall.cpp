@@ -125,6 +125,15 @@ void QuadMesher::handle_stall(Index f) {
   const bool hopeless = stats_.regenerations >= limit || attempt > kAttemptsPerPlace;
   // Last resort: any valid fill, of a loop or of a loop with the hole loops inside it.
   if (hopeless && (fill_loops(0.0) || fill_regions(0.0) || grow_fills())) return;
+  // Before giving up: allow bridges across narrow gaps (P0Bridge) and try every place again
+  // (two small holes 0.2 apart in a coarse plate, where no pattern 2 or 3 node fits between
+  // them). Only here, so that every run that finishes without them is unchanged. Parked places
+  // were planned without bridges: wake them all.
+  if (hopeless && !params_.allow_bridges) {
+    params_.allow_bridges = true;
+    parked_->wake_all();
+    return;
+  }
   if (hopeless)
     fail(domain_.source + ": front stuck near " + where(c) + " with " +
          std::to_string(front_->size()) + " segments left after " +

@@ -111,10 +111,10 @@ struct TinyFront {
       first += Index(l.size());
     }
   }
-  front2d::Plan plan(Index at, double h = 1.0) const {
+  front2d::Plan plan(Index at, double h = 1.0, const front2d::PlanParams& pp = {}) const {
     const Fields f = Fields::constant(h, {{-20, -20, 0}, {20, 20, 0}}, 2);
     const auto li = front2d::collect_local_info(*front, f, at, 3, 2.5);
-    return front2d::plan_step(*front, li, {});
+    return front2d::plan_step(*front, li, pp);
   }
 };
 
@@ -163,6 +163,29 @@ TEST(Patterns, Pattern3DividesAFlatAngle) {
   const auto p = t.plan(0, 1.2);
   EXPECT_TRUE(p.kind == front2d::PlanKind::P3Next || p.kind == front2d::PlanKind::P3Prev);
   EXPECT_GT(fuzzy::quad_scaled_jacobian(p.quad), 0.5);
+}
+
+TEST(Patterns, Pattern0BridgesANarrowGap) {
+  // A 6 x 6 square with a square hole 0.15 inside it, both with nodes at the integers: at (2,0)
+  // (180 deg, C2) no pattern 3 node fits in the gap, so with bridges allowed the segment
+  // (2,0) -> (3,0) and the hole's facing segment (3,0.15) -> (2,0.15) make one quad.
+  const double g = 0.15, e = 6 - g;
+  std::vector<Vec2> hole = {{g, g}, {g, 1}, {g, 2}, {g, 3}, {g, 4}, {g, 5}, {g, e}, {1, e},
+                            {2, e}, {3, e}, {4, e}, {5, e}, {e, e}, {e, 5}, {e, 4}, {e, 3},
+                            {e, 2}, {e, 1}, {e, g}, {5, g}, {4, g}, {3, g}, {2, g}, {1, g}};
+  TinyFront t({ring({{0, 0}, {6, 0}, {6, 6}, {0, 6}}), hole});
+  const Index at = 2;  // (2, 0)
+  ASSERT_EQ(t.nodes[std::size_t(at)], (Vec2{2, 0}));
+  EXPECT_EQ(t.plan(at).kind, front2d::PlanKind::None);  // bridges off: nothing fits
+  front2d::PlanParams pp;
+  pp.allow_bridges = true;
+  const auto p = t.plan(at, 1.0, pp);
+  ASSERT_EQ(p.kind, front2d::PlanKind::P0Bridge);
+  EXPECT_EQ(p.quad[0], (Vec2{2, 0}));
+  EXPECT_EQ(p.quad[1], (Vec2{3, 0}));
+  EXPECT_EQ(p.quad[2], (Vec2{3, g}));
+  EXPECT_EQ(p.quad[3], (Vec2{2, g}));
+  EXPECT_EQ(front2d::pattern_number(p.kind), 0);
 }
 
 TEST(Closure, HexagonTemplate) {
@@ -424,6 +447,44 @@ TEST(SubdivisionClosure, SharpTipsAreCutOffByTheirOwnQuads) {
   Domain2D sq;
   sq.loops.push_back(shapes::polygon_loop({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, 1.0, 1));
   EXPECT_TRUE(front2d::cut_sharp_tips(sq).tips.empty());
+}
+
+TEST(SubdivisionClosure, AnAnnulusOfEqualLoopsIsMapped) {
+  // Radii 3 and 2, 24 segments each, size 0.5: round(1 / 0.5) = 2 layers of 24 quads, every node
+  // of the middle layer on radius 2.5 (the pairs are radial), every quad the same trapezoid.
+  Domain2D d;
+  d.source = "ring";
+  d.loops.push_back(shapes::circle_loop({0, 0}, 3, 24, false, 1));
+  d.loops.push_back(shapes::circle_loop({0, 0}, 2, 24, true, 2));
+  const Fields f = Fields::constant(0.5, {{-4, -4, 0}, {4, 4, 0}}, 2);
+  double worst = 0;
+  const auto m = front2d::map_annulus(d, f, &worst);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->stats.mapped_layers, 2u);
+  ASSERT_EQ(m->quads.size(), 48u);
+  EXPECT_EQ(m->nodes.size(), 72u);
+  for (std::size_t i = 48; i < 72; ++i) EXPECT_NEAR(norm(m->nodes[i]), 2.5, 1e-9);
+  double area = 0;
+  for (const Quad& q : m->quads) {
+    const std::array<Vec2, 4> p = {m->nodes[std::size_t(q[0])], m->nodes[std::size_t(q[1])],
+                                   m->nodes[std::size_t(q[2])], m->nodes[std::size_t(q[3])]};
+    EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p), worst, 1e-9);
+    area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
+  }
+  EXPECT_NEAR(area, domain_area(d), 1e-9);
+  // The boundary keeps the domain's loops, node for node.
+  for (std::size_t l = 0; l < 2; ++l)
+    for (std::size_t i = 0; i < 24; ++i)
+      EXPECT_EQ(m->nodes[std::size_t(m->boundary[l][i])], d.loops[l].points[i]);
+  // Unequal loops, or a hole far off centre (skewed quads): not mapped.
+  Domain2D uneven = d;
+  uneven.loops[1] = shapes::circle_loop({0, 0}, 2, 16, true, 2);
+  EXPECT_FALSE(front2d::map_annulus(uneven, f).has_value());
+  Domain2D off = d;
+  off.loops[1] = shapes::circle_loop({1.2, 0}, 1.5, 24, true, 2);
+  double skew = 1;
+  EXPECT_FALSE(front2d::map_annulus(off, f, &skew).has_value());
+  EXPECT_LT(skew, 0.7);
 }
 
 TEST(Refine, QuadsIntoFourHexesIntoEight) {

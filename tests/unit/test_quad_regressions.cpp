@@ -180,9 +180,16 @@ TEST(QuadRegression, SubdivisionClosureFlatCornersAtASpike) {
   cfg.size.kind = FieldSpec::Kind::Expression;
   cfg.size.expression = "0.8*(1+(x+10)/20)";
   const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 0.8);
+  // Since 2026-12-19 the front finishes it by itself (bridges before giving up); the last
+  // resort, which this domain was found to exercise, is checked alone.
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
-  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
-  const QualityReport rep = expect_valid_cover(d, r.mesh);
+  EXPECT_FALSE(r.stats.subdivision_closure);
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.65);  // 0.706
+  QuadOptions alone;
+  alone.last_resort_only = true;
+  const QuadResult lr = mesh_quad(d, f, alone);
+  EXPECT_TRUE(lr.stats.subdivision_closure);
+  const QualityReport rep = expect_valid_cover(d, lr.mesh);
   EXPECT_GT(rep.scaled_jacobian.min, 0.3);
 }
 
@@ -262,6 +269,40 @@ TEST(QuadRegression, StarWithSharpTipsAtItsOwnSegments) {
   EXPECT_GT(q.scaled_jacobian.mean, 0.8);  // 0.842
 }
 
+/// Found 2026-12-19 (session 10) as a new user would write it: holes of radius 0.3 only 0.2
+/// apart (and one of 1.5) in a 10 x 10 plate at Gmsh's default sizes. No pattern 2 or 3 node
+/// fits between the close holes and regenerating did not help: the front gave up, and the last
+/// resort folded (exit 1). Now, before giving up, the front may bridge a narrow gap with a quad
+/// of two facing segments (P0Bridge) and finishes by itself.
+TEST(QuadRegression, CloseSmallHolesNeedABridge) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/close-small-holes-coarse-plate.geo";
+  const Domain2D d = read_geometry_2d(path, {});
+  QuadOptions opt;
+  opt.boundary_fields = [](const Domain2D& x) { return Fields::from_boundary(x, FieldsConfig{}); };
+  std::size_t bridges = 0;
+  opt.trace = [&bridges](const TraceStep& s) { bridges += s.action == "pattern0-bridge"; };
+  const QuadResult r = mesh_quad(d, Fields::from_boundary(d, FieldsConfig{}), opt);
+  EXPECT_FALSE(r.stats.subdivision_closure);
+  EXPECT_GT(bridges, 0u);
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.3);  // 0.383
+}
+
+/// Found 2026-12-19 (session 10): a ring 0.2 thick (radii 5 and 4.8), 24 segments on each circle
+/// (Transfinite). The front made nothing (no pattern 2 or 3 node fits across the ring) and the
+/// last resort folded: exit 1. A ring of two equal loops is now mapped: one layer of 24 quads.
+TEST(QuadRegression, ThinRingIsMapped) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/thin-ring-default-size.geo";
+  const Domain2D d = read_geometry_2d(path, {});
+  ASSERT_EQ(d.loops.size(), 2u);
+  ASSERT_EQ(d.loops[0].points.size(), d.loops[1].points.size());
+  const QuadResult r = mesh_quad(d, Fields::from_boundary(d, FieldsConfig{}), QuadOptions{});
+  EXPECT_EQ(r.stats.mapped_layers, 1u);
+  EXPECT_EQ(r.mesh.quads.size(), d.loops[0].points.size());
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.95);
+}
+
 /// The full-precision version of SubdivisionClosureFlatCornersAtASpike's domain (the property
 /// run RandomGradedDomainsWithHolesGiveValidAllQuadMeshes, RC_PARAMS="seed=101
 /// max_success=5000", dumped with ILA_PROPERTY_DUMP): the front sticks, and the last resort's
@@ -277,10 +318,17 @@ TEST(QuadRegression, LastResortCoarserAttempt) {
   cfg.size.kind = FieldSpec::Kind::Expression;
   cfg.size.expression = "0.8*(1+(x+10)/20)";
   const Fields f = Fields::build(cfg, bounding_box(d), 2, RuleGeometry{}, 0.8);
+  // Since 2026-12-19 the front finishes it by itself (bridges before giving up); the last
+  // resort's third attempt, which this domain was found to need, is checked alone.
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
-  EXPECT_TRUE(r.stats.subdivision_closure) << "this domain exercises the last resort";
-  EXPECT_EQ(r.stats.last_resort_attempts, 3);
-  const QualityReport rep = expect_valid_cover(d, r.mesh);
+  EXPECT_FALSE(r.stats.subdivision_closure);
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.65);  // 0.706
+  QuadOptions alone;
+  alone.last_resort_only = true;
+  const QuadResult lr = mesh_quad(d, f, alone);
+  EXPECT_TRUE(lr.stats.subdivision_closure);
+  EXPECT_EQ(lr.stats.last_resort_attempts, 3);
+  const QualityReport rep = expect_valid_cover(d, lr.mesh);
   EXPECT_GT(rep.scaled_jacobian.min, 0.3);
 }
 
