@@ -112,8 +112,9 @@ Fields build_fields(const Domain2D& domain, const FieldsConfig& cfg, const QuadA
 /// Refuse a run whose element count, estimated like the mesher does (domain area times the
 /// mean of 1/h^2 over a 32x32 lattice on the bounding box), exceeds --max-elements. Done on
 /// the boundary as written in the file, before the boundary is split with a tiny size.
-void check_element_budget(const Domain2D& probe, const Fields& fields, const QuadArgs& a) {
-  const double estimate = estimate_quad_count(probe, fields);
+void check_element_budget(const PlanarFaces& probe, const Fields& fields, const QuadArgs& a) {
+  double estimate = 0;
+  for (const Domain2D& f : probe.faces) estimate += estimate_quad_count(f, fields);
   if (!(estimate <= static_cast<double>(a.max_elements)))
     throw InputError(
         fmt::format("{}: {} elements would be made (limit {}); use a "
@@ -122,6 +123,19 @@ void check_element_budget(const Domain2D& probe, const Fields& fields, const Qua
                     std::isfinite(estimate) ? fmt::format("about {:.3g}", estimate)
                                             : std::string("more than 1e+308"),
                     a.max_elements));
+}
+
+/// Every loop of every face in one domain (face 0's loops first): the fields' geometry. With one
+/// face it is that face.
+Domain2D all_loops(const PlanarFaces& faces) {
+  if (faces.faces.size() == 1) return faces.faces[0];
+  Domain2D d;
+  d.source = faces.faces[0].source;
+  for (const Domain2D& f : faces.faces) {
+    d.loops.insert(d.loops.end(), f.loops.begin(), f.loops.end());
+    d.curve_names.insert(f.curve_names.begin(), f.curve_names.end());
+  }
+  return d;
 }
 
 nlohmann::json quality_json(const QualityReport& r) {
@@ -212,12 +226,15 @@ Command add_quad(CLI::App& root, const Common& common) {
     SizeFunction boundary_size;
     std::optional<Fields> pre;
     if (cfg.size.kind != FieldSpec::Kind::Unset) {
-      const Domain2D probe = read_geometry_2d(a->geometry, {});
-      pre = build_fields(probe, cfg, *a);
+      const PlanarFaces probe = read_planar_faces(a->geometry, {});
+      pre = build_fields(all_loops(probe), cfg, *a);
       check_element_budget(probe, *pre, *a);
       boundary_size = [&pre](Vec2 p) { return pre->size(lift(p)); };
     }
-    const Domain2D domain = read_geometry_2d(a->geometry, boundary_size);
+    const PlanarFaces faces = read_planar_faces(a->geometry, boundary_size);
+    // One domain of every face's loops: what the fields are built on (box, boundary sizes, the
+    // curves rules name); the faces are meshed one by one under them.
+    const Domain2D domain = all_loops(faces);
     const Fields fields = build_fields(domain, cfg, *a);
     QuadOptions opt;
     opt.threads = common.threads;
@@ -259,7 +276,9 @@ Command add_quad(CLI::App& root, const Common& common) {
         std::fprintf(stderr, "ila: state written to %s/partial.vtu and %s/front.vtk%s\n",
                      dir.c_str(), dir.c_str(), traced ? " (steps in trace.jsonl)" : "");
       };
-    QuadResult result = mesh_quad(domain, fields, opt);
+    // Quads carry their surface's tag (a JSON polygon: 1), which the physical names refer to.
+    QuadResult result = mesh_quad_faces(faces.faces, faces.tags, fields, opt);
+    for (const auto& [tag, name] : faces.face_names) result.mesh.names[{2, tag}] = name;
     if (opt.progress) std::fprintf(stderr, "\r               \r");
     QualityOptions qo;
     qo.file = a->out;
@@ -293,7 +312,8 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"output", a->out},
           {"nodes", result.mesh.nodes.size()},
           {"elements", result.mesh.quads.size()},
-          {"boundary_segments", domain.segment_count()},
+          {"boundary_segments", result.mesh.segs.size()},
+          {"faces", faces.faces.size()},
           {"seconds", secs},
           {"patterns", {st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3]}},
           {"seams", st.seams},
@@ -328,7 +348,11 @@ Command add_quad(CLI::App& root, const Common& common) {
     if (!common.quiet) {
       std::printf("ila quad %s -> %s\n", a->geometry.c_str(), a->out.c_str());
       std::printf("  nodes %zu, quads %zu, boundary segments %zu, %.3f s\n",
-                  result.mesh.nodes.size(), result.mesh.quads.size(), domain.segment_count(), secs);
+                  result.mesh.nodes.size(), result.mesh.quads.size(), result.mesh.segs.size(),
+                  secs);
+      if (faces.faces.size() > 1)
+        std::printf("  %zu faces meshed one by one, joined along their shared curves\n",
+                    faces.faces.size());
       std::printf(
           "  patterns 0/1/2/3: %zu/%zu/%zu/%zu, seams %zu, collapses %zu, closures %zu, "
           "regenerations %zu%s\n",

@@ -34,6 +34,20 @@ using SizeFunction = std::function<double(Vec2)>;
 /// remembering the curve of each segment.
 Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size);
 
+/// A planar geometry of one or more faces that share curves (Gmsh surfaces, e.g. made by
+/// BooleanFragments, or a CAD face split in parts): one domain per face, each with an even
+/// number of segments; a curve that bounds two faces is discretised once, so both faces see the
+/// same points (in opposite directions) and their meshes join conformingly.
+struct PlanarFaces {
+  std::vector<Domain2D> faces;            ///< one per face, in ascending tag order
+  std::vector<int> tags;                  ///< each face's geometric tag
+  std::map<int, std::string> face_names;  ///< face tag -> physical name (may be empty)
+};
+/// read_geometry_2d for any number of faces (a .json polygon is one face, tag 1). Where a face
+/// would be odd, a curve is split once more: one the face alone bounds if it has one, else one
+/// shared with a face nearer the outside, which then takes the change on.
+PlanarFaces read_planar_faces(const std::string& path, const SizeFunction& size);
+
 /// Size function in space for discretising the faces of a solid; empty = the file's own sizes.
 using SizeFunction3 = std::function<double(Vec3)>;
 

@@ -113,6 +113,13 @@ double estimate_quad_count(const Domain2D& domain, const Fields& fields, double 
 /// segment count, ...) and MeshingError (with place and reason) when it cannot finish.
 QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options);
 
+/// Mesh several faces that share boundary points (read_planar_faces) into one conforming mesh:
+/// each face by mesh_quad, its quads tagged with its tag; the nodes of shared curves are merged
+/// (they coincide exactly), the segments between two faces become interior edges, and the
+/// statistics add up. A face that cannot be meshed throws its MeshingError, naming the face.
+QuadResult mesh_quad_faces(const std::vector<Domain2D>& faces, const std::vector<int>& tags,
+                           const Fields& fields, const QuadOptions& options);
+
 /// Quads holding two consecutive boundary segments at a boundary node whose angle exceeds 150
 /// degrees keep that angle as a corner whatever the nodes do. The patch of quads around such a
 /// quad's nodes (then one ring more) is meshed again by mesh_quad on its loop and swapped in when

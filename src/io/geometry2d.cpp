@@ -461,6 +461,19 @@ bool is_cad_file(const std::string& path) {
          ext == ".brep" || ext == ".brp";
 }
 
+PlanarFaces read_planar_faces(const std::string& path, const SizeFunction& size) {
+  if (is_cad_file(path)) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      throw InputError(path + ": cannot open (no such file)");
+    return geometry::read_planar_faces_gmsh(path, size);
+  }
+  PlanarFaces f;
+  f.faces.push_back(read_geometry_2d(path, size));
+  f.tags.push_back(1);
+  return f;
+}
+
 Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size) {
   const std::string ext = geometry::extension(path);
   std::error_code ec;

@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <tuple>
 
 #include "ila/error.hpp"
@@ -253,8 +254,8 @@ PieceLoops chain_loops(const std::vector<CurveMesh>& curves, const SizeFunction&
   return loops;
 }
 
-/// Check the model is one planar surface and nothing else of higher dimension; its tag.
-int the_surface(const std::string& path) {
+/// Check the model is planar surfaces and nothing of higher dimension; their tags, ascending.
+std::vector<int> planar_surfaces(const std::string& path) {
   gmsh::vectorpair volumes, surfaces;
   gmsh::model::getEntities(volumes, 3);
   if (!volumes.empty())
@@ -265,19 +266,20 @@ int the_surface(const std::string& path) {
     throw InputError(path +
                      ": has no surface; ila quad needs one planar surface (e.g. a Plane "
                      "Surface)");
-  if (surfaces.size() > 1)
-    throw InputError(fmt::format("{}: has {}; only one is supported for now", path,
-                                 count(surfaces.size(), "surface")));
-  const int tag = surfaces[0].second;
-  double x0, y0, z0, x1, y1, z1;
-  gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
-  const double extent = std::max(x1 - x0, y1 - y0);
-  if (!(z1 - z0 <= 1e-6 * extent))
-    throw InputError(
-        fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "
-                    "{:g}); ila quad needs a planar 2-D geometry",
-                    path, tag, z0, z1));
-  return tag;
+  std::vector<int> tags;
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
+    const double extent = std::max(x1 - x0, y1 - y0);
+    if (!(z1 - z0 <= 1e-6 * extent))
+      throw InputError(
+          fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "
+                      "{:g}); ila quad needs a planar 2-D geometry",
+                      path, tag, z0, z1));
+    tags.push_back(tag);
+  }
+  std::sort(tags.begin(), tags.end());
+  return tags;
 }
 
 /// Refuse sizes that would need absurdly many segments, from a quick look along each curve.
@@ -339,38 +341,153 @@ std::vector<CurveMesh> mesh_curves(const std::string& path, const std::vector<in
   return curves;
 }
 
-/// Everything under one session; SDK failures surface as non-InputError exceptions.
-Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
-  gmsh::open(path);
-  if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + without_path(e, path));
-  const int surface = the_surface(path);
-  gmsh::vectorpair boundary;
-  gmsh::model::getBoundary({{2, surface}}, boundary, false, false, false);
-  std::vector<int> curve_tags;
-  for (const auto& [dim, tag] : boundary) curve_tags.push_back(std::abs(tag));
-  if (size) check_size_budget(curve_tags, size, path);
-  std::function<double(double, double, double)> h;
-  if (size) h = [&size](double x, double y, double) { return size({x, y}); };
-  const std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, {}, 2);
-  if (curves.empty()) throw InputError(path + ": the surface has no meshed boundary curve");
-  // Physical names of curves, keyed by geometric curve tag (the lowest physical tag wins).
+/// Physical names of the model's entities of dimension `dim`, keyed by geometric tag (the lowest
+/// physical tag wins).
+std::map<int, std::string> physical_names(int dim) {
   std::map<int, std::string> names;
   gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups, 1);
-  for (const auto& [dim, ptag] : groups) {
+  gmsh::model::getPhysicalGroups(groups, dim);
+  for (const auto& [d, ptag] : groups) {
     std::string name;
-    gmsh::model::getPhysicalName(dim, ptag, name);
+    gmsh::model::getPhysicalName(d, ptag, name);
     std::vector<int> members;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, ptag, members);
+    gmsh::model::getEntitiesForPhysicalGroup(d, ptag, members);
     if (!name.empty())
       for (const int c : members) names.emplace(c, name);
   }
-  PieceLoops loops = chain_loops(curves, size, path);
-  const CurveSize target = [&](Vec2 p, int) { return size ? size(p) : 0.0; };
-  Domain2D d = assemble(std::move(loops), target, std::move(names), path);
-  check_and_orient(d.loops, path, "curve", true);
-  return d;
+  return names;
+}
+
+/// Give every face an even number of boundary segments by adding one segment to some curves
+/// (a T-join on the tree of faces grown from the outside: a face next to the outside hangs off a
+/// curve it alone bounds, the others off a curve shared with their parent). A curve shared by
+/// two faces changes both, so the odd faces are fixed from the leaves up, each through the curve
+/// to its parent, and the outside takes whatever parity is left.
+void make_faces_even(std::vector<CurveMesh>& curves, const std::vector<std::vector<int>>& faces,
+                     const SizeFunction& size, const std::string& path,
+                     const std::vector<int>& face_tags) {
+  std::map<int, std::size_t> index;
+  for (std::size_t i = 0; i < curves.size(); ++i) index[curves[i].tag] = i;
+  std::map<int, std::vector<std::size_t>> bounds;  // curve tag -> faces it bounds
+  std::vector<int> parity(faces.size(), 0);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (const int c : faces[f]) {
+      const auto it = index.find(c);
+      if (it == index.end()) continue;
+      bounds[c].push_back(f);
+      parity[f] ^= int((curves[it->second].points.size() - 1) % 2);
+    }
+  for (const auto& [c, list] : bounds)
+    if (list.size() > 2)
+      throw InputError(fmt::format("{}: curve {} bounds {} surfaces; the surfaces overlap", path, c,
+                                   list.size()));
+  constexpr long kOutside = -1, kNone = -2;
+  std::vector<long> parent(faces.size(), kNone);
+  std::vector<int> via(faces.size(), 0);
+  std::vector<std::size_t> order;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (const int c : faces[f])
+      if (bounds.count(c) && bounds[c].size() == 1 && parent[f] == kNone) {
+        parent[f] = kOutside;
+        via[f] = c;
+        order.push_back(f);
+      }
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t f = order[k];
+    for (const int c : faces[f]) {
+      if (!bounds.count(c)) continue;
+      for (const std::size_t g : bounds[c])
+        if (g != f && parent[g] == kNone) {
+          parent[g] = long(f);
+          via[g] = c;
+          order.push_back(g);
+        }
+    }
+  }
+  if (order.empty())
+    throw InputError(path +
+                     ": no curve bounds only one surface; the surfaces overlap (e.g. a "
+                     "BooleanUnion that kept its pieces)");
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (parent[f] == kNone && parity[f])
+      throw InputError(fmt::format(
+          "{}: surface {} has an odd number of boundary segments and no curve whose split "
+          "could make it even",
+          path, face_tags[f]));
+  for (std::size_t k = order.size(); k-- > 0;) {
+    const std::size_t f = order[k];
+    if (!parity[f]) continue;
+    CurveMesh& c = curves[index[via[f]]];
+    const std::size_t front = c.nodes.front(), back = c.nodes.back();
+    c.points = resplit_curve(c, c.points.size(), size, path);  // one segment more
+    c.nodes.assign(c.points.size(), 0);
+    c.nodes.front() = front;
+    c.nodes.back() = back;
+    c.params.clear();
+    parity[f] = 0;
+    if (parent[f] >= 0) parity[std::size_t(parent[f])] ^= 1;
+  }
+}
+
+/// Every planar face of the model under one session, sharing the curve discretisations.
+PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& size) {
+  gmsh::open(path);
+  if (const std::string e = Session::first_error(); !e.empty())
+    throw InputError(path + ": " + without_path(e, path));
+  const std::vector<int> surfaces = planar_surfaces(path);
+  // Curves in the order the faces' boundaries give them (first appearance): one face reads as it
+  // always did, its loops starting where they always started.
+  std::vector<std::vector<int>> face_curves;
+  std::vector<int> curve_tags;
+  std::set<int> seen;
+  for (const int s : surfaces) {
+    gmsh::vectorpair boundary;
+    gmsh::model::getBoundary({{2, s}}, boundary, false, false, false);
+    auto& fc = face_curves.emplace_back();
+    for (const auto& [dim, tag] : boundary) {
+      fc.push_back(std::abs(tag));
+      if (seen.insert(std::abs(tag)).second) curve_tags.push_back(std::abs(tag));
+    }
+  }
+  if (size) check_size_budget(curve_tags, size, path);
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double) { return size({x, y}); };
+  std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, {}, 2);
+  if (curves.empty()) throw InputError(path + ": the surface has no meshed boundary curve");
+  if (surfaces.size() > 1) make_faces_even(curves, face_curves, size, path, surfaces);
+  const std::map<int, std::string> names = physical_names(1);
+  PlanarFaces out;
+  out.face_names = physical_names(2);
+  for (std::size_t f = 0; f < surfaces.size(); ++f) {
+    std::vector<CurveMesh> mine;  // in the face's boundary order
+    for (const int t : face_curves[f])
+      for (const CurveMesh& c : curves)
+        if (c.tag == t) mine.push_back(c);
+    if (mine.empty())
+      throw InputError(
+          fmt::format("{}: surface {} has no meshed boundary curve", path, surfaces[f]));
+    PieceLoops loops = chain_loops(mine, size, path);
+    const CurveSize target = [&](Vec2 p, int) { return size ? size(p) : 0.0; };
+    // A face keeps the names of its own curves (one face: every curve name, as always).
+    std::map<int, std::string> own = surfaces.size() == 1 ? names : std::map<int, std::string>{};
+    if (surfaces.size() > 1)
+      for (const CurveMesh& c : mine)
+        if (const auto it = names.find(c.tag); it != names.end()) own.insert(*it);
+    Domain2D d = assemble(std::move(loops), target, std::move(own), path);
+    check_and_orient(d.loops, path, "curve", true);
+    out.faces.push_back(std::move(d));
+    out.tags.push_back(surfaces[f]);
+  }
+  return out;
+}
+
+/// One planar face (read_geometry_2d's Gmsh half): a model of several faces is refused here.
+Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
+  PlanarFaces faces = read_faces_in_session(path, size);
+  if (faces.faces.size() > 1)
+    throw InputError(fmt::format("{}: has {}; only one is supported here", path,
+                                 count(faces.faces.size(), "surface")));
+  return std::move(faces.faces.front());
 }
 
 // ---- Solids that are extrusions of one planar face (the CAD input of `ila hex`) ----
@@ -699,6 +816,11 @@ Domain2D read_geometry_sdk(const std::string& path, const SizeFunction& size) {
   return in_session(path, [&] { return read_in_session(path, size); });
 }
 
+/// read_planar_faces' work, inside the plugin.
+PlanarFaces read_faces_sdk(const std::string& path, const SizeFunction& size) {
+  return in_session(path, [&] { return read_faces_in_session(path, size); });
+}
+
 /// read_prism_solid's work, inside the plugin.
 PrismSolid read_prism_sdk(const std::string& path, const SizeFunction3& size) {
   return in_session(path, [&] { return read_prism_in_session(path, size); });
@@ -737,6 +859,12 @@ int guarded(std::string* message, Read&& read) {
 extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_geometry_2d(
     const char* path, const ila::SizeFunction* size, ila::Domain2D* out, std::string* message) {
   return guarded(message, [&] { *out = ila::geometry::read_geometry_sdk(path, *size); });
+}
+
+// Every planar face of a geometry, sharing curves, for `ila quad` of several faces:
+extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_planar_faces(
+    const char* path, const ila::SizeFunction* size, ila::PlanarFaces* out, std::string* message) {
+  return guarded(message, [&] { *out = ila::geometry::read_faces_sdk(path, *size); });
 }
 
 // A solid that is an extrusion, for `ila hex`:

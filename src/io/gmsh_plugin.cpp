@@ -21,6 +21,7 @@ namespace {
 /// The adapter's entry points (see the end of geometry_gmsh.cpp).
 using ReadFn = int (*)(const char*, const SizeFunction*, Domain2D*, std::string*);
 using ReadPrismFn = int (*)(const char*, const SizeFunction3*, PrismSolid*, std::string*);
+using ReadFacesFn = int (*)(const char*, const SizeFunction*, PlanarFaces*, std::string*);
 
 /// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
 std::vector<std::string> plugin_candidates() {
@@ -79,6 +80,14 @@ Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
   std::string message;
   check_code(read(path.c_str(), &size, &d, &message), path, message);
   return d;
+}
+
+PlanarFaces read_planar_faces_gmsh(const std::string& path, const SizeFunction& size) {
+  const auto read = reinterpret_cast<ReadFacesFn>(load(path, "ila_gmsh_read_planar_faces"));
+  PlanarFaces f;
+  std::string message;
+  check_code(read(path.c_str(), &size, &f, &message), path, message);
+  return f;
 }
 
 }  // namespace ila::geometry

@@ -33,6 +33,7 @@ EXAMPLES=(
   "dude|$polys/dude.json|-|--size 6|poly|0.64"
   "hilbert|$polys/hilbert.json|-|--size 0.5|poly|0.69"
   "hilbert-0.25|$polys/hilbert.json|-|--size 0.25|poly|0.79"
+  "composite-plate|$ex/composite-plate.geo|-||60|0.72"
 )
 # Examples the mesher cannot do yet (each one a bug report: "front stuck ... after N
 # regenerations", exit 1, as of 2026-12-12); skipped, and listed in the log. Set

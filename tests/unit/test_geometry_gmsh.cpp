@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "ila/error.hpp"
 #include "ila/io.hpp"
@@ -124,7 +125,7 @@ TEST(GeometryGmsh, BadModelsAreRejectedWithOneLine) {
   EXPECT_EQ(error_of("box.step"), "has 1 volume; ila quad needs a planar 2-D geometry");
   EXPECT_EQ(error_of("no_surface.geo"),
             "has no surface; ila quad needs one planar surface (e.g. a Plane Surface)");
-  EXPECT_EQ(error_of("two_surfaces.geo"), "has 2 surfaces; only one is supported for now");
+  EXPECT_EQ(error_of("two_surfaces.geo"), "has 2 surfaces; only one is supported here");
   EXPECT_EQ(error_of("tilted.geo").rfind("surface 1 is not in a plane z = const", 0), 0u);
   EXPECT_EQ(error_of("square_hole.geo", [](Vec2 p) { return p.x > 3 ? -1.0 : 0.5; })
                 .rfind("size is -1 at (", 0),
@@ -133,6 +134,38 @@ TEST(GeometryGmsh, BadModelsAreRejectedWithOneLine) {
       error_of("square_hole.geo", [](Vec2) { return 1e-9; }).rfind("the size is too small", 0), 0u);
   // The SDK was finalised after each error: a good file still reads.
   EXPECT_EQ(error_of("square_hole.geo"), "");
+}
+
+TEST(GeometryGmsh, PlanarFacesShareTheirCurvesAndAreEachEven) {
+  // Two squares sharing curve 2 (x = 1) of 2 segments, every other curve 1: both faces odd.
+  const PlanarFaces f = read_planar_faces(kDir + "odd_faces.geo", {});
+  ASSERT_EQ(f.faces.size(), 2u);
+  EXPECT_EQ(f.tags, (std::vector<int>{1, 2}));
+  ASSERT_EQ(f.face_names.count(1), 1u);
+  EXPECT_EQ(f.face_names.at(1), "left");
+  for (const Domain2D& d : f.faces) {
+    ASSERT_EQ(d.loops.size(), 1u);
+    EXPECT_EQ(d.segment_count() % 2, 0u);
+    EXPECT_EQ(per_curve(d).at(2), 2) << "the shared curve keeps its 2 segments";
+    EXPECT_EQ(d.segment_count(), 6u);  // one of its own curves split once more
+  }
+  // The shared curve's points are the same in both faces.
+  auto points_on = [](const Domain2D& d, int tag) {
+    std::set<std::pair<double, double>> s;
+    const auto& l = d.loops[0];
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      if (l.curve_tags[i] == tag) {
+        const Vec2 a = l.points[i], b = l.points[(i + 1) % l.points.size()];
+        s.insert({a.x, a.y});
+        s.insert({b.x, b.y});
+      }
+    return s;
+  };
+  EXPECT_EQ(points_on(f.faces[0], 2), points_on(f.faces[1], 2));
+  EXPECT_EQ(points_on(f.faces[0], 2).size(), 3u);
+  // A JSON polygon is one face, tag 1; overlapping surfaces are refused by the mesher.
+  const PlanarFaces one = read_planar_faces(kDir + "square_hole.geo", {});
+  EXPECT_EQ(one.faces.size(), 1u);
 }
 
 TEST(GeometryGmsh, ResplitKeepsPointsOnTheTrueCurve) {

@@ -8,6 +8,7 @@
 
 #include "domains.hpp"
 #include "fuzzy/quad_shape.hpp"
+#include "ila/error.hpp"
 #include "ila/quad.hpp"
 
 using namespace ila;
@@ -69,6 +70,42 @@ TEST(QuadMesher, RectangleIsStructured) {
   EXPECT_NEAR(s.area, 8.0, 1e-9);
   EXPECT_GT(s.min_sj, 0.9);
   EXPECT_EQ(r.mesh.quads.size(), 128u);
+}
+
+TEST(QuadMesher, FacesSharingACurveJoinConformingly) {
+  // A 4 x 2 rectangle split at x = 2 into two faces (the shared curve tag 9, the same points in
+  // both, opposite directions), and a disk face in a third place touching neither.
+  Domain2D left, right;
+  left.source = right.source = "faces";
+  left.loops.push_back(shapes::polygon_loop({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, 0.25, 1));
+  right.loops.push_back(shapes::polygon_loop({{2, 0}, {4, 0}, {4, 2}, {2, 2}}, 0.25, 5));
+  for (auto& t : left.loops[0].curve_tags) t = t == 2 ? 9 : t;
+  for (auto& t : right.loops[0].curve_tags) t = t == 8 ? 9 : t;
+  Domain2D disk;
+  disk.source = "faces";
+  disk.loops.push_back(shapes::circle_loop({10, 1}, 1, 24, false, 20));
+  const Fields f = Fields::constant(0.25, {{-1, -1, 0}, {12, 3, 0}}, 2);
+  const auto r = mesh_quad_faces({left, right, disk}, {3, 4, 7}, f, QuadOptions{});
+  const Summary s = summarise(r.mesh);
+  EXPECT_TRUE(s.conforming);
+  EXPECT_NEAR(s.area, 8.0 + domain_area(disk), 1e-9);
+  EXPECT_EQ(r.mesh.quad_tags.size(), r.mesh.quads.size());
+  std::map<int, std::size_t> per_tag;
+  for (int t : r.mesh.quad_tags) ++per_tag[t];
+  EXPECT_EQ(per_tag.at(3), 64u);
+  EXPECT_EQ(per_tag.at(4), 64u);
+  EXPECT_GT(per_tag.at(7), 0u);
+  // The shared curve's 9 nodes are merged and its 8 segments are interior: the boundary is the
+  // rectangle's 48 segments (16 + 8 + 16 + 8) and the disk's 24.
+  EXPECT_EQ(r.mesh.segs.size(), 72u);
+  std::size_t in_rectangle = 0;
+  for (const Vec3& p : r.mesh.nodes) in_rectangle += p.x < 5;
+  EXPECT_EQ(in_rectangle, 2u * 81u - 9u);  // two structured 8 x 8 squares, one shared column
+  for (int t : r.mesh.seg_tags) EXPECT_NE(t, 9);
+  // Overlapping faces are refused.
+  Domain2D over = right;
+  for (auto& p : over.loops[0].points) p.x -= 1;
+  EXPECT_THROW(mesh_quad_faces({left, over}, {1, 2}, f, QuadOptions{}), InputError);
 }
 
 TEST(QuadMesher, PlateWithHole) {
