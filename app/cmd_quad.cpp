@@ -277,7 +277,23 @@ Command add_quad(CLI::App& root, const Common& common) {
                      dir.c_str(), dir.c_str(), traced ? " (steps in trace.jsonl)" : "");
       };
     // Quads carry their surface's tag (a JSON polygon: 1), which the physical names refer to.
-    QuadResult result = mesh_quad_faces(faces.faces, faces.tags, fields, opt);
+    QuadResult result;
+    try {
+      result = mesh_quad_faces(faces.faces, faces.tags, fields, opt);
+    } catch (const MeshingError& e) {
+      if (cfg.size.kind != FieldSpec::Kind::Unset) throw;
+      // The sizes were the file's own (or, for a polygon, its edges): say so, and what to try.
+      double length = 0;
+      std::size_t n = 0;
+      for (const Domain2D& f : faces.faces)
+        for (const auto& l : f.loops)
+          for (std::size_t i = 0; i < l.points.size(); ++i, ++n)
+            length += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
+      throw MeshingError(fmt::format(
+          "{} (no size was given, so the geometry's own was used: boundary segments of {:.3g} "
+          "on average; a smaller --size may let it finish)",
+          e.what(), n ? length / double(n) : 0.0));
+    }
     for (const auto& [tag, name] : faces.face_names) result.mesh.names[{2, tag}] = name;
     if (opt.progress) std::fprintf(stderr, "\r               \r");
     QualityOptions qo;

@@ -20,6 +20,13 @@ namespace {
 
 using front2d::Outcome;
 
+/// "x, y" with 6 significant digits (messages).
+std::string fmt_point(Vec2 p) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%g, %g", p.x, p.y);
+  return b;
+}
+
 /// Smallest scaled Jacobian of the quads of a planar mesh (1 for none).
 double min_scaled_jacobian(const Mesh& m) {
   double w = 1;
@@ -87,6 +94,11 @@ QuadResult subdivision_closure(const Domain2D& domain, const Fields& fields,
     if (l.points.size() < 3)
       throw MeshingError(primary + "; the subdivision closure cannot coarsen a loop of " +
                          std::to_string(2 * l.points.size()) + " segments");
+  if (const auto x = front2d::boundary_crossing(coarse))
+    throw MeshingError(primary +
+                       "; the subdivision closure cannot coarsen this boundary: every other "
+                       "vertex makes it cross itself near (" +
+                       fmt_point(*x) + ")");
   // The coarse pass does not regenerate: what it cannot close is triangulated and split anyway,
   // and regenerated coarse quads fold more often after the split (the last resort alone on the
   // 300 random domains of tests/unit/test_last_resort.cpp: 22 failures with the automatic

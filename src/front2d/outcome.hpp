@@ -116,6 +116,11 @@ std::optional<Outcome> map_annulus(const Domain2D& domain, const Fields& fields,
 /// the frame quads are added, and the framed loops' boundary is the original holes' again.
 void unframe(const FramedHoles& framed, const Domain2D& original, Outcome& o);
 
+/// A point where two segments of the domain's loops cross, overlap or touch (other than two
+/// neighbours at their shared end), or none: the coarse boundary of a comb or a zigzag crosses
+/// itself, and a front run on it makes nodes far outside the domain.
+std::optional<Vec2> boundary_crossing(const Domain2D& domain);
+
 /// Every other vertex of each loop (0, 2, 4, ...): the boundary of the coarse pass.
 Domain2D coarsen(const Domain2D& domain);
 

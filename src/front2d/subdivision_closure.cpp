@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
@@ -11,6 +12,7 @@
 #include "front2d/closure.hpp"
 #include "front2d/outcome.hpp"
 #include "fuzzy/quad_shape.hpp"
+#include "geometry/bucket_grid.hpp"
 #include "geometry/predicates.hpp"
 #include "geometry/triangulate.hpp"
 #include "ila/error.hpp"
@@ -35,6 +37,40 @@ Domain2D align_for_coarsening(const Domain2D& d) {
     }
   }
   return a;
+}
+
+std::optional<Vec2> boundary_crossing(const Domain2D& d) {
+  // Segments in a bucket grid at the mean segment length; each is tested against those sharing
+  // a cell with it, exactly (segments_conflict: a crossing, an overlap or a touch other than the
+  // shared end of two neighbours).
+  struct Seg {
+    Vec2 a, b;  ///< ends
+  };
+  std::vector<Seg> segs;
+  geom::Rect box{{1e300, 1e300}, {-1e300, -1e300}};
+  double total = 0;
+  for (const auto& l : d.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i) {
+      const Vec2 a = l.points[i], b = l.points[(i + 1) % l.points.size()];
+      segs.push_back({a, b});
+      box.add(a);
+      total += norm(b - a);
+    }
+  if (segs.empty()) return std::nullopt;
+  geom::BucketGrid grid(box, std::max(total / double(segs.size()), 1e-300));
+  for (std::size_t k = 0; k < segs.size(); ++k)
+    grid.insert(std::int32_t(k), geom::Rect::of(segs[k].a, segs[k].b));
+  std::vector<std::int32_t> near;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    grid.query(geom::Rect::of(segs[k].a, segs[k].b), near);
+    for (const std::int32_t m : near) {
+      if (std::size_t(m) <= k) continue;
+      if (geom::segments_conflict(segs[k].a, segs[k].b, segs[std::size_t(m)].a,
+                                  segs[std::size_t(m)].b))
+        return 0.5 * (segs[k].a + segs[k].b);
+    }
+  }
+  return std::nullopt;
 }
 
 Domain2D coarsen(const Domain2D& d) {

@@ -487,6 +487,31 @@ TEST(SubdivisionClosure, AnAnnulusOfEqualLoopsIsMapped) {
   EXPECT_LT(skew, 0.7);
 }
 
+TEST(SubdivisionClosure, CoarseBoundariesThatCrossThemselvesAreFound) {
+  // A comb of 1-wide teeth 4 tall, one segment per edge: every other vertex joins the teeth's
+  // tops across the gaps and down to the base, crossing itself; the last resort must say so
+  // instead of running the front on it (it made nodes far outside the domain).
+  std::vector<Vec2> comb = {{0, 0}, {20, 0}, {20, 5}};
+  for (int k = 0; k < 10; ++k) {
+    const double x = 20 - 2 * k;
+    comb.insert(comb.end(), {{x - 0.5, 5}, {x - 0.5, 1}, {x - 1.5, 1}, {x - 1.5, 5}});
+  }
+  comb.push_back({0, 5});
+  Domain2D d;
+  d.loops.push_back({comb, std::vector<int>(comb.size(), 1)});
+  EXPECT_FALSE(front2d::boundary_crossing(d).has_value());
+  EXPECT_TRUE(front2d::boundary_crossing(front2d::coarsen(d)).has_value());
+  // A hole next to an edge: the coarse outer loop cuts through it.
+  Domain2D plate;
+  plate.loops.push_back(shapes::polygon_loop({{0, 0}, {30, 0}, {30, 2}, {0, 2}}, 3.0, 1));
+  plate.loops.push_back(shapes::circle_loop({28.5, 1}, 0.5, 8, true, 5));
+  EXPECT_FALSE(front2d::boundary_crossing(plate).has_value());
+  // A plate and a hole well inside: neither crosses.
+  Domain2D ok = shapes::plate_with_hole(10, 2, 0.5);
+  EXPECT_FALSE(front2d::boundary_crossing(ok).has_value());
+  EXPECT_FALSE(front2d::boundary_crossing(front2d::coarsen(ok)).has_value());
+}
+
 TEST(Refine, QuadsIntoFourHexesIntoEight) {
   Mesh m;
   m.kind = MeshKind::Planar;
