@@ -328,7 +328,8 @@ Command add_quad(CLI::App& root, const Common& common) {
           {"output", a->out},
           {"nodes", result.mesh.nodes.size()},
           {"elements", result.mesh.quads.size()},
-          {"boundary_segments", result.mesh.segs.size()},
+          {"boundary_segments", result.mesh.segs.size() - st.interface_segments},
+          {"interface_segments", st.interface_segments},
           {"faces", faces.faces.size()},
           {"seconds", secs},
           {"patterns", {st.pattern[0], st.pattern[1], st.pattern[2], st.pattern[3]}},
@@ -364,11 +365,11 @@ Command add_quad(CLI::App& root, const Common& common) {
     if (!common.quiet) {
       std::printf("ila quad %s -> %s\n", a->geometry.c_str(), a->out.c_str());
       std::printf("  nodes %zu, quads %zu, boundary segments %zu, %.3f s\n",
-                  result.mesh.nodes.size(), result.mesh.quads.size(), result.mesh.segs.size(),
-                  secs);
+                  result.mesh.nodes.size(), result.mesh.quads.size(),
+                  result.mesh.segs.size() - st.interface_segments, secs);
       if (faces.faces.size() > 1)
-        std::printf("  %zu faces meshed one by one, joined along their shared curves\n",
-                    faces.faces.size());
+        std::printf("  %zu faces meshed one by one, joined along %zu interface segments\n",
+                    faces.faces.size(), st.interface_segments);
       std::printf(
           "  patterns 0/1/2/3: %zu/%zu/%zu/%zu, seams %zu, collapses %zu, closures %zu, "
           "regenerations %zu%s\n",

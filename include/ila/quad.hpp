@@ -82,6 +82,7 @@ struct QuadStats {
   std::size_t graded_holes = 0;      ///< small holes wrapped in graded rings before the front
   std::size_t graded_rings = 0;      ///< rings of quads made around them
   std::size_t mapped_layers = 0;  ///< layers of the mapped annulus (0: not mapped, the front ran)
+  std::size_t interface_segments = 0;  ///< mesh_quad_faces: segments between two faces
   std::size_t cut_tips = 0;  ///< sharp corners cut off by their own quads after the front stuck
   std::size_t cleanup_doublets = 0;   ///< doublets removed by the cleanup
   std::size_t cleanup_collapses = 0;  ///< diamonds (valence 3-3 quads) collapsed by the cleanup
@@ -115,8 +116,9 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
 
 /// Mesh several faces that share boundary points (read_planar_faces) into one conforming mesh:
 /// each face by mesh_quad, its quads tagged with its tag; the nodes of shared curves are merged
-/// (they coincide exactly), the segments between two faces become interior edges, and the
-/// statistics add up. A face that cannot be meshed throws its MeshingError, naming the face.
+/// (they coincide exactly), the segments between two faces are kept once as line elements of
+/// their curves after the boundary's (interfaces: their nodes stay fixed under smoothing), and
+/// the statistics add up. A face that cannot be meshed throws its MeshingError, naming the face.
 QuadResult mesh_quad_faces(const std::vector<Domain2D>& faces, const std::vector<int>& tags,
                            const Fields& fields, const QuadOptions& options);
 

@@ -140,12 +140,17 @@ QuadResult mesh_quad_faces(const std::vector<Domain2D>& faces, const std::vector
     }
     for (const auto& [key, name] : m.names) out.mesh.names.emplace(key, name);
   }
-  // The boundary of the whole: segments held by one face only, in the order they were met.
-  for (const Edge& s : segs)
-    if (s.count == 1) {
-      out.mesh.segs.push_back({s.a, s.b});
-      out.mesh.seg_tags.push_back(s.tag);
-    }
+  // The boundary of the whole (segments held by one face), then the interfaces (held by two),
+  // each once and in the order met: interface segments stay line elements of their curves, so
+  // that a material interface keeps its nodes where they are (smoothing fixes the nodes of
+  // segments) and a solver sees the interface curves.
+  for (int count : {1, 2})
+    for (const Edge& s : segs)
+      if (s.count == count) {
+        out.mesh.segs.push_back({s.a, s.b});
+        out.mesh.seg_tags.push_back(s.tag);
+        out.stats.interface_segments += count == 2;
+      }
   return out;
 }
 

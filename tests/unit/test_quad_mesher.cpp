@@ -95,13 +95,14 @@ TEST(QuadMesher, FacesSharingACurveJoinConformingly) {
   EXPECT_EQ(per_tag.at(3), 64u);
   EXPECT_EQ(per_tag.at(4), 64u);
   EXPECT_GT(per_tag.at(7), 0u);
-  // The shared curve's 9 nodes are merged and its 8 segments are interior: the boundary is the
-  // rectangle's 48 segments (16 + 8 + 16 + 8) and the disk's 24.
-  EXPECT_EQ(r.mesh.segs.size(), 72u);
+  // The shared curve's 9 nodes are merged and its 8 segments are an interface: the boundary is
+  // the rectangle's 48 segments (16 + 8 + 16 + 8) and the disk's 24, then the interface's 8.
+  EXPECT_EQ(r.stats.interface_segments, 8u);
+  ASSERT_EQ(r.mesh.segs.size(), 80u);
+  for (std::size_t k = 0; k < 80; ++k) EXPECT_EQ(r.mesh.seg_tags[k] == 9, k >= 72) << k;
   std::size_t in_rectangle = 0;
   for (const Vec3& p : r.mesh.nodes) in_rectangle += p.x < 5;
   EXPECT_EQ(in_rectangle, 2u * 81u - 9u);  // two structured 8 x 8 squares, one shared column
-  for (int t : r.mesh.seg_tags) EXPECT_NE(t, 9);
   // Overlapping faces are refused.
   Domain2D over = right;
   for (auto& p : over.loops[0].points) p.x -= 1;
