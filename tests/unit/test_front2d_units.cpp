@@ -122,6 +122,25 @@ std::vector<Vec2> ring(const std::vector<Vec2>& corners) {
   return shapes::polygon_loop(corners, 1.0, 1).points;
 }
 
+/// An outcome of `d` with its boundary nodes only (no quads): what unframe / uncut start from.
+front2d::Outcome boundary_only(const Domain2D& d) {
+  front2d::Outcome o;
+  for (const auto& l : d.loops) {
+    o.boundary.emplace_back();
+    for (const Vec2& p : l.points) {
+      o.nodes.push_back(p);
+      o.boundary.back().push_back(Index(o.nodes.size() - 1));
+    }
+  }
+  return o;
+}
+
+/// The corner positions of quad q of an outcome.
+std::array<Vec2, 4> corners(const front2d::Outcome& o, const Quad& q) {
+  return {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])], o.nodes[std::size_t(q[2])],
+          o.nodes[std::size_t(q[3])]};
+}
+
 }  // namespace
 
 TEST(Patterns, Pattern0ClosesALoopOfFour) {
@@ -319,20 +338,12 @@ TEST(SubdivisionClosure, FourSegmentHolesGetAFrame) {
     EXPECT_NEAR(norm(p - Vec2{4, 4}), norm(fr.domain.loops[1].points[0] - Vec2{4, 4}), 1e-9);
   // An outcome of the framed domain with no quads: unframe adds the 8 frame quads (the area
   // between hole and ring) and the hole's 4 nodes, and makes loop 1 the hole again.
-  front2d::Outcome o;
-  for (const auto& l : fr.domain.loops) {
-    o.boundary.emplace_back();
-    for (const Vec2& p : l.points) {
-      o.nodes.push_back(p);
-      o.boundary.back().push_back(Index(o.nodes.size() - 1));
-    }
-  }
+  front2d::Outcome o = boundary_only(fr.domain);
   front2d::unframe(fr, d, o);
   ASSERT_EQ(o.quads.size(), 8u);
   double area = 0;
   for (const Quad& q : o.quads) {
-    const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
-                                   o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
+    const std::array<Vec2, 4> p = corners(o, q);
     EXPECT_GT(fuzzy::quad_scaled_jacobian(p), 0.4);  // corner cells 0.447, side cells 0.9+
     area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
   }
@@ -368,20 +379,12 @@ TEST(SubdivisionClosure, SmallHolesInACoarseFieldGetGradedRings) {
   EXPECT_GT(seg, 0.7 * 1.25 / (1 + 2 * std::sin(M_PI / 8)));
   // unframe adds the 40 ring quads (about square: trapezoids of 67.5 / 112.5 degrees) that fill
   // the area between hole and ring, and makes loop 1 the hole again.
-  front2d::Outcome o;
-  for (const auto& l : fr.domain.loops) {
-    o.boundary.emplace_back();
-    for (const Vec2& p : l.points) {
-      o.nodes.push_back(p);
-      o.boundary.back().push_back(Index(o.nodes.size() - 1));
-    }
-  }
+  front2d::Outcome o = boundary_only(fr.domain);
   front2d::unframe(fr, d, o);
   ASSERT_EQ(o.quads.size(), 40u);
   double area = 0;
   for (const Quad& q : o.quads) {
-    const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
-                                   o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
+    const std::array<Vec2, 4> p = corners(o, q);
     EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p), std::sin(67.5 * M_PI / 180), 1e-9);
     area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
   }
@@ -424,18 +427,12 @@ TEST(SubdivisionClosure, SharpTipsAreCutOffByTheirOwnQuads) {
     const Vec2 x = cut.domain.loops[0].points[t.vertex];
     EXPECT_LT(norm(x), 1.2);  // inside the notches' circle (0.92)
   }
-  front2d::Outcome o;
-  o.boundary.emplace_back();
-  for (const Vec2& p : cut.domain.loops[0].points) {
-    o.nodes.push_back(p);
-    o.boundary.back().push_back(Index(o.nodes.size() - 1));
-  }
+  front2d::Outcome o = boundary_only(cut.domain);
   front2d::uncut(cut, o);
   ASSERT_EQ(o.quads.size(), 6u);
   double area = 0;
   for (const Quad& q : o.quads) {
-    const std::array<Vec2, 4> p = {o.nodes[std::size_t(q[0])], o.nodes[std::size_t(q[1])],
-                                   o.nodes[std::size_t(q[2])], o.nodes[std::size_t(q[3])]};
+    const std::array<Vec2, 4> p = corners(o, q);
     EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p), std::sin(22.92 * M_PI / 180), 0.01);  // the tip
     EXPECT_NEAR(dot(p[0] - p[1], p[0] - p[3]) / 1e3, 0, 1e-9);  // right angle at p
     area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
@@ -466,8 +463,7 @@ TEST(SubdivisionClosure, AnAnnulusOfEqualLoopsIsMapped) {
   for (std::size_t i = 48; i < 72; ++i) EXPECT_NEAR(norm(m->nodes[i]), 2.5, 1e-9);
   double area = 0;
   for (const Quad& q : m->quads) {
-    const std::array<Vec2, 4> p = {m->nodes[std::size_t(q[0])], m->nodes[std::size_t(q[1])],
-                                   m->nodes[std::size_t(q[2])], m->nodes[std::size_t(q[3])]};
+    const std::array<Vec2, 4> p = corners(*m, q);
     EXPECT_NEAR(fuzzy::quad_scaled_jacobian(p), worst, 1e-9);
     area += 0.5 * cross(p[2] - p[0], p[3] - p[1]);
   }

@@ -33,6 +33,19 @@ Domain2D read_json(const std::string& name, const std::string& json, const SizeF
 
 using ila::test_support::expect_valid_cover;
 
+/// The last resort alone (last_resort_only) on d finishes with a valid cover above 0.3, in
+/// `attempts` attempts when that is not 0.
+void expect_last_resort_alone(const Domain2D& d, const Fields& f, int attempts) {
+  QuadOptions alone;
+  alone.last_resort_only = true;
+  const QuadResult lr = mesh_quad(d, f, alone);
+  EXPECT_TRUE(lr.stats.subdivision_closure);
+  if (attempts > 0) {
+    EXPECT_EQ(lr.stats.last_resort_attempts, attempts);
+  }
+  EXPECT_GT(expect_valid_cover(d, lr.mesh).scaled_jacobian.min, 0.3);
+}
+
 /// Meshes a JSON polygon at constant size h with the given options, as the CLI and the fuzz
 /// target do; returns the quality report of the result (throws MeshingError on failure).
 QualityReport mesh_json(const std::string& name, const std::string& json, double h,
@@ -185,12 +198,7 @@ TEST(QuadRegression, SubdivisionClosureFlatCornersAtASpike) {
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
   EXPECT_FALSE(r.stats.subdivision_closure);
   EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.65);  // 0.706
-  QuadOptions alone;
-  alone.last_resort_only = true;
-  const QuadResult lr = mesh_quad(d, f, alone);
-  EXPECT_TRUE(lr.stats.subdivision_closure);
-  const QualityReport rep = expect_valid_cover(d, lr.mesh);
-  EXPECT_GT(rep.scaled_jacobian.min, 0.3);
+  expect_last_resort_alone(d, f, 0);
 }
 
 /// Found 2026-12-15 by an early version of
@@ -323,13 +331,7 @@ TEST(QuadRegression, LastResortCoarserAttempt) {
   const QuadResult r = mesh_quad(d, f, QuadOptions{});
   EXPECT_FALSE(r.stats.subdivision_closure);
   EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.65);  // 0.706
-  QuadOptions alone;
-  alone.last_resort_only = true;
-  const QuadResult lr = mesh_quad(d, f, alone);
-  EXPECT_TRUE(lr.stats.subdivision_closure);
-  EXPECT_EQ(lr.stats.last_resort_attempts, 3);
-  const QualityReport rep = expect_valid_cover(d, lr.mesh);
-  EXPECT_GT(rep.scaled_jacobian.min, 0.3);
+  expect_last_resort_alone(d, f, 3);
 }
 
 }  // namespace
