@@ -266,11 +266,16 @@ std::vector<int> planar_surfaces(const std::string& path) {
     throw InputError(path +
                      ": has no surface; ila quad needs one planar surface (e.g. a Plane "
                      "Surface)");
+  // Planar within 1e-6 of the model's size (not the face's: OpenCASCADE pads every box by its
+  // 1e-7 tolerance, which a small fragment of a large model exceeds relative to itself).
+  double mx0, my0, mz0, mx1, my1, mz1;
+  gmsh::model::getBoundingBox(-1, -1, mx0, my0, mz0, mx1, my1, mz1);
+  const double model = std::max(mx1 - mx0, my1 - my0);
   std::vector<int> tags;
   for (const auto& [dim, tag] : surfaces) {
     double x0, y0, z0, x1, y1, z1;
     gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
-    const double extent = std::max(x1 - x0, y1 - y0);
+    const double extent = std::max({x1 - x0, y1 - y0, model});
     if (!(z1 - z0 <= 1e-6 * extent))
       throw InputError(
           fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "

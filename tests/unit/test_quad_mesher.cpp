@@ -2,13 +2,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <random>
 #include <set>
+#include <string>
 
 #include "domains.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "ila/error.hpp"
+#include "ila/io.hpp"
 #include "ila/quad.hpp"
 
 using namespace ila;
@@ -107,6 +114,66 @@ TEST(QuadMesher, FacesSharingACurveJoinConformingly) {
   Domain2D over = right;
   for (auto& p : over.loops[0].points) p.x -= 1;
   EXPECT_THROW(mesh_quad_faces({left, over}, {1, 2}, f, QuadOptions{}), InputError);
+}
+
+TEST(QuadMesher, RandomFragmentsJoinConformingly) {
+  // A 10 x 6 plate fragmented by 1-4 random disks (which may overlap each other and make more
+  // faces), read through Gmsh as a user's .geo and meshed face by face (8 cases here; 40 passed
+  // on 2026-12-19; ILA_KEEP_FRAGMENTS=1 keeps the .geo files in the temp directory): the joined
+  // mesh must
+  // tile the plate exactly and be conforming, i.e. its free edges are exactly the plate's
+  // boundary segments (a node of a shared curve not merged would leave free edges inside).
+  std::mt19937 rng(20261219);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 8; ++trial) {
+    const int disks = 1 + int(u(rng) * 4);
+    std::string geo = "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {0, 0, 0, 10, 6};\n";
+    // Circles that cross or miss each other clearly: a near-tangency (a gap of 0.005) pinches a
+    // face to a width no element of the size can take.
+    std::vector<std::array<double, 3>> placed;
+    while (int(placed.size()) < disks) {
+      const double r = 0.5 + u(rng), x = 0.3 + r + u(rng) * (9.4 - 2 * r),
+                   y = 0.3 + r + u(rng) * (5.4 - 2 * r);
+      bool clear = true;
+      for (const auto& [px, py, pr] : placed) {
+        const double dist = std::hypot(x - px, y - py);
+        clear &= std::fabs(dist - (r + pr)) > 0.3 && std::fabs(dist - std::fabs(r - pr)) > 0.3;
+      }
+      if (!clear) continue;
+      placed.push_back({x, y, r});
+      geo += "Disk(" + std::to_string(placed.size() + 1) + ") = {" + std::to_string(x) + ", " +
+             std::to_string(y) + ", 0, " + std::to_string(r) + "};\n";
+    }
+    geo += "BooleanFragments{ Surface{1}; Delete; }{ Surface{2:" + std::to_string(disks + 1) +
+           "}; Delete; }\n";
+    const double h = 0.3 + 0.3 * u(rng);
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("ila_fragments_" + std::to_string(trial) + ".geo");
+    std::ofstream(path) << geo;
+    const PlanarFaces f = read_planar_faces(path.string(), [h](Vec2) { return h; });
+    if (!std::getenv("ILA_KEEP_FRAGMENTS")) std::filesystem::remove(path);
+    SCOPED_TRACE(geo);
+    ASSERT_GE(f.faces.size(), 2u);
+    for (const Domain2D& d : f.faces) EXPECT_EQ(d.segment_count() % 2, 0u);
+    QuadResult r;
+    try {
+      r = mesh_quad_faces(f.faces, f.tags, Fields::constant(h, {{-1, -1, 0}, {11, 7, 0}}, 2), {});
+    } catch (const MeshingError& e) {
+      ADD_FAILURE() << "size " << h << ": " << e.what();
+      continue;
+    }
+    const Summary s = summarise(r.mesh);
+    EXPECT_TRUE(s.conforming);
+    EXPECT_NEAR(s.area, 60.0, 1e-9);
+    EXPECT_GT(s.min_sj, 0.0);
+    std::map<std::pair<Index, Index>, int> edges;
+    for (const Quad& q : r.mesh.quads)
+      for (int i = 0; i < 4; ++i) ++edges[std::minmax(q[i], q[(i + 1) % 4])];
+    std::size_t free = 0;
+    for (const auto& [e, c] : edges) free += c == 1;
+    EXPECT_EQ(free, r.mesh.segs.size() - r.stats.interface_segments);
+    EXPECT_GT(r.stats.interface_segments, 0u);
+  }
 }
 
 TEST(QuadMesher, PlateWithHole) {
