@@ -52,7 +52,8 @@ file(GLOB_RECURSE ILA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 # The Gmsh SDK adapter is a plugin loaded on demand (src/io/gmsh_plugin.cpp): libgmsh pulls in
 # ~100 libraries (OpenCASCADE, ...) whose loading cost ~0.2 s at every start, which inputs that
 # need no CAD (JSON polygons, meshes) should not pay.
-list(REMOVE_ITEM ILA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp)
+list(REMOVE_ITEM ILA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_prism.cpp)
 add_library(ila ${ILA_SOURCES})
 add_library(ila::ila ALIAS ila)
 set_target_properties(ila PROPERTIES EXPORT_NAME ila OUTPUT_NAME ilamesh POSITION_INDEPENDENT_CODE ON)
@@ -66,7 +67,8 @@ target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
 # The plugin: the adapter with its own copy of the few library functions it calls (hidden, only
 # the entry point is exported), linked to libgmsh. Looked up at run time in the build tree, then
 # in the install libdir (ILA_GMSH_PLUGIN in the environment overrides both).
-add_library(ila_gmsh MODULE ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp)
+add_library(ila_gmsh MODULE ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
+                            ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_prism.cpp)
 set_target_properties(ila_gmsh PROPERTIES OUTPUT_NAME ilamesh_gmsh PREFIX "lib")
 target_include_directories(ila_gmsh PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMSH_INCLUDE_DIR})
 target_link_libraries(ila_gmsh PRIVATE ila ila_flags fmt::fmt ${GMSH_LIBRARY})

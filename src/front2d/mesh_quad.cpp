@@ -20,13 +20,6 @@ namespace {
 
 using front2d::Outcome;
 
-/// "x, y" with 6 significant digits (messages).
-std::string fmt_point(Vec2 p) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%g, %g", p.x, p.y);
-  return b;
-}
-
 /// Smallest scaled Jacobian of the quads of a planar mesh (1 for none).
 double min_scaled_jacobian(const Mesh& m) {
   double w = 1;
@@ -97,8 +90,8 @@ QuadResult subdivision_closure(const Domain2D& domain, const Fields& fields,
   if (const auto x = front2d::boundary_crossing(coarse))
     throw MeshingError(primary +
                        "; the subdivision closure cannot coarsen this boundary: every other "
-                       "vertex makes it cross itself near (" +
-                       fmt_point(*x) + ")");
+                       "vertex makes it cross itself near " +
+                       front2d::where(*x));
   // The coarse pass does not regenerate: what it cannot close is triangulated and split anyway,
   // and regenerated coarse quads fold more often after the split (the last resort alone on the
   // 300 random domains of tests/unit/test_last_resort.cpp: 22 failures with the automatic
@@ -162,6 +155,10 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
   // holes framed (the flat-corner re-mesh below follows the same sizes as the front).
   const Fields* used = &fields;
   std::optional<Fields> graded_fields;
+  // Graded rings, mapped annuli and rebuilt fields need a field of sizes alone (an aspect or
+  // priority field asks for what only the front gives); rebuilt fields, the boundary's own.
+  const bool sizes_only = !fields.has_aspect() && !fields.has_priority();
+  const bool own_sizes = sizes_only && options.boundary_fields;
   arena.execute([&] {
     // The ILA run proper; on_failure is kept for the last resort, which always finishes unless
     // its own pieces fail.
@@ -169,20 +166,20 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
     if (options.fallback) first.on_failure = nullptr;  // else the stuck front is the state to dump
     try {
       if (options.last_resort_only) throw MeshingError(domain.source + ": last resort only");
-      // Holes far finer than the default size around them: graded rings first, the front from
-      // the outermost ring under the sizes of the framed boundary. Should that run fail, the
-      // domain is meshed as it is (the front, then the last resort), as without the rings.
       bool done = false;
       // Scheme selection: an annulus of two equal loops is mapped (map_annulus), unless an
       // aspect or priority field asks for what only the front gives.
-      if (!fields.has_aspect() && !fields.has_priority()) {
+      if (sizes_only) {
         if (auto m = front2d::map_annulus(domain, fields)) {
           r.mesh = assemble(domain, *m);
           r.stats = m->stats;
           done = true;
         }
       }
-      if (!done && options.boundary_fields && !fields.has_aspect() && !fields.has_priority()) {
+      // Holes far finer than the default size around them: graded rings first, the front from
+      // the outermost ring under the sizes of the framed boundary. Should that run fail, the
+      // domain is meshed as it is (the front, then the last resort), as without the rings.
+      if (!done && own_sizes) {
         const front2d::FramedHoles g = front2d::grade_small_holes(domain);
         if (!g.frames.empty()) {
           graded_fields = options.boundary_fields(g.domain);
@@ -219,7 +216,7 @@ QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOpt
           try {
             // With the boundary's own sizes, those of the cut boundary (the tips' long sides
             // are not the size of what is left).
-            if (options.boundary_fields && !fields.has_aspect() && !fields.has_priority()) {
+            if (own_sizes) {
               graded_fields = options.boundary_fields(cut.domain);
               used = &*graded_fields;
             }

@@ -11,6 +11,9 @@
 
 namespace ila::front2d {
 
+/// "(x, y)" for messages (6 significant digits).
+std::string where(Vec2 p);
+
 /// Nodes and quads as the mesher made them, plus what was left open.
 struct Outcome {
   std::vector<Vec2> nodes;                   ///< every node made (some may be unused)

@@ -173,19 +173,17 @@ Plan pattern2_seam(const Ctx& c, Vec2 around, double radius) {
   return best;
 }
 
-/// Pattern 0 across a gap (ours, a rescue): the segment v -> n1 and a front segment a -> b
-/// facing it make the quad v n1 a b, with the two new edges n1 - a and b - v and no new node.
-/// Found by a thin ring (annulus 5 / 4.8 at Gmsh's default 1.4 edges): across a gap of a seventh
-/// of the size no pattern 2 or 3 node fits, and the front made nothing. Taken only where no
-/// other pattern is feasible, once the run would otherwise fail (stall.cpp); after it,
-/// pattern 1 zips the gap shut. A split keeps both loops
-/// even; the quad must sit inside the open angles at its four corners and keep a scaled
-/// Jacobian of kBridgeMinQuality; its cross edges are at most two sizes long. Scored by shape (no
-/// size term: the gap sets it) and the four angles it leaves. The bridge's quad must keep this
-/// scaled Jacobian: it is a rescue, and a poor quad there (e.g. across a sewn notch) costs more
-/// downstream than waiting for the neighbourhood to change.
+/// The bridge's quad must keep this scaled Jacobian: it is a rescue, and a poor quad there
+/// (e.g. across a sewn notch) costs more downstream than waiting for the neighbourhood to change.
 constexpr double kBridgeMinQuality = 0.5;
 
+/// Pattern 0 across a gap (ours, a rescue): the segment v -> n1 and a front segment a -> b
+/// facing it make the quad v n1 a b, with the two new edges n1 - a and b - v and no new node.
+/// Found by two holes 0.2 apart in a coarse plate: no pattern 2 or 3 node fits between them.
+/// Taken only where no other pattern is feasible, once the run would otherwise fail
+/// (stall.cpp). A split keeps both loops even; the quad must sit inside the open angles at its
+/// four corners and keep kBridgeMinQuality; its cross edges are at most two sizes long. Scored
+/// by shape (no size term: the gap sets it) and the four angles it leaves.
 Plan pattern0_bridge(const Ctx& c) {
   Plan best;
   const Index fv = c.li.at(0), fn = c.li.at(1);

@@ -43,9 +43,6 @@ struct HeapEntry {
   }
 };
 
-/// "(x, y)" for messages.
-std::string where(Vec2 p);
-
 /// Bounding box of the domain's loops.
 geom::Rect extent_of(const Domain2D& d);
 

@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -90,12 +89,6 @@ Domain2D coarsen(const Domain2D& d) {
 
 namespace {
 
-std::string at(Vec2 p) {
-  std::ostringstream s;
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
-
 /// Triangles filling the leftover loops: positive loops are region boundaries, negative ones
 /// holes of the smallest positive loop around them.
 std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const std::string& src) {
@@ -119,7 +112,7 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
     if (area[h] >= 0) continue;
     if (owner[h] == o.leftover.size())
       throw MeshingError(src + ": an open hole loop near " +
-                         at(o.nodes[std::size_t(o.leftover[h][0])]) + " lies in no open region");
+                         where(o.nodes[std::size_t(o.leftover[h][0])]) + " lies in no open region");
     holes_of[owner[h]].push_back(h);
   }
   std::vector<std::array<Index, 3>> tris;
@@ -134,7 +127,7 @@ std::vector<std::array<Index, 3>> triangulate_leftover(const Outcome& o, const s
     auto t = geom::triangulate(pts[r], holes);
     if (!t)
       throw MeshingError(src + ": the open region near " +
-                         at(o.nodes[std::size_t(o.leftover[r][0])]) + " cannot be triangulated");
+                         where(o.nodes[std::size_t(o.leftover[r][0])]) + " cannot be triangulated");
     for (const auto& tri : *t)
       tris.push_back(
           {ids[std::size_t(tri[0])], ids[std::size_t(tri[1])], ids[std::size_t(tri[2])]});

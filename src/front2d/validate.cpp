@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cmath>
-#include <sstream>
 
+#include "front2d/outcome.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "geometry/predicates.hpp"
 #include "ila/domain.hpp"
@@ -11,13 +11,6 @@
 namespace ila::front2d {
 
 namespace {
-
-std::string at(Vec2 p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
 
 /// Every alive loop of the front as its front vertices, in order of their lowest id.
 std::vector<std::vector<Index>> loops_of(const Front& f) {
@@ -51,7 +44,7 @@ std::string check_state(const Front& front, const std::vector<Vec2>& nodes,
       if (g <= f || !front[g].alive) continue;
       const Vec2 c = front.pos(g), d = front.pos(front[g].next);
       if (geom::segments_conflict(a, b, c, d) && !(a == d && b == c))
-        return "front crosses itself near " + at(a);
+        return "front crosses itself near " + where(a);
     }
   }
   // The unmeshed region is on the left of every front segment: a point just left of the middle
@@ -74,7 +67,7 @@ std::string check_state(const Front& front, const std::vector<Vec2>& nodes,
       }
     if (wind != 1)
       return "the front does not bound the unmeshed region (winding " + std::to_string(wind) +
-             " left of the segment at " + at(a) + ")";
+             " left of the segment at " + where(a) + ")";
   }
   // The front bounds exactly what is not meshed: loop areas + quad areas = domain area.
   double area = 0;
@@ -93,7 +86,7 @@ std::string check_state(const Front& front, const std::vector<Vec2>& nodes,
   const Quad& q = quads.back();
   const std::array<Vec2, 4> p = {nodes[std::size_t(q[0])], nodes[std::size_t(q[1])],
                                  nodes[std::size_t(q[2])], nodes[std::size_t(q[3])]};
-  if (fuzzy::quad_scaled_jacobian(p) <= 0) return "inverted element made near " + at(p[0]);
+  if (fuzzy::quad_scaled_jacobian(p) <= 0) return "inverted element made near " + where(p[0]);
   return {};
 }
 
