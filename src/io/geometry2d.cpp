@@ -484,7 +484,13 @@ Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size) {
     geometry::check_and_orient(in.rings, path, "edge", false);
     return geometry::discretise_polygon(std::move(in), size, path);
   }
-  if (is_cad_file(path)) return geometry::read_geometry_gmsh(path, size);
+  if (is_cad_file(path)) {
+    PlanarFaces f = geometry::read_planar_faces_gmsh(path, size);
+    if (f.faces.size() > 1)
+      throw InputError(
+          fmt::format("{}: has {} surfaces; only one is supported here", path, f.faces.size()));
+    return std::move(f.faces.front());
+  }
   throw InputError(
       fmt::format("{}: unknown geometry format \"{}\" (expected .json, .geo, "
                   ".step, .stp, .iges, .igs or .brep)",

@@ -25,10 +25,9 @@ struct PolygonInput {
 /// numbered. Throws InputError("PATH: ...").
 PolygonInput read_polygon_json(const std::string& path);
 
-/// Read a CAD / .geo file through the Gmsh SDK and discretise it: loads the plugin
-/// libilamesh_gmsh.so (gmsh_plugin.cpp), whose geometry_gmsh.cpp is the only user of gmsh.h.
-Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size);
-/// read_planar_faces of a Gmsh / CAD file, through the plugin.
+/// read_planar_faces of a CAD / .geo file, through the Gmsh SDK: loads the plugin
+/// libilamesh_gmsh.so (gmsh_plugin.cpp), whose geometry_gmsh*.cpp are the only users of gmsh.h.
+/// read_geometry_2d takes its one face.
 PlanarFaces read_planar_faces_gmsh(const std::string& path, const SizeFunction& size);
 
 /// One curve of a loop, discretised, in the loop's direction, with a way to redo it.

@@ -397,21 +397,7 @@ PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& s
   return out;
 }
 
-/// One planar face (read_geometry_2d's Gmsh half): a model of several faces is refused here.
-Domain2D read_in_session(const std::string& path, const SizeFunction& size) {
-  PlanarFaces faces = read_faces_in_session(path, size);
-  if (faces.faces.size() > 1)
-    throw InputError(fmt::format("{}: has {}; only one is supported here", path,
-                                 count(faces.faces.size(), "surface")));
-  return std::move(faces.faces.front());
-}
-
 }  // namespace
-
-/// read_geometry_gmsh's work, inside the plugin (the library's read_geometry_gmsh loads it).
-Domain2D read_geometry_sdk(const std::string& path, const SizeFunction& size) {
-  return sdk::in_session(path, [&] { return read_in_session(path, size); });
-}
 
 /// read_planar_faces' work, inside the plugin.
 PlanarFaces read_faces_sdk(const std::string& path, const SizeFunction& size) {
@@ -420,16 +406,9 @@ PlanarFaces read_faces_sdk(const std::string& path, const SizeFunction& size) {
 
 }  // namespace ila::geometry
 
-// The plugin's entry points (loaded by src/io/gmsh_plugin.cpp; see CMakeLists.txt), with C
-// linkage so that dlsym finds them by name. The prism solid's is in geometry_gmsh_prism.cpp.
-// A planar geometry for `ila quad`:
-extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_geometry_2d(
-    const char* path, const ila::SizeFunction* size, ila::Domain2D* out, std::string* message) {
-  return ila::geometry::sdk::guarded(message,
-                                     [&] { *out = ila::geometry::read_geometry_sdk(path, *size); });
-}
-
-// Every planar face of a geometry, sharing curves, for `ila quad` of several faces:
+// The plugin's planar entry point (loaded by src/io/gmsh_plugin.cpp; see CMakeLists.txt), with C
+// linkage so that dlsym finds it by name; the prism solid's is in geometry_gmsh_prism.cpp.
+// Every planar face of a geometry, sharing curves, for `ila quad` (read_geometry_2d takes one):
 extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_planar_faces(
     const char* path, const ila::SizeFunction* size, ila::PlanarFaces* out, std::string* message) {
   return ila::geometry::sdk::guarded(message,

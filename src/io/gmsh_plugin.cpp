@@ -18,8 +18,7 @@ namespace ila::geometry {
 
 namespace {
 
-/// The adapter's entry points (see the end of geometry_gmsh.cpp).
-using ReadFn = int (*)(const char*, const SizeFunction*, Domain2D*, std::string*);
+/// The adapter's entry points (at the ends of geometry_gmsh.cpp and geometry_gmsh_prism.cpp).
 using ReadPrismFn = int (*)(const char*, const SizeFunction3*, PrismSolid*, std::string*);
 using ReadFacesFn = int (*)(const char*, const SizeFunction*, PlanarFaces*, std::string*);
 
@@ -73,14 +72,6 @@ void check_code(int code, const std::string& path, const std::string& message) {
 }
 
 }  // namespace
-
-Domain2D read_geometry_gmsh(const std::string& path, const SizeFunction& size) {
-  const auto read = reinterpret_cast<ReadFn>(load(path, "ila_gmsh_read_geometry_2d"));
-  Domain2D d;
-  std::string message;
-  check_code(read(path.c_str(), &size, &d, &message), path, message);
-  return d;
-}
 
 PlanarFaces read_planar_faces_gmsh(const std::string& path, const SizeFunction& size) {
   const auto read = reinterpret_cast<ReadFacesFn>(load(path, "ila_gmsh_read_planar_faces"));
