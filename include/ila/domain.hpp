@@ -36,6 +36,8 @@ double signed_area(const std::vector<Vec2>& pts);
 /// Crossing-number test: true when p is inside the closed polygon (either orientation; a point
 /// on the boundary may go either way).
 bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p);
+/// True when p is inside the outer loop and inside no hole (crossing-number tests as above).
+bool point_in_domain(const Domain2D& d, Vec2 p);
 /// Area enclosed by a domain: outer area minus hole areas.
 double domain_area(const Domain2D& d);
 

@@ -13,19 +13,6 @@ namespace ila {
 
 namespace {
 
-/// Bounding box of a face's points.
-struct FaceBox {
-  Vec2 lo{1e300, 1e300};    ///< minimum corner
-  Vec2 hi{-1e300, -1e300};  ///< maximum corner
-  void add(Vec2 p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-  }
-  bool overlaps(const FaceBox& o) const {
-    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y;
-  }
-};
-
 /// Add the counts of one face's run to the totals.
 void add_stats(QuadStats& a, const QuadStats& b) {
   a.steps += b.steps;
@@ -68,26 +55,23 @@ QuadResult mesh_quad_faces(const std::vector<Domain2D>& faces, const std::vector
   // are no vertex of another face must not lie inside that face (faces made by
   // BooleanFragments share curves instead). Only faces whose boxes overlap are compared.
   std::vector<std::set<std::pair<double, double>>> vertices(faces.size());
-  std::vector<FaceBox> boxes(faces.size());
-  for (std::size_t i = 0; i < faces.size(); ++i)
+  std::vector<Box> boxes;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    boxes.push_back(bounding_box(faces[i]));
     for (const auto& l : faces[i].loops)
-      for (const Vec2& p : l.points) {
-        vertices[i].insert({p.x, p.y});
-        boxes[i].add(p);
-      }
+      for (const Vec2& p : l.points) vertices[i].insert({p.x, p.y});
+  }
+  auto overlap = [](const Box& a, const Box& b) {
+    return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y;
+  };
   for (std::size_t i = 0; i < faces.size(); ++i)
     for (std::size_t j = 0; j < faces.size(); ++j) {
-      if (i == j || !boxes[i].overlaps(boxes[j])) continue;
+      if (i == j || !overlap(boxes[i], boxes[j])) continue;
       const auto& outer = faces[j].loops[0].points;
       const std::size_t step = std::max<std::size_t>(1, outer.size() / 8);
       for (std::size_t k = 0; k < outer.size(); k += step) {
         const Vec2 p = outer[k];
-        if (vertices[i].count({p.x, p.y}) || !point_in_polygon(faces[i].loops[0].points, p))
-          continue;
-        bool in_hole = false;
-        for (std::size_t h = 1; h < faces[i].loops.size(); ++h)
-          in_hole |= point_in_polygon(faces[i].loops[h].points, p);
-        if (!in_hole)
+        if (!vertices[i].count({p.x, p.y}) && point_in_domain(faces[i], p))
           throw InputError(faces[j].source + ": surface " + std::to_string(tags[j]) +
                            " overlaps surface " + std::to_string(tags[i]) +
                            " (a point of its boundary lies inside it); the surfaces of a "

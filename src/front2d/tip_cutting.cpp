@@ -20,14 +20,6 @@ constexpr double kMinLeftDeg = 15.0;
 /// or q (those are kept off by the angles left there).
 constexpr double kClearance = 0.25;
 
-/// Inside the domain (outer loop, outside every hole), strictly.
-bool inside(const Domain2D& d, Vec2 p) {
-  if (!point_in_polygon(d.loops[0].points, p)) return false;
-  for (std::size_t l = 1; l < d.loops.size(); ++l)
-    if (point_in_polygon(d.loops[l].points, p)) return false;
-  return true;
-}
-
 }  // namespace
 
 CutTips cut_sharp_tips(const Domain2D& domain) {
@@ -53,7 +45,7 @@ CutTips cut_sharp_tips(const Domain2D& domain) {
       const Vec2 dir{a.x * std::cos(theta / 2) - a.y * std::sin(theta / 2),
                      a.x * std::sin(theta / 2) + a.y * std::cos(theta / 2)};
       const Vec2 x = v + (side / std::cos(theta / 2)) * dir;
-      if (!inside(domain, x)) continue;
+      if (!point_in_domain(domain, x)) continue;
       const Vec2 pp = pts[(i + n - 2) % n], qq = pts[(i + 2) % n];
       if (front_angle(pp, p, x) * 180 / M_PI < kMinLeftDeg ||
           front_angle(x, q, qq) * 180 / M_PI < kMinLeftDeg)

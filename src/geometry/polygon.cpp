@@ -22,6 +22,13 @@ bool point_in_polygon(const std::vector<Vec2>& poly, Vec2 p) {
   return in;
 }
 
+bool point_in_domain(const Domain2D& d, Vec2 p) {
+  if (d.loops.empty() || !point_in_polygon(d.loops[0].points, p)) return false;
+  for (std::size_t l = 1; l < d.loops.size(); ++l)
+    if (point_in_polygon(d.loops[l].points, p)) return false;
+  return true;
+}
+
 double domain_area(const Domain2D& d) {
   double a = 0;
   for (const auto& l : d.loops) a += signed_area(l.points);  // holes are clockwise: negative
