@@ -44,11 +44,12 @@ struct HexArgs {
 
 /// What the CAD route did before the hex meshing (reported).
 struct CadInput {
-  PrismSolid prism;              ///< the extrusion found in the file
+  SweptSolid solid;              ///< the sweep found in the file
   std::size_t cap_quads = 0;     ///< quads of the source cap's 2-D mesh
   double cap_min_sj = 0;         ///< its minimum scaled Jacobian
   std::size_t cap_segments = 0;  ///< boundary segments of the cap
   int layers = 0;                ///< quads along the sweep on the sides
+  double largest_step = 0;       ///< largest gap between successive levels (fraction of the sweep)
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -139,22 +140,25 @@ Fields hex_fields(const HexArgs& a, const Mesh& surface) {
   }
 }
 
-/// Bounding box of a prism: its cap's boundary points in space, and those moved by the sweep.
-Box prism_box(const PrismSolid& p) {
+/// Bounding box of a swept solid: its cap's boundary points in space along the sweep (a
+/// revolution's arcs bulge between the caps: 16 stations).
+Box swept_box(const SweptSolid& p) {
   Mesh pts;
+  const int stations = p.revolution ? 16 : 1;
   for (const BoundaryLoop& l : p.cap.loops)
     for (const Vec2 q : l.points) {
       const Vec3 x = p.origin + q.x * p.e1 + q.y * p.e2;
-      pts.nodes.push_back(x);
-      pts.nodes.push_back(x + p.sweep);
+      for (int k = 0; k <= stations; ++k)
+        pts.nodes.push_back(swept_point(p, x, double(k) / stations));
     }
   return mesh_box(pts);
 }
 
-/// The CAD route of `ila hex`: a solid that is an extrusion of a planar face. Its source cap is
-/// meshed with 2-D ILA in the cap's plane (sizes from --size / --size-expr / --fields sampled in
-/// space through the plane frame, or the file's own sizes), swept through graded levels into a
-/// closed quad surface whose quads carry the CAD face tags; that surface is what mesh_hex fills.
+/// The CAD route of `ila hex`: a solid that is an extrusion or a revolution of a planar face. Its
+/// source cap is meshed with 2-D ILA in the cap's plane (sizes from --size / --size-expr / --fields
+/// sampled in space through the plane frame, or the file's own sizes), swept through graded levels
+/// into a closed quad surface whose quads carry the CAD face tags; that surface is what mesh_hex
+/// fills.
 Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   const FieldsConfig cfg = hex_fields_config(a);
   if (cfg.size.kind == FieldSpec::Kind::Rules)
@@ -165,12 +169,12 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   SizeFunction3 size3;
   if (cfg.size.kind != FieldSpec::Kind::Unset) {
     // The box of the size field comes from a first read at the file's own sizes.
-    const PrismSolid probe = read_prism_solid(a.surface, {});
+    const SweptSolid probe = read_swept_solid(a.surface, {});
     FieldsConfig only_size;
     only_size.size = cfg.size;
     only_size.grid_cells = cfg.grid_cells;
     try {
-      f3 = Fields::build(only_size, prism_box(probe), 3, {}, 1.0);
+      f3 = Fields::build(only_size, swept_box(probe), 3, {}, 1.0);
     } catch (const InputError& e) {
       const std::string from =
           !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
@@ -178,8 +182,8 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
     }
     size3 = [&f3](Vec3 p) { return f3->size(p); };
   }
-  cad.prism = read_prism_solid(a.surface, size3);
-  const PrismSolid& prism = cad.prism;
+  cad.solid = read_swept_solid(a.surface, size3);
+  const SweptSolid& solid = cad.solid;
   // The cap's 2-D fields: the size in space seen through the plane frame (or, unset, the
   // boundary-interpolated default of `ila quad`); aspect and priority as given, in the cap's
   // plane coordinates, rules on its curve tags.
@@ -188,13 +192,13 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   Fields f2;
   try {
     if (f3) {
-      const Box box2 = bounding_box(prism.cap);
+      const Box box2 = bounding_box(solid.cap);
       const GridField g = GridField::sample(box2, cfg.grid_cells, 2, [&](Vec3 q) {
-        return f3->size(prism.origin + q.x * prism.e1 + q.y * prism.e2);
+        return f3->size(solid.origin + q.x * solid.e1 + q.y * solid.e2);
       });
-      f2 = Fields::build(cfg2, box2, 2, rule_geometry(prism.cap), g);
+      f2 = Fields::build(cfg2, box2, 2, rule_geometry(solid.cap), g);
     } else {
-      f2 = Fields::from_boundary(prism.cap, cfg2);
+      f2 = Fields::from_boundary(solid.cap, cfg2);
     }
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -208,25 +212,27 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
     qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
   QuadResult cap;
   try {
-    cap = mesh_quad(prism.cap, f2, qo);
+    cap = mesh_quad(solid.cap, f2, qo);
   } catch (const MeshingError& e) {
     throw MeshingError(fmt::format("{}: the 2-D mesh of the cap (face {}) failed: {}", a.surface,
-                                   prism.source_tag, e.what()));
+                                   solid.source_tag, e.what()));
   }
   if (a.smooth > 0) smooth_quads(cap.mesh, a.smooth);
   QualityOptions q2;
   q2.file = a.surface;
   cad.cap_min_sj = check_mesh(cap.mesh, q2).scaled_jacobian.min;
   cad.cap_quads = cap.mesh.quads.size();
-  cad.cap_segments = prism.cap.segment_count();
+  cad.cap_segments = solid.cap.segment_count();
   double mean_seg = 0;
-  for (const BoundaryLoop& l : prism.cap.loops)
+  for (const BoundaryLoop& l : solid.cap.loops)
     for (std::size_t i = 0; i < l.points.size(); ++i)
       mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
   mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
-  const std::vector<double> levels = prism_levels(prism, size3, mean_seg);
+  const std::vector<double> levels = sweep_levels(solid, size3, mean_seg);
   cad.layers = int(levels.size()) - 1;
-  Mesh surface = prism_surface(cap.mesh, prism, levels);
+  for (std::size_t k = 0; k + 1 < levels.size(); ++k)
+    cad.largest_step = std::max(cad.largest_step, levels[k + 1] - levels[k]);
+  Mesh surface = swept_surface(cap.mesh, solid, levels);
   if (!a.write_surface.empty()) write_mesh(surface, a.write_surface);
   return surface;
 }
@@ -240,7 +246,7 @@ Command add_hex(CLI::App& root, const Common& common) {
   c.sub
       ->add_option("INPUT", a->surface,
                    "Closed quad surface (.msh, .vtk, .vtu, .obj, .off), or a CAD / .geo solid "
-                   "that is an extrusion of a planar face (.geo, .step, .iges, .brep)")
+                   "extruded or revolved from a planar face (.geo, .step, .iges, .brep)")
       ->required();
   c.sub->add_option("-o,--output", a->out, "Output hex mesh (.msh, .vtu, .vtk, .inp)")->required();
   auto* size = c.sub->add_option(
@@ -328,11 +334,11 @@ Command add_hex(CLI::App& root, const Common& common) {
     if (opt.progress) std::fprintf(stderr, "\r              \r");
     if (cad) {
       // The hexes belong to the CAD volume: its tag and physical name.
-      result.mesh.hex_tags.assign(result.mesh.hexes.size(), cad->prism.volume_tag);
-      const auto name = cad->prism.names.find({3, cad->prism.volume_tag});
+      result.mesh.hex_tags.assign(result.mesh.hexes.size(), cad->solid.volume_tag);
+      const auto name = cad->solid.names.find({3, cad->solid.volume_tag});
       result.mesh.names.erase({3, 1});
-      result.mesh.names[{3, cad->prism.volume_tag}] =
-          name != cad->prism.names.end() ? name->second : "volume";
+      result.mesh.names[{3, cad->solid.volume_tag}] =
+          name != cad->solid.names.end() ? name->second : "volume";
     }
     QualityOptions qo;
     qo.file = a->out;
@@ -364,20 +370,28 @@ Command add_hex(CLI::App& root, const Common& common) {
                             {"edge_ratio", qj.value("edge_ratio", nlohmann::json())},
                             {"volume", q.measure}}}};
       if (cad) {
-        const PrismSolid& p = cad->prism;
+        const SweptSolid& p = cad->solid;
         j["cad"] = {
-            {"kind", "extrusion"},
+            {"kind", p.revolution ? "revolution" : "extrusion"},
             {"volume_tag", p.volume_tag},
             {"source_face", p.source_tag},
             {"target_face", p.target_tag},
             {"faces", p.faces},
             {"sweep", {p.sweep.x, p.sweep.y, p.sweep.z}},
-            {"sweep_cosine", dot(p.sweep, cross(p.e1, p.e2)) / norm(p.sweep)},
             {"cap_segments", cad->cap_segments},
             {"cap_quads", cad->cap_quads},
             {"cap_min_scaled_jacobian", cad->cap_min_sj},
             {"layers", cad->layers},
             {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
+        if (p.revolution) {
+          j["cad"]["axis_point"] = {p.axis_point.x, p.axis_point.y, p.axis_point.z};
+          j["cad"]["axis"] = {p.axis.x, p.axis.y, p.axis.z};
+          j["cad"]["angle_degrees"] = p.angle * 180 / std::acos(-1.0);
+          // A layer's hexes lean by half its angle from the cap's normal.
+          j["cad"]["sweep_cosine"] = std::cos(0.5 * p.angle * cad->largest_step);
+        } else {
+          j["cad"]["sweep_cosine"] = dot(p.sweep, cross(p.e1, p.e2)) / norm(p.sweep);
+        }
       }
       write_file_atomic(a->report, j.dump(1) + "\n");
     }
@@ -385,9 +399,13 @@ Command add_hex(CLI::App& root, const Common& common) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
       if (cad)
         std::printf(
-            "  CAD solid: extrusion of face %d to face %d (%zu faces); cap %zu quads, min "
+            "  CAD solid: %s of face %d to face %d (%zu faces); cap %zu quads, min "
             "scaled Jacobian %.3f; %d layers\n",
-            cad->prism.source_tag, cad->prism.target_tag, cad->prism.faces, cad->cap_quads,
+            cad->solid.revolution ? fmt::format("revolution by {:.4g} degrees",
+                                                cad->solid.angle * 180 / std::acos(-1.0))
+                                        .c_str()
+                                  : "extrusion",
+            cad->solid.source_tag, cad->solid.target_tag, cad->solid.faces, cad->cap_quads,
             cad->cap_min_sj, cad->layers);
       std::printf("  %s\n", st.strategy.c_str());
       std::printf("  nodes %zu, hexes %zu, boundary quads %zu, %.3f s\n", result.mesh.nodes.size(),

@@ -93,17 +93,19 @@ std::size_t smooth_hexes(Mesh& mesh, Index first_free, int iterations);
 /// InputError for a mesh that is not planar with quads, height <= 0 or layers < 1.
 Mesh extrude_surface(const Mesh& planar, double height, int layers);
 
-/// The closed quad surface of a CAD extrusion (read_prism_solid) from a 2-D quad mesh of its
-/// source cap in the cap's plane coordinates: the mesh at levels[0] = 0 is the source cap (its
-/// CAD tag), at levels.back() = 1 the target cap, and each boundary segment swept through the
-/// levels (fractions of prism.sweep) is tagged with the side face of its curve. Node positions
-/// are exact for a translational sweep. Throws InputError for levels that do not run 0 -> 1.
-Mesh prism_surface(const Mesh& planar, const PrismSolid& prism, const std::vector<double>& levels);
+/// The closed quad surface of a CAD sweep (read_swept_solid) from a 2-D quad mesh of its source
+/// cap in the cap's plane coordinates: the mesh at levels[0] = 0 is the source cap (its CAD
+/// tag), at levels.back() = 1 the target cap, and each boundary segment swept through the
+/// levels (fractions of the sweep, swept_point) is tagged with the side face of its curve. Node
+/// positions are exact on the sides (translated or rotated). Throws InputError for levels that
+/// do not run 0 -> 1.
+Mesh swept_surface(const Mesh& planar, const SweptSolid& prism, const std::vector<double>& levels);
 
-/// Levels of a prism's sweep (0 < ... < 1): as many layers as the size integral along the line
-/// from the cap's centre says (at least 1), spaced by equal integrals, so that a size field
-/// graded along the sweep grades the layers. `size` empty or invalid: default_size everywhere.
-std::vector<double> prism_levels(const PrismSolid& prism, const std::function<double(Vec3)>& size,
+/// Levels of a sweep (0 < ... < 1): as many layers as the size integral along the path of the
+/// cap's centre says (at least 1; a revolution at least one per 15 degrees), spaced by equal
+/// integrals, so that a size field graded along the sweep grades the layers. `size` empty or
+/// invalid: default_size everywhere.
+std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<double(Vec3)>& size,
                                  double default_size);
 
 /// A closed quad surface made by revolving a planar quad mesh (in the x-y plane) about the line

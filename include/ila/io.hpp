@@ -51,21 +51,27 @@ PlanarFaces read_planar_faces(const std::string& path, const SizeFunction& size)
 /// Size function in space for discretising the faces of a solid; empty = the file's own sizes.
 using SizeFunction3 = std::function<double(Vec3)>;
 
-/// A CAD solid that is the extrusion of one planar face (a translational sweep: cylinders, prisms,
-/// extruded profiles), read for `ila hex`. The source cap is discretised in its plane's frame:
+/// A CAD solid swept from one planar face, read for `ila hex`: an extrusion (a translation:
+/// cylinders, prisms, extruded profiles) or a revolution by less than a full turn (a rotation
+/// about an axis: elbows, sectors of rings). The source cap is discretised in its plane's frame:
 /// the 2-D point (x, y) is origin + x e1 + y e2 in space, e1 x e2 is the cap's normal pointing
-/// into the solid, and the target cap is the source cap moved by `sweep`.
-struct PrismSolid {
-  Domain2D cap;        ///< the source cap's boundary, discretised (even), in plane coordinates
-  Vec3 origin;         ///< plane frame origin (the point of the cap's plane nearest to 0)
-  Vec3 e1;             ///< first unit axis of the plane frame
-  Vec3 e2;             ///< second unit axis (e1 x e2 = the normal into the solid)
-  Vec3 sweep;          ///< translation taking the source cap onto the target cap
-  Vec3 cap_center;     ///< centre of the source cap's bounding box (layers are sized on the
-                       ///< line from it along `sweep`)
-  int volume_tag = 0;  ///< CAD tag of the solid
-  int source_tag = 0;  ///< CAD surface tag of the source cap
-  int target_tag = 0;  ///< CAD surface tag of the target cap
+/// into the solid, and the target cap is the source cap moved by the sweep (swept_point at 1).
+struct SweptSolid {
+  Domain2D cap;             ///< the source cap's boundary, discretised (even), in plane coordinates
+  Vec3 origin;              ///< plane frame origin (the point of the cap's plane nearest to 0)
+  Vec3 e1;                  ///< first unit axis of the plane frame
+  Vec3 e2;                  ///< second unit axis (e1 x e2 = the normal into the solid)
+  bool revolution = false;  ///< false: translation by `sweep`; true: rotation about the axis
+  Vec3 sweep;               ///< extrusions: translation taking the source cap onto the target
+  Vec3 axis_point;          ///< revolutions: a point of the axis
+  Vec3 axis;                ///< revolutions: unit direction of the axis (right-handed rotation)
+  double angle = 0;         ///< revolutions: angle in radians (0 < angle < 2 pi) from source to
+                            ///< target
+  Vec3 cap_center;          ///< centre of the source cap's bounding box (layers are sized on
+                            ///< its path through the sweep)
+  int volume_tag = 0;       ///< CAD tag of the solid
+  int source_tag = 0;       ///< CAD surface tag of the source cap
+  int target_tag = 0;       ///< CAD surface tag of the target cap
   std::map<int, int> side_of_curve;  ///< source cap curve tag -> CAD tag of the side face swept
                                      ///< from it
   std::map<std::pair<int, int>, std::string> names;  ///< (2, surface) / (3, volume) -> physical
@@ -73,10 +79,12 @@ struct PrismSolid {
   double cad_volume = 0;  ///< the solid's volume as the CAD kernel computes it (0: unknown)
   std::size_t faces = 0;  ///< number of faces of the solid (caps and sides)
 };
-/// Read a CAD / .geo file holding one solid that is an extrusion of one planar face and
-/// discretise the source cap's boundary with `size` (or the file's own sizes), even in total.
-/// Throws InputError("FILE: ...") naming why a solid is not such an extrusion.
-PrismSolid read_prism_solid(const std::string& path, const SizeFunction3& size);
+/// Where the sweep takes point p of the source cap at fraction t (0 = p, 1 = on the target).
+Vec3 swept_point(const SweptSolid& s, Vec3 p, double t);
+/// Read a CAD / .geo file holding one solid swept from one planar face (extruded, or revolved
+/// by less than a turn) and discretise the source cap's boundary with `size` (or the file's own
+/// sizes), even in total. Throws InputError("FILE: ...") naming why a solid is not such a sweep.
+SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size);
 /// True for the file extensions read through the Gmsh SDK (.geo, .step/.stp, .iges/.igs, .brep).
 bool is_cad_file(const std::string& path);
 

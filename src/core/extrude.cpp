@@ -119,7 +119,7 @@ Mesh extrude_surface(const Mesh& planar, double height, int layers) {
       {{{2, 1}, "bottom"}, {{2, 2}, "top"}, {{2, 3}, "side"}});
 }
 
-Mesh prism_surface(const Mesh& planar, const PrismSolid& prism, const std::vector<double>& levels) {
+Mesh swept_surface(const Mesh& planar, const SweptSolid& prism, const std::vector<double>& levels) {
   if (levels.size() < 2 || levels.front() != 0 || levels.back() != 1)
     throw InputError("prism levels must run from 0 to 1");
   for (std::size_t i = 0; i + 1 < levels.size(); ++i)
@@ -140,25 +140,41 @@ Mesh prism_surface(const Mesh& planar, const PrismSolid& prism, const std::vecto
   return sweep_to_surface(
       planar, int(levels.size()) - 1,
       [&](Vec3 p, int k) {
-        return prism.origin + p.x * prism.e1 + p.y * prism.e2 + levels[k] * prism.sweep;
+        return swept_point(prism, prism.origin + p.x * prism.e1 + p.y * prism.e2, levels[k]);
       },
       prism.source_tag, prism.target_tag, side, prism.names);
 }
 
-std::vector<double> prism_levels(const PrismSolid& prism, const std::function<double(Vec3)>& size,
+Vec3 swept_point(const SweptSolid& s, Vec3 p, double t) {
+  if (!s.revolution) return p + t * s.sweep;
+  // Rodrigues' rotation of p - axis_point about the unit axis by t * angle.
+  const double a = t * s.angle, c = std::cos(a), sn = std::sin(a);
+  const Vec3 v = p - s.axis_point;
+  return s.axis_point + c * v + sn * cross(s.axis, v) + ((1 - c) * dot(s.axis, v)) * s.axis;
+}
+
+std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<double(Vec3)>& size,
                                  double default_size) {
   // ∫ dt |sweep| / h along the line from the cap's centre, sampled finely enough for fields
   // that vary along the sweep (the paper's cylinder: 1.0 below, 1.5 above).
+  // A revolution follows the arc of the cap's centre.
   constexpr int kSamples = 512;
-  const double length = norm(prism.sweep);
+  const double length =
+      prism.revolution ? prism.angle * norm(cross(prism.axis, prism.cap_center - prism.axis_point))
+                       : norm(prism.sweep);
   std::vector<double> cum(1, 0.0);
   for (int i = 0; i < kSamples; ++i) {
     const double t = (i + 0.5) / kSamples;
-    double h = size ? size(prism.cap_center + t * prism.sweep) : default_size;
+    double h = size ? size(swept_point(prism, prism.cap_center, t)) : default_size;
     if (!(h > 0) || !std::isfinite(h)) h = default_size;
     cum.push_back(cum.back() + length / kSamples / h);
   }
-  const int layers = std::max(1, int(std::lround(cum.back())));
+  // A revolution turns by at most 15 degrees per layer: the side walls then bend by less than
+  // the 20 degrees that keep neighbouring side quads in category C2 (the sweep's column walks
+  // follow C2 edges up to the target cap), and the hexes stay close to prisms.
+  const int fewest =
+      prism.revolution ? int(std::ceil(prism.angle / (std::acos(-1.0) / 12) - 1e-9)) : 1;
+  const int layers = std::max(fewest, int(std::lround(cum.back())));
   std::vector<double> levels(1, 0.0);
   std::size_t i = 0;
   for (int k = 1; k < layers; ++k) {

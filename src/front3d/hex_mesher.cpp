@@ -18,6 +18,7 @@
 #include "front3d/overlap.hpp"
 #include "front3d/patterns.hpp"
 #include "front3d/ring_sweep.hpp"
+#include "front3d/similarity.hpp"
 #include "front3d/surface_check.hpp"
 #include "front3d/sweep.hpp"
 #include "ila/error.hpp"
@@ -37,11 +38,15 @@ using front3d::SweepPlan;
 
 /// Node ids of every layer above each source node: layer 0 = the node, the last = its image;
 /// in between the side columns (prismatic boundary nodes) or new nodes placed by blending.
-/// New node of source node u at layer k: (1 - s) x_u + s x_image(u) + D, where, for prismatic
-/// sweeps, s and D are inverse-distance (power 2) blends over the source boundary nodes v of
-/// their side column's arc-length parameter s_k(v) and deviation D_k(v) from the straight
-/// blend, so that interior layers follow the side layers (exact for straight extrusions);
-/// for two-shell sweeps s = k / layers and D = 0 (linear offset between the shells).
+/// New node of source node u at layer k, for prismatic sweeps whose side columns all run
+/// straight with the same spacing (extrusions): (1 - s_k) x_u + s_k x_image(u); for two-shell
+/// sweeps the same with s_k = k / layers (linear offset between the shells). Other prismatic
+/// sweeps (revolutions, twists, tapers, uneven columns): T_k(x_u) + R_k(u) + s_k(u) (x_image(u)
+/// - T_L(x_u) - R_L(u)), where T_k is the similarity fitted from the source boundary nodes to
+/// their column nodes at layer k, and R_k(u), s_k(u) are inverse-distance (power 2) blends over
+/// those boundary nodes of their residuals from T_k and of their columns' arc-length
+/// parameters; the last term carries the target cap's own interior nodes in. Exact for rigid
+/// motions and uniform scalings (a revolved cap keeps its quads' shape in every layer).
 /// Node ids of the layers above the source nodes (memory: source nodes x layers).
 struct Layers {
   int layers = 0;            ///< L: layers 0..L
@@ -82,6 +87,20 @@ Layers build_layers(Mesh& mesh, const SweepPlan& plan, const std::vector<Index>&
   for (std::size_t b = 0; b < boundary.size() && uniform; ++b)
     for (int k = 0; k <= L && uniform; ++k)
       uniform = std::fabs(s[b][k] - s[0][k]) <= 1e-12 && norm(dev[b][k]) <= 1e-12 * scale;
+  // Non-uniform sweeps: the similarity of every layer and the boundary nodes' residuals.
+  std::vector<front3d::Similarity> fit;
+  std::vector<std::vector<Vec3>> residual;
+  if (!uniform && !boundary.empty()) {
+    std::vector<Vec3> from(boundary.size()), to(boundary.size());
+    for (std::size_t b = 0; b < boundary.size(); ++b) from[b] = x[boundary[b]];
+    fit.resize(std::size_t(L + 1));
+    residual.assign(std::size_t(L + 1), std::vector<Vec3>(boundary.size()));
+    for (int k = 1; k <= L; ++k) {
+      for (std::size_t b = 0; b < boundary.size(); ++b) to[b] = x[plan.column[boundary[b]][k]];
+      fit[k] = front3d::fit_similarity(from, to);
+      for (std::size_t b = 0; b < boundary.size(); ++b) residual[k][b] = to[b] - fit[k](from[b]);
+    }
+  }
   Layers layer;
   layer.layers = L;
   layer.local.assign(x.size(), kNone);
@@ -109,14 +128,16 @@ Layers build_layers(Mesh& mesh, const SweepPlan& plan, const std::vector<Index>&
       const Vec3 d = mesh.nodes[boundary[b]] - mesh.nodes[u];
       wsum += w[b] = 1.0 / std::max(dot(d, d), 1e-300);
     }
+    auto blended_residual = [&](int k) {
+      Vec3 r{};
+      for (std::size_t b = 0; b < boundary.size(); ++b) r = r + (w[b] / wsum) * residual[k][b];
+      return r;
+    };
+    const Vec3 miss = q - fit[L](p) - blended_residual(L);
     for (int k = 1; k < L; ++k) {
       double sk = 0;
-      Vec3 dk{};
-      for (std::size_t b = 0; b < boundary.size(); ++b) {
-        sk += w[b] / wsum * s[b][k];
-        dk = dk + (w[b] / wsum) * dev[b][k];
-      }
-      const Index id = mesh.add_node((1 - sk) * p + sk * q + dk);
+      for (std::size_t b = 0; b < boundary.size(); ++b) sk += w[b] / wsum * s[b][k];
+      const Index id = mesh.add_node(fit[k](p) + blended_residual(k) + sk * miss);
       layer.slot(k, u) = id;
     }
   }

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "front3d/similarity.hpp"
 #include "front3d/surface_check.hpp"
 #include "ila/domain.hpp"
 #include "ila/error.hpp"
@@ -50,47 +51,6 @@ int period(const Front& fr, Cell c, int dir, std::size_t limit) {
     if (x.face == c.face) return x.r == c.r ? int(n) : 0;
   }
   return 0;
-}
-
-/// Similarity transform x -> s R x + t.
-struct Similarity {
-  Eigen::Matrix3d rs = Eigen::Matrix3d::Identity();  ///< s R
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();       ///< translation
-  /// Image of p.
-  Vec3 operator()(Vec3 p) const {
-    const Eigen::Vector3d y = rs * Eigen::Vector3d(p.x, p.y, p.z) + t;
-    return {y.x(), y.y(), y.z()};
-  }
-};
-
-/// Least-squares similarity (rotation, uniform scale, translation) taking a[i] to b[i] (Umeyama
-/// 1991: SVD of the cross-covariance, with the reflection removed).
-Similarity fit_similarity(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-  const std::size_t n = a.size();
-  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    ca += Eigen::Vector3d(a[i].x, a[i].y, a[i].z);
-    cb += Eigen::Vector3d(b[i].x, b[i].y, b[i].z);
-  }
-  ca /= double(n);
-  cb /= double(n);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  double var = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d x = Eigen::Vector3d(a[i].x, a[i].y, a[i].z) - ca;
-    const Eigen::Vector3d y = Eigen::Vector3d(b[i].x, b[i].y, b[i].z) - cb;
-    cov += y * x.transpose();
-    var += x.squaredNorm();
-  }
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) d(2, 2) = -1;
-  const Eigen::Matrix3d r = svd.matrixU() * d * svd.matrixV().transpose();
-  const double s = var > 0 ? (svd.singularValues().asDiagonal() * d).trace() / var : 1.0;
-  Similarity out;
-  out.rs = s * r;
-  out.t = cb - out.rs * ca;
-  return out;
 }
 
 /// Best-fit plane of points: centroid and an orthonormal basis (e1, e2) of the plane.

@@ -1,5 +1,5 @@
 // The Gmsh SDK adapter, planar geometries: .geo, STEP, IGES and BREP files become discretised
-// Domain2Ds (one per planar face, sharing their curves). With geometry_gmsh_prism.cpp (solids for
+// Domain2Ds (one per planar face, sharing their curves). With geometry_gmsh_swept.cpp (solids for
 // `ila hex`) these are the only files that include gmsh.h (through gmsh_sdk.hpp); the SDK's
 // global state lives behind one RAII session at a time. Built as the plugin libilamesh_gmsh.so
 // (loaded on demand by gmsh_plugin.cpp), not into the library, so that runs without CAD input
@@ -407,7 +407,7 @@ PlanarFaces read_faces_sdk(const std::string& path, const SizeFunction& size) {
 }  // namespace ila::geometry
 
 // The plugin's planar entry point (loaded by src/io/gmsh_plugin.cpp; see CMakeLists.txt), with C
-// linkage so that dlsym finds it by name; the prism solid's is in geometry_gmsh_prism.cpp.
+// linkage so that dlsym finds it by name; the prism solid's is in geometry_gmsh_swept.cpp.
 // Every planar face of a geometry, sharing curves, for `ila quad` (read_geometry_2d takes one):
 extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_planar_faces(
     const char* path, const ila::SizeFunction* size, ila::PlanarFaces* out, std::string* message) {

@@ -18,8 +18,8 @@ namespace ila::geometry {
 
 namespace {
 
-/// The adapter's entry points (at the ends of geometry_gmsh.cpp and geometry_gmsh_prism.cpp).
-using ReadPrismFn = int (*)(const char*, const SizeFunction3*, PrismSolid*, std::string*);
+/// The adapter's entry points (at the ends of geometry_gmsh.cpp and geometry_gmsh_swept.cpp).
+using ReadSweptFn = int (*)(const char*, const SizeFunction3*, SweptSolid*, std::string*);
 using ReadFacesFn = int (*)(const char*, const SizeFunction*, PlanarFaces*, std::string*);
 
 /// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
@@ -85,13 +85,13 @@ PlanarFaces read_planar_faces_gmsh(const std::string& path, const SizeFunction& 
 
 namespace ila {
 
-PrismSolid read_prism_solid(const std::string& path, const SizeFunction3& size) {
+SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": cannot open (no such file)");
   const auto read =
-      reinterpret_cast<geometry::ReadPrismFn>(geometry::load(path, "ila_gmsh_read_prism"));
-  PrismSolid p;
+      reinterpret_cast<geometry::ReadSweptFn>(geometry::load(path, "ila_gmsh_read_swept"));
+  SweptSolid p;
   std::string message;
   geometry::check_code(read(path.c_str(), &size, &p, &message), path, message);
   return p;

@@ -1,5 +1,5 @@
 // Pieces of the Gmsh SDK adapter shared by its planar reader (geometry_gmsh.cpp) and its prism
-// reader (geometry_gmsh_prism.cpp): the SDK session, curve meshes and their loops, physical names,
+// reader (geometry_gmsh_swept.cpp): the SDK session, curve meshes and their loops, physical names,
 // and the wrappers of the plugin's entry points. Only the plugin includes it (gmsh.h comes
 // with it); the library and the algorithms never do.
 #pragma once

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# `ila hex` on CAD solids (.geo, STEP) that are extrusions of a planar face, as a user would give
-# them: the source cap is meshed with 2-D ILA, swept into a closed quad surface (written with
+# `ila hex` on CAD solids (.geo, STEP) that are extrusions or revolutions of a planar face, as a
+# user would give them: the source cap is meshed with 2-D ILA, swept into a closed quad surface (written with
 # --write-surface) and filled with hexes.
 # Asserted per case: exit 0; meshcheck VALID with every quad of the written surface kept; `ila
 # check` agrees (hex count, min/mean scaled Jacobian within 1e-6); the volume equals the CAD
 # volume (exactly for straight-sided solids, within TOL relative for curved ones, whose sides are
 # chords); the hex mesh's min scaled Jacobian is at least MIN and never below the cap's 2-D mesh
-# times the cosine of the sweep's slant (exact for a sheared prism);
+# times the cosine of the sweep's slant (exact for a sheared prism; half a layer's angle for a
+# revolution);
 # the report's layer count; the physical names of the file reach the output .msh.
 # (cylinder-step-coarse: 20 boundary segments on the cap, where 2-D ILA once left quads holding
 # two of them at one node, min 0.31, until the flat-corner patches were re-meshed.)
@@ -57,6 +58,27 @@ Disk(2) = {3, 3, 0, 0.05};
 BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
 Extrude {0, 0, 3} { Surface{1}; }
 GEO
+# A plate with a hole revolved by 60 degrees about the y axis by the built-in kernel (no CAD
+# volume: Pappus gives (pi / 3) (9 - 0.36 pi) 3.5; the hole's and the arcs' chords are within 1 %).
+cat >sector.geo <<'GEO'
+h = 0.4;
+Point(1) = {2, 0, 0, h}; Point(2) = {5, 0, 0, h}; Point(3) = {5, 3, 0, h}; Point(4) = {2, 3, 0, h};
+Point(5) = {3.5, 1.5, 0, h}; Point(6) = {4.1, 1.5, 0, h}; Point(7) = {3.5, 2.1, 0, h};
+Point(8) = {2.9, 1.5, 0, h}; Point(9) = {3.5, 0.9, 0, h};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Circle(5) = {6, 5, 7}; Circle(6) = {7, 5, 8}; Circle(7) = {8, 5, 9}; Circle(8) = {9, 5, 6};
+Curve Loop(1) = {1, 2, 3, 4}; Curve Loop(2) = {5, 6, 7, 8};
+Plane Surface(1) = {1, 2};
+out[] = Extrude{ {0, 1, 0}, {0, 0, 0}, Pi/3 } { Surface{1}; };
+GEO
+# Three quarters of a turn (OpenCASCADE): more than half a turn, the arcs' sense matters.
+cat >revolved-270.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {1, 0, 0, 1, 2};
+Disk(2) = {1.5, 1, 0, 0.2};
+BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
+Extrude{ {0, 1, 0}, {0, 0, 0}, 1.5*Pi } { Surface{1}; }
+GEO
 fail=0
 # name | input | ila hex arguments | expected volume | TOL | MIN | layers (- = any)
 CASES=(
@@ -66,6 +88,9 @@ CASES=(
   "oblique-l|oblique-l.geo||8|1e-9|0.5|7"
   "upright-plate|upright-plate.geo|--size 0.2 --smooth 10|-|0.01|0.3|4"
   "plate-tiny-hole|plate-tiny-hole.geo||299.97643805510254|0.001|0.75|-"
+  "pipe-elbow|$src/examples/pipe-elbow.geo||-|0.002|0.5|32"
+  "sector|sector.geo||28.841887|0.01|0.5|10"
+  "revolved-270|revolved-270.geo|--size 0.2|-|0.01|0.5|35"
 )
 for entry in "${CASES[@]}"; do
   IFS='|' read -r name input args vol tol min layers <<<"$entry"
@@ -129,6 +154,21 @@ done
 for want in '"steel"' '"wall"' '"bottom"' '"top"'; do
   grep -q "$want" cylinder.msh || { echo "FAIL cylinder: physical name $want missing"; fail=1; }
 done
+for want in '"pipe"' '"wall"' '"inlet"' '"outlet"'; do
+  grep -q "$want" pipe-elbow.msh || { echo "FAIL pipe-elbow: physical name $want missing"; fail=1; }
+done
+# The revolution is reported as one, about the file's axis.
+if ! "$PY" - <<'PYEOF'; then
+import json
+c = json.load(open("pipe-elbow.json"))["cad"]
+ok = (c["kind"] == "revolution" and abs(c["angle_degrees"] - 90) < 1e-9
+      and abs(abs(c["axis"][1]) - 1) < 1e-12 and abs(c["axis_point"][0] + 3) < 1e-9)
+print(f"  pipe-elbow: {c['kind']} by {c['angle_degrees']:g} degrees about {c['axis']}")
+raise SystemExit(0 if ok else 1)
+PYEOF
+  echo "FAIL pipe-elbow: not reported as a revolution by 90 degrees about x = -3"
+  fail=1
+fi
 # The graded size: the side's layers are ~1.0 high below z = 4 and ~1.5 above.
 if ! "$PY" - <<'PYEOF'; then
 import meshio, numpy as np
@@ -166,9 +206,16 @@ Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
 Curve Loop(1) = {1, 2, 3, 4};
 Plane Surface(1) = {1};
 GEO
+# A rectangle revolved about its own edge: the sweep would be degenerate on the axis.
+cat >on-axis.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {0, 0, 0, 1, 2};
+Extrude{ {0, 1, 0}, {0, 0, 0}, Pi/2 } { Surface{1}; }
+GEO
 # file | words the message must hold
 BAD=(
-  "sphere.geo|not an extrusion of a planar face"
+  "sphere.geo|not an extrusion or a revolution of a planar face"
+  "on-axis.geo|touches the revolution axis"
   "two-boxes.geo|has 2 volumes"
   "grooved.geo|not an extrusion"
   "flat.geo|has no volume"

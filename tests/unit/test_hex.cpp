@@ -519,7 +519,7 @@ TEST(PrismSweep, SurfaceIsClosedTaggedAndFillsTheVolume) {
     cap.segs.push_back({id(0, j + 1), id(0, j)});
     cap.seg_tags.push_back(14);
   }
-  PrismSolid p;
+  SweptSolid p;
   const double c = std::cos(0.3), s = std::sin(0.3);
   p.origin = {1, 2, 3};
   p.e1 = {c, s, 0};
@@ -530,7 +530,7 @@ TEST(PrismSweep, SurfaceIsClosedTaggedAndFillsTheVolume) {
   p.side_of_curve = {{11, 21}, {12, 22}, {13, 23}, {14, 24}};
   p.names = {{{2, 21}, "floor"}};
   const std::vector<double> levels = {0, 0.1, 0.4, 1};
-  const Mesh surf = prism_surface(cap, p, levels);
+  const Mesh surf = swept_surface(cap, p, levels);
   EXPECT_EQ(surf.quads.size(), 2u * 6 + 3u * 10);
   std::map<int, int> count;
   for (int t : surf.quad_tags) ++count[t];
@@ -544,23 +544,80 @@ TEST(PrismSweep, SurfaceIsClosedTaggedAndFillsTheVolume) {
   EXPECT_NEAR(q.measure, 6.0 * 2.0, 1e-9);
   EXPECT_EQ(r.mesh.hexes.size(), 18u);
   // Levels must run from 0 to 1 and increase.
-  EXPECT_THROW(prism_surface(cap, p, {0, 0.5}), InputError);
-  EXPECT_THROW(prism_surface(cap, p, {0, 0.6, 0.5, 1}), InputError);
+  EXPECT_THROW(swept_surface(cap, p, {0, 0.5}), InputError);
+  EXPECT_THROW(swept_surface(cap, p, {0, 0.6, 0.5, 1}), InputError);
 }
 
 // Layers follow the size along the sweep: 4 units at size 1 and 4 at size 2 make 4 + 2 layers,
 // the lower four 1 high and the upper two 2 high.
 TEST(PrismSweep, LevelsFollowTheSizeAlongTheSweep) {
-  PrismSolid p;
+  SweptSolid p;
   p.sweep = {0, 0, 8};
   p.cap_center = {0, 0, 0};
   const auto size = [](Vec3 x) { return x.z < 4 ? 1.0 : 2.0; };
-  const std::vector<double> lv = prism_levels(p, size, 1.0);
+  const std::vector<double> lv = sweep_levels(p, size, 1.0);
   ASSERT_EQ(lv.size(), 7u);
   const double want[] = {0, 1, 2, 3, 4, 6, 8};
   for (std::size_t k = 0; k < lv.size(); ++k) EXPECT_NEAR(8 * lv[k], want[k], 0.02) << k;
   // No size: the default everywhere (8 / 1.5 = 5.33 -> 5 equal layers).
-  const std::vector<double> flat = prism_levels(p, {}, 1.5);
+  const std::vector<double> flat = sweep_levels(p, {}, 1.5);
   ASSERT_EQ(flat.size(), 6u);
   for (std::size_t k = 0; k < flat.size(); ++k) EXPECT_NEAR(flat[k], double(k) / 5.0, 1e-12);
+}
+
+// A revolution: swept_point turns the cap about the axis, and the levels follow the arc of the
+// cap's centre with at least one layer per 15 degrees (the side walls then stay in category C2
+// from layer to layer, which the sweep's column walks follow).
+TEST(PrismSweep, RevolutionLevelsFollowTheArc) {
+  SweptSolid p;
+  p.revolution = true;
+  p.axis_point = {-3, 0, 0};
+  p.axis = {0, 1, 0};
+  p.angle = M_PI / 2;
+  p.cap_center = {0, 0, 0};
+  const Vec3 end = swept_point(p, {0, 0, 0}, 1);
+  EXPECT_NEAR(end.x, -3, 1e-12);
+  EXPECT_NEAR(end.z, -3, 1e-12);  // right-handed about +y: +x turns to -z
+  // The arc of the centre is 3 pi / 2 = 4.71 long: 5 layers of ~0.94 at size 1 would turn by
+  // 18 degrees each, so 6 layers of 15 degrees are made; at size 0.25, 19 equal layers.
+  EXPECT_EQ(sweep_levels(p, {}, 1.0).size(), 7u);
+  const std::vector<double> fine = sweep_levels(p, {}, 0.25);
+  ASSERT_EQ(fine.size(), 20u);
+  for (std::size_t k = 0; k < fine.size(); ++k) EXPECT_NEAR(fine[k], double(k) / 19, 1e-12);
+}
+
+// A cap revolved by 90 degrees (an elbow): interior nodes of every layer are the cap's nodes
+// turned with it (similarity fitted to the side columns), so the hexes keep the cap's quad
+// shape up to the half-layer lean. The straight blend between the caps that this replaced gave
+// 0.649 against the cap's 0.806 on examples/plate-with-hole.
+TEST(HexMesh, RevolvedCapKeepsItsShapeInEveryLayer) {
+  // A window-frame cap (an off-centre inner quad and 4 trapezoids): no strip of it runs across,
+  // so the only sweep is from cap to cap, carrying the inner quad's nodes.
+  Mesh cap;
+  cap.kind = MeshKind::Planar;
+  for (const Vec3 x :
+       {Vec3{1, -2, 0}, Vec3{5, -2, 0}, Vec3{5, 2, 0}, Vec3{1, 2, 0}, Vec3{2.2, -0.8, 0},
+        Vec3{3.6, -0.8, 0}, Vec3{3.6, 1.0, 0}, Vec3{2.2, 1.0, 0}})
+    cap.add_node(x);
+  cap.quads = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
+  cap.normalise_tags();
+  const double cap_min = check_mesh(cap, {}).scaled_jacobian.min;
+  const int slices = 12;
+  const Mesh surf = revolve_surface(cap, 0, 90, slices);
+  const HexResult r = mesh_hex(surf, unit_fields(1), {});
+  const QualityReport q = check_mesh(r.mesh, {});
+  EXPECT_TRUE(q.valid);
+  EXPECT_EQ(r.mesh.hexes.size(), 5u * slices);
+  EXPECT_GE(q.scaled_jacobian.min, cap_min * std::cos(0.5 * M_PI / 2 / slices) - 1e-9)
+      << "cap " << cap_min << ", " << r.stats.strategy;
+  // Every node is a cap node (radius x, height y) turned by a whole number of slices.
+  for (const Vec3& x : r.mesh.nodes) {
+    const double turns = std::atan2(x.y, x.x) / (M_PI / 2 / slices);
+    EXPECT_NEAR(turns, std::round(turns), 1e-9) << x.x << " " << x.y << " " << x.z;
+    const double radius = std::hypot(x.x, x.y);
+    bool found = false;
+    for (const Vec3& c : cap.nodes)
+      found = found || (std::fabs(c.x - radius) < 1e-9 && std::fabs(c.y - x.z) < 1e-9);
+    EXPECT_TRUE(found) << x.x << " " << x.y << " " << x.z;
+  }
 }

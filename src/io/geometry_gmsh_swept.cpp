@@ -1,6 +1,7 @@
-// The Gmsh SDK adapter, solids: a CAD or .geo solid that is the extrusion of one planar face
-// becomes a PrismSolid (the CAD input of `ila hex`). Part of the plugin libilamesh_gmsh.so, with
-// geometry_gmsh.cpp, whose session, curve meshing and loop helpers it shares (gmsh_sdk.hpp).
+// The Gmsh SDK adapter, solids: a CAD or .geo solid that is the extrusion or the revolution of one
+// planar face becomes a SweptSolid (the CAD input of `ila hex`). Part of the plugin
+// libilamesh_gmsh.so, with geometry_gmsh.cpp, whose session, curve meshing and loop helpers it
+// shares (gmsh_sdk.hpp).
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -112,23 +113,60 @@ double distance_to_curve(int c, Vec3 p) {
   return norm(Vec3{closest[0], closest[1], closest[2]} - p);
 }
 
-/// Why caps a -> b (b = a moved by d) do not make the solid a prism, or "" when they do: every
-/// curve of b is a curve of a moved by d; every other curve of the solid is a straight segment
-/// along d from a's boundary to b's; every other face touches a.
-std::string prism_mismatch(const FaceInfo& a, const FaceInfo& b, Vec3 d,
+/// Unit vector.
+Vec3 unit(Vec3 v) {
+  return (1.0 / norm(v)) * v;
+}
+
+/// A candidate motion taking cap a onto cap b: a translation by d, or a rotation about the axis
+/// through ap along the unit u by angle (right-handed, 0 < angle < 2 pi).
+struct Motion {
+  bool rotation = false;  ///< false: translation by d
+  Vec3 d;                 ///< translation
+  Vec3 ap;                ///< a point of the axis (rotation)
+  Vec3 u;                 ///< unit axis (rotation)
+  double angle = 0;       ///< rotation angle, radians
+  /// p rotated about the axis by t (radians).
+  Vec3 rotate(Vec3 p, double t) const {
+    const double c = std::cos(t), sn = std::sin(t);
+    const Vec3 v = p - ap;
+    return ap + c * v + sn * cross(u, v) + ((1 - c) * dot(u, v)) * u;
+  }
+  /// A point of the target side moved back to the source side.
+  Vec3 back(Vec3 p) const { return rotation ? rotate(p, -angle) : p - d; }
+};
+
+/// Angle of p about the motion's axis from the half-plane of cap a (the axis lies in a's plane;
+/// `ref` is the unit direction in that plane from the axis towards a), in [-pi/2, 3 pi / 2) so
+/// that points of a are near 0 whatever side of 0 rounding puts them.
+double angle_about(const Motion& m, Vec3 ref, Vec3 p) {
+  const Vec3 w = p - m.ap;
+  double phi = std::atan2(dot(cross(m.u, ref), w), dot(ref, w));
+  if (phi < -0.5 * std::acos(-1.0)) phi += 2 * std::acos(-1.0);
+  return phi;
+}
+
+/// Why caps a -> b (b = a moved by m) do not make the solid a sweep, or "" when they do: every
+/// curve of b is a curve of a moved; every other curve of the solid is a straight segment along
+/// d (translation) or an arc about the axis (rotation) from a's boundary to b's; every other face
+/// touches a.
+std::string sweep_mismatch(const FaceInfo& a, const FaceInfo& b, const Motion& m,
                            const std::vector<FaceInfo>& faces, double tol) {
   if (a.curves.size() != b.curves.size()) return "the caps have different numbers of curves";
   std::vector<bool> used(a.curves.size(), false);
   for (const int cb : b.curves) {
     const auto [blo, bhi] = entity_box(1, cb);
+    const std::vector<Vec3> s = sample_curve(cb, 12);
     bool found = false;
     for (std::size_t i = 0; i < a.curves.size() && !found; ++i) {
       if (used[i]) continue;
-      const auto [alo, ahi] = entity_box(1, a.curves[i]);
-      if (norm(blo - d - alo) > 10 * tol || norm(bhi - d - ahi) > 10 * tol) continue;
+      if (!m.rotation) {
+        const auto [alo, ahi] = entity_box(1, a.curves[i]);
+        if (norm(blo - m.d - alo) > 10 * tol || norm(bhi - m.d - ahi) > 10 * tol) continue;
+      }
       bool on = true;
-      for (const Vec3& p : sample_curve(cb, 12))
-        if (distance_to_curve(a.curves[i], p - d) > tol) {
+      for (const Vec3& p : s)
+        if (distance_to_curve(a.curves[i], m.back(p)) > tol) {
           on = false;
           break;
         }
@@ -138,7 +176,9 @@ std::string prism_mismatch(const FaceInfo& a, const FaceInfo& b, Vec3 d,
       return fmt::format("curve {} of the cap {} is not a curve of the cap {} moved", cb, b.tag,
                          a.tag);
   }
-  const double along = dot(d, a.normal);
+  const double along = dot(m.d, a.normal);
+  const Vec3 ref = m.rotation ? unit(cross(a.normal, m.u)) : Vec3{};
+  const Vec3 toward = m.rotation && dot(a.point - m.ap, ref) < 0 ? -1.0 * ref : ref;
   for (const FaceInfo& f : faces) {
     if (f.tag == a.tag || f.tag == b.tag) continue;
     bool touches = false;
@@ -148,12 +188,27 @@ std::string prism_mismatch(const FaceInfo& a, const FaceInfo& b, Vec3 d,
         continue;
       }
       if (std::find(b.curves.begin(), b.curves.end(), c) != b.curves.end()) continue;
-      // A lateral curve: the points p - t d (t from p's height over the source cap) coincide.
       const std::vector<Vec3> s = sample_curve(c, 12);
       if (s.empty()) return fmt::format("curve {} has no parametrisation", c);
+      if (m.rotation) {
+        // A lateral arc: constant radius and height about the axis, angles within the sweep.
+        const Vec3 q0 = s.front() - m.ap;
+        const double z0 = dot(q0, m.u), r0 = norm(q0 - z0 * m.u);
+        for (const Vec3& p : s) {
+          const Vec3 q = p - m.ap;
+          const double z = dot(q, m.u), r = norm(q - z * m.u);
+          const double phi = angle_about(m, toward, p);
+          if (std::fabs(z - z0) > tol || std::fabs(r - r0) > tol || phi < -1e-7 ||
+              phi > m.angle + 1e-7)
+            return fmt::format("curve {} of face {} is not an arc about the revolution axis", c,
+                               f.tag);
+        }
+        continue;
+      }
+      // A lateral curve: the points p - t d (t from p's height over the source cap) coincide.
       auto base = [&](Vec3 p) {
         const double t = dot(p - a.point, a.normal) / along;
-        return std::pair<Vec3, double>{p - t * d, t};
+        return std::pair<Vec3, double>{p - t * m.d, t};
       };
       const Vec3 q0 = base(s.front()).first;
       for (const Vec3& p : s) {
@@ -166,57 +221,117 @@ std::string prism_mismatch(const FaceInfo& a, const FaceInfo& b, Vec3 d,
     if (!touches)
       return fmt::format(
           "side face {} does not touch the cap {} (the side is split along the "
-          "extrusion)",
+          "sweep)",
           f.tag, a.tag);
   }
   return "";
 }
 
-/// Unit vector.
-Vec3 unit(Vec3 v) {
-  return (1.0 / norm(v)) * v;
+/// The rotation taking cap a onto cap b, read off a lateral curve of a side face touching a (an
+/// arc through three of its points; its end on a fixes the sense), or nothing when that curve
+/// is straight or the axis is not in a's plane (a revolved profile has its axis in its plane).
+std::optional<Motion> rotation_candidate(const FaceInfo& a, const FaceInfo& b,
+                                         const std::vector<FaceInfo>& faces, double tol) {
+  for (const FaceInfo& f : faces) {
+    if (f.tag == a.tag || f.tag == b.tag) continue;
+    const bool touches = std::any_of(f.curves.begin(), f.curves.end(), [&](int c) {
+      return std::find(a.curves.begin(), a.curves.end(), c) != a.curves.end();
+    });
+    if (!touches) continue;
+    for (const int c : f.curves) {
+      if (std::find(a.curves.begin(), a.curves.end(), c) != a.curves.end() ||
+          std::find(b.curves.begin(), b.curves.end(), c) != b.curves.end())
+        continue;
+      std::vector<Vec3> s = sample_curve(c, 2);
+      if (s.size() != 3) return std::nullopt;
+      double da = INFINITY, db = INFINITY;
+      for (const int x : a.curves) da = std::min(da, distance_to_curve(x, s.front()));
+      for (const int x : b.curves) db = std::min(db, distance_to_curve(x, s.front()));
+      if (db < da) std::reverse(s.begin(), s.end());  // from a to b
+      const Vec3 n = cross(s[1] - s[0], s[2] - s[1]);
+      const double span = norm(s[2] - s[0]) + norm(s[1] - s[0]);
+      if (!(norm(n) > 1e-6 * span * span)) return std::nullopt;  // straight: not a rotation
+      // Centre of the circle through the three points.
+      const Vec3 p = s[0] - s[2], q = s[1] - s[2];
+      const Vec3 pq = cross(p, q);
+      const Vec3 centre =
+          s[2] + (1.0 / (2 * dot(pq, pq))) * cross(dot(p, p) * q - dot(q, q) * p, pq);
+      Motion m;
+      m.rotation = true;
+      m.ap = centre;
+      m.u = unit(n);
+      if (std::fabs(dot(m.u, a.normal)) > 1e-6 || std::fabs(dot(centre - a.point, a.normal)) > tol)
+        return std::nullopt;
+      Vec3 ref = unit(cross(a.normal, m.u));
+      if (dot(a.point - m.ap, ref) < 0) ref = -1.0 * ref;
+      m.angle = angle_about(m, ref, s[2]);
+      if (!(m.angle > 1e-6) || !(m.angle < 2 * std::acos(-1.0) - 1e-6)) return std::nullopt;
+      return m;
+    }
+  }
+  return std::nullopt;
 }
 
-/// The extrusion found in the open model: caps, frame, side faces; the cap not yet discretised.
-PrismSolid find_prism(const std::string& path, const SizeFunction3& size, int volume) {
+/// The sweep found in the open model: caps, frame, side faces; the cap not yet discretised.
+SweptSolid find_sweep(const std::string& path, const SizeFunction3& size, int volume) {
   const auto [vlo, vhi] = entity_box(3, volume);
   const double diag = norm(vhi - vlo);
   const double tol = 1e-6 * diag + 1e-9;
   std::vector<FaceInfo> faces;
   for (const int f : boundary_tags(3, volume)) faces.push_back(face_info(f, tol));
-  std::string why = "it has no two planar faces that are translates of each other";
+  std::string why = "it has no two planar faces that are translates or rotations of each other";
   int best_curves = -1;
-  PrismSolid best;
+  SweptSolid best;
   for (std::size_t i = 0; i < faces.size(); ++i)
     for (std::size_t j = i + 1; j < faces.size(); ++j) {
       const FaceInfo &a = faces[i], &b = faces[j];
-      if (!a.planar || !b.planar || std::fabs(dot(a.normal, b.normal)) < 1 - 1e-9) continue;
-      if (norm((b.hi - b.lo) - (a.hi - a.lo)) > 10 * tol) continue;
-      const Vec3 d = 0.5 * (b.lo + b.hi) - 0.5 * (a.lo + a.hi);
-      if (std::fabs(dot(d, a.normal)) <= tol) continue;
+      if (!a.planar || !b.planar || a.curves.size() != b.curves.size()) continue;
       if (int(a.curves.size()) <= best_curves) continue;
-      const std::string m = prism_mismatch(a, b, d, faces, tol);
-      if (!m.empty()) {
-        why = fmt::format("faces {} and {} are not the caps of an extrusion: {}", a.tag, b.tag, m);
+      Motion m;
+      const bool parallel = std::fabs(dot(a.normal, b.normal)) >= 1 - 1e-9;
+      const Vec3 d = 0.5 * (b.lo + b.hi) - 0.5 * (a.lo + a.hi);
+      if (parallel && norm((b.hi - b.lo) - (a.hi - a.lo)) <= 10 * tol &&
+          std::fabs(dot(d, a.normal)) > tol) {
+        m.d = d;
+      } else if (const std::optional<Motion> r = rotation_candidate(a, b, faces, tol)) {
+        m = *r;
+      } else {
+        continue;
+      }
+      const std::string mis = sweep_mismatch(a, b, m, faces, tol);
+      if (!mis.empty()) {
+        why = fmt::format("faces {} and {} are not the caps of {}: {}", a.tag, b.tag,
+                          m.rotation ? "a revolution" : "an extrusion", mis);
         continue;
       }
       best_curves = int(a.curves.size());
-      // The source is the cap with the smaller size (the finer cross-section); at equal sizes
-      // the one the sweep leaves along the positive direction of its main axis (z up: the
-      // bottom cap), so that a cap in the x-y plane keeps its x and y as plane coordinates.
+      // The source is the cap with the smaller size (the finer cross-section); at equal sizes,
+      // for an extrusion the one the sweep leaves along the positive direction of its main
+      // axis (z up: the bottom cap), so that a cap in the x-y plane keeps its x and y as plane
+      // coordinates; for a revolution the one it leaves turning right-handed about its axis.
       const double main = std::fabs(d.z) >= std::max(std::fabs(d.x), std::fabs(d.y)) ? d.z
                           : std::fabs(d.y) >= std::fabs(d.x)                         ? d.y
                                                                                      : d.x;
-      bool flip = main < 0;
+      bool flip = !m.rotation && main < 0;
       if (size) {
         const double ha = size(0.5 * (a.lo + a.hi)), hb = size(0.5 * (b.lo + b.hi));
         if (ha != hb) flip = hb < ha;
       }
       const FaceInfo& src = flip ? b : a;
       const FaceInfo& dst = flip ? a : b;
-      PrismSolid p;
-      p.sweep = flip ? -1.0 * d : d;
-      const Vec3 n = dot(src.normal, p.sweep) > 0 ? src.normal : -1.0 * src.normal;
+      SweptSolid p;
+      p.revolution = m.rotation;
+      Vec3 motion;  // direction the source cap leaves in
+      if (m.rotation) {
+        p.axis_point = m.ap;
+        p.axis = flip ? -1.0 * m.u : m.u;
+        p.angle = m.angle;
+        motion = cross(p.axis, src.point - p.axis_point);
+      } else {
+        p.sweep = flip ? -1.0 * d : d;
+        motion = p.sweep;
+      }
+      const Vec3 n = dot(src.normal, motion) > 0 ? src.normal : -1.0 * src.normal;
       const Vec3 axis = std::fabs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
       p.e1 = unit(axis - dot(axis, n) * n);
       p.e2 = cross(n, p.e1);
@@ -230,8 +345,8 @@ PrismSolid find_prism(const std::string& path, const SizeFunction3& size, int vo
     }
   if (best_curves < 0)
     throw InputError(
-        fmt::format("{}: the solid is not an extrusion of a planar face ({}); ila hex "
-                    "reads such CAD solids, otherwise give it the solid's closed quad "
+        fmt::format("{}: the solid is not an extrusion or a revolution of a planar face ({}); "
+                    "ila hex reads such CAD solids, otherwise give it the solid's closed quad "
                     "surface",
                     path, why));
   // Side faces: the other face at each source curve.
@@ -249,8 +364,21 @@ PrismSolid find_prism(const std::string& path, const SizeFunction3& size, int vo
       throw InputError(
           fmt::format("{}: curve {} of the cap {} borders no side face", path, c, best.source_tag));
   }
+  // A revolved cap must keep off the axis: where it touches it, the sweep's hexes would be
+  // degenerate (wedges with an edge of length 0).
+  if (best.revolution)
+    for (const int c : src->curves)
+      for (const Vec3& p : sample_curve(c, 24)) {
+        const Vec3 q = p - best.axis_point;
+        if (norm(q - dot(q, best.axis) * best.axis) <= tol)
+          throw InputError(fmt::format(
+              "{}: the cap {} touches the revolution axis (at {:g} {:g} {:g}): a swept hex mesh "
+              "would be degenerate there; mesh the solid's surface another way",
+              path, best.source_tag, p.x, p.y, p.z));
+      }
   // The kernel's volume, when it has one (OpenCASCADE: the built-in kernel computes none), must
-  // be the cap's area times the height: this catches side faces that bulge between straight
+  // be what the sweep encloses: the cap's area times the height (extrusion) or times the path
+  // of its centroid (revolution, Pappus). This catches side faces that bulge between their
   // edges, which the curve checks above cannot see.
   gmsh::vectorpair occ_volumes;
   gmsh::model::occ::getEntities(occ_volumes, 3);
@@ -259,19 +387,26 @@ PrismSolid find_prism(const std::string& path, const SizeFunction3& size, int vo
     double vol = 0, area = 0;
     gmsh::model::occ::getMass(3, volume, vol);
     gmsh::model::occ::getMass(2, best.source_tag, area);
-    const double height = dot(best.sweep, cross(best.e1, best.e2));
-    if (std::fabs(vol - area * height) > 1e-6 * std::fabs(vol))
-      throw InputError(
-          fmt::format("{}: the solid is not an extrusion of its face {}: its volume "
-                      "{:g} is not the face's area {:g} times the height {:g}",
-                      path, best.source_tag, vol, area, height));
+    double length = dot(best.sweep, cross(best.e1, best.e2));
+    if (best.revolution) {
+      double cx = 0, cy = 0, cz = 0;
+      gmsh::model::occ::getCenterOfMass(2, best.source_tag, cx, cy, cz);
+      const Vec3 q = Vec3{cx, cy, cz} - best.axis_point;
+      length = best.angle * norm(q - dot(q, best.axis) * best.axis);
+    }
+    if (std::fabs(vol - area * length) > 1e-6 * std::fabs(vol))
+      throw InputError(fmt::format(
+          "{}: the solid is not {} of its face {}: its volume {:g} is not the face's area {:g} "
+          "times {} {:g}",
+          path, best.revolution ? "a revolution" : "an extrusion", best.source_tag, vol, area,
+          best.revolution ? "the path of its centroid" : "the height", length));
     best.cad_volume = vol;
   }
   return best;
 }
 
-/// Everything of read_prism_solid under one session.
-PrismSolid read_prism_in_session(const std::string& path, const SizeFunction3& size) {
+/// Everything of read_swept_solid under one session.
+SweptSolid read_swept_in_session(const std::string& path, const SizeFunction3& size) {
   gmsh::open(path);
   if (const std::string e = Session::first_error(); !e.empty())
     throw InputError(path + ": " + without_path(e, path));
@@ -283,7 +418,7 @@ PrismSolid read_prism_in_session(const std::string& path, const SizeFunction3& s
   if (volumes.size() > 1)
     throw InputError(fmt::format("{}: has {}; ila hex meshes one solid for now", path,
                                  count(volumes.size(), "volume")));
-  PrismSolid p = find_prism(path, size, volumes[0].second);
+  SweptSolid p = find_sweep(path, size, volumes[0].second);
   PlaneFrame frame;
   frame.origin = p.origin;
   frame.e1 = p.e1;
@@ -307,18 +442,18 @@ PrismSolid read_prism_in_session(const std::string& path, const SizeFunction3& s
 
 }  // namespace
 
-/// read_prism_solid's work, inside the plugin.
-PrismSolid read_prism_sdk(const std::string& path, const SizeFunction3& size) {
-  return sdk::in_session(path, [&] { return read_prism_in_session(path, size); });
+/// read_swept_solid's work, inside the plugin.
+SweptSolid read_swept_sdk(const std::string& path, const SizeFunction3& size) {
+  return sdk::in_session(path, [&] { return read_swept_in_session(path, size); });
 }
 
 }  // namespace ila::geometry
 
 // The plugin's entry point for solids (the planar ones are in geometry_gmsh.cpp), with C linkage
 // so that dlsym finds it by name.
-// A solid that is an extrusion, for `ila hex`:
-extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_prism(
-    const char* path, const ila::SizeFunction3* size, ila::PrismSolid* out, std::string* message) {
+// A solid that is an extrusion or a revolution, for `ila hex`:
+extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_swept(
+    const char* path, const ila::SizeFunction3* size, ila::SweptSolid* out, std::string* message) {
   return ila::geometry::sdk::guarded(message,
-                                     [&] { *out = ila::geometry::read_prism_sdk(path, *size); });
+                                     [&] { *out = ila::geometry::read_swept_sdk(path, *size); });
 }
