@@ -355,6 +355,82 @@ void check_and_orient(std::vector<BoundaryLoop>& loops, const std::string& sourc
   }
 }
 
+namespace {
+
+/// Distance from p to the closed polyline `loop`.
+double distance_to_loop(Vec2 p, const std::vector<Vec2>& loop) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+    const Vec2 ab = b - a;
+    const double len2 = dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, norm(p - (a + t * ab)));
+  }
+  return best;
+}
+
+/// Points of a loop of pieces (each piece's end is the next one's start).
+std::vector<Vec2> loop_points(const std::vector<Piece>& loop) {
+  std::vector<Vec2> pts;
+  for (const Piece& p : loop)
+    for (std::size_t i = 0; i + 1 < p.points.size(); ++i) pts.push_back(p.points[i]);
+  return pts;
+}
+
+/// Interval matching of a thin annulus (Cubit's interval assignment for a mappable surface):
+/// a domain of two loops whose mean gap is under 2.5 mean segment lengths (up to two or three rows
+/// of quads across) can be meshed well only by mapping, which needs equally many segments on both
+/// loops. The front cannot make it otherwise: rows between loops of n and m segments need |n - m|
+/// wedge quads over a height of a segment or less, and fold (a ring 0.2 thick with 24 and 22
+/// segments of 1.3, tests/data/geometry/regressions/thin-ring-unequal.geo). So the loop with fewer
+/// segments gets the difference, one at a time to its piece with the longest segments. Both loops
+/// are even before (assemble), so they stay even. Curves shared with another face are left alone
+/// (the faces would no longer conform).
+void match_thin_annulus(PieceLoops& loops) {
+  if (loops.size() != 2) return;
+  std::vector<Vec2> a = loop_points(loops[0]), b = loop_points(loops[1]);
+  if (a.size() < 3 || b.size() < 3 || a.size() == b.size()) return;
+  if (a.size() * b.size() > 4000000) return;  // far too many segments for a thin ring
+  double length = 0;
+  for (const auto* l : {&a, &b})
+    for (std::size_t i = 0; i < l->size(); ++i) length += norm((*l)[(i + 1) % l->size()] - (*l)[i]);
+  const double mean_segment = length / double(a.size() + b.size());
+  double gap = 0;
+  for (const Vec2 p : a) gap += distance_to_loop(p, b);
+  for (const Vec2 p : b) gap += distance_to_loop(p, a);
+  gap /= double(a.size() + b.size());
+  if (!(gap < 2.5 * mean_segment)) return;
+  // A thin ring's loops are about as long: refining the shorter one by more than 1 / 0.6 would
+  // leave its sizes far below the target (a small hole in a square).
+  if (double(std::min(a.size(), b.size())) < 0.6 * double(std::max(a.size(), b.size()))) return;
+  std::vector<Piece>& few = a.size() < b.size() ? loops[0] : loops[1];
+  std::size_t missing = std::max(a.size(), b.size()) - std::min(a.size(), b.size());
+  std::vector<std::size_t> count(few.size());
+  std::vector<double> piece_length(few.size(), 0);
+  for (std::size_t i = 0; i < few.size(); ++i) {
+    count[i] = few[i].points.size() - 1;
+    for (std::size_t k = 0; k + 1 < few[i].points.size(); ++k)
+      piece_length[i] += norm(few[i].points[k + 1] - few[i].points[k]);
+  }
+  std::vector<bool> changed(few.size(), false);
+  for (; missing > 0; --missing) {
+    std::size_t best = few.size();
+    for (std::size_t i = 0; i < few.size(); ++i)
+      if (few[i].resplit && !few[i].shared &&
+          (best == few.size() ||
+           piece_length[i] / double(count[i]) > piece_length[best] / double(count[best])))
+        best = i;
+    if (best == few.size()) return;  // nothing may be re-split
+    ++count[best];
+    changed[best] = true;
+  }
+  for (std::size_t i = 0; i < few.size(); ++i)
+    if (changed[i]) few[i].points = few[i].resplit(count[i]);
+}
+
+}  // namespace
+
 Domain2D assemble(PieceLoops loops, const CurveSize& h, std::map<int, std::string> names,
                   const std::string& source) {
   // Every loop is made even, not only the total: the front splits and merges loops, and a
@@ -383,6 +459,7 @@ Domain2D assemble(PieceLoops loops, const CurveSize& h, std::map<int, std::strin
     if (worst == nullptr) throw InputError(source + ": cannot make the segment count even");
     worst->points = worst->resplit(worst->points.size());  // n segments -> n + 1
   }
+  match_thin_annulus(loops);
   Domain2D d;
   d.source = source;
   d.curve_names = std::move(names);

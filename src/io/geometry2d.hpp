@@ -36,6 +36,7 @@ struct Piece {
   std::vector<Vec2> points;  ///< start to end, both included (closed curve: end == start)
   /// Re-discretise the curve into n segments (same end points and direction).
   std::function<std::vector<Vec2>(std::size_t n)> resplit;
+  bool shared = false;  ///< the curve bounds another face too (interval matching leaves it)
 };
 
 /// Loops of pieces: loops[0] is the outer loop.

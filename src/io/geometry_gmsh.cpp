@@ -383,6 +383,11 @@ PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& s
       throw InputError(
           fmt::format("{}: surface {} has no meshed boundary curve", path, surfaces[f]));
     PieceLoops loops = chain_loops(mine, size, path);
+    for (auto& loop : loops)
+      for (Piece& p : loop)
+        p.shared = std::count_if(face_curves.begin(), face_curves.end(), [&](const auto& fc) {
+                     return std::find(fc.begin(), fc.end(), p.tag) != fc.end();
+                   }) > 1;
     const CurveSize target = [&](Vec2 p, int) { return size ? size(p) : 0.0; };
     // A face keeps the names of its own curves (one face: every curve name, as always).
     std::map<int, std::string> own = surfaces.size() == 1 ? names : std::map<int, std::string>{};

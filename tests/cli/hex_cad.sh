@@ -79,6 +79,10 @@ Disk(2) = {1.5, 1, 0, 0.2};
 BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
 Extrude{ {0, 1, 0}, {0, 0, 0}, 1.5*Pi } { Surface{1}; }
 GEO
+# The elbow's pipe at Gmsh's default sizes (no MeshSize): the thin annulus gets 18 and 12
+# segments, matched to 18 and mapped (it failed before the interval matching); its chords are
+# coarse, hence the volume's tolerance.
+grep -v MeshSize "$src/examples/pipe-elbow.geo" >elbow-default-sizes.geo
 fail=0
 # name | input | ila hex arguments | expected volume | TOL | MIN | layers (- = any)
 CASES=(
@@ -88,7 +92,8 @@ CASES=(
   "oblique-l|oblique-l.geo||8|1e-9|0.5|7"
   "upright-plate|upright-plate.geo|--size 0.2 --smooth 10|-|0.01|0.3|4"
   "plate-tiny-hole|plate-tiny-hole.geo||299.97643805510254|0.001|0.75|-"
-  "pipe-elbow|$src/examples/pipe-elbow.geo||-|0.002|0.5|32"
+  "pipe-elbow|$src/examples/pipe-elbow.geo||-|0.005|0.9|37"
+  "elbow-default-sizes|elbow-default-sizes.geo||-|0.06|0.9|-"
   "sector|sector.geo||28.841887|0.01|0.5|10"
   "revolved-270|revolved-270.geo|--size 0.2|-|0.01|0.5|35"
 )

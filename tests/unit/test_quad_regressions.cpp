@@ -335,3 +335,30 @@ TEST(QuadRegression, LastResortCoarserAttempt) {
 }
 
 }  // namespace
+
+/// A ring 0.2 thick (radii 5 and 4.8) at Gmsh's default sizes: the circles get 24 and 22
+/// segments of ~1.3, and the front folded (exit 1) until the interval matching of thin annuli
+/// (io/geometry2d.cpp, match_thin_annulus, 2026-12-19) gave the inner circle 24 as well, so
+/// that the ring is mapped: one layer of 24 quads.
+TEST(QuadRegression, ThinRingOfUnequalLoopsIsMatchedAndMapped) {
+  const std::string path =
+      std::string(ILA_TEST_DATA) + "/geometry/regressions/thin-ring-unequal.geo";
+  const Domain2D d = read_geometry_2d(path, {});
+  ASSERT_EQ(d.loops.size(), 2u);
+  EXPECT_EQ(d.loops[0].points.size(), 24u);
+  EXPECT_EQ(d.loops[1].points.size(), 24u);
+  const QuadResult r = mesh_quad(d, Fields::from_boundary(d, FieldsConfig{}), QuadOptions{});
+  EXPECT_EQ(r.stats.mapped_layers, 1u);
+  EXPECT_EQ(r.mesh.quads.size(), 24u);
+  EXPECT_GT(expect_valid_cover(d, r.mesh).scaled_jacobian.min, 0.95);
+}
+
+/// Interval matching is for thin rings only: the examples' bearing ring (radii 3 and 6 at 0.6,
+/// a gap of 5 segments) keeps its 64 and 32 segments, and the front meshes it.
+TEST(QuadRegression, WideRingKeepsItsSegments) {
+  const std::string path = std::string(ILA_EXAMPLES) + "/annulus.geo";
+  const Domain2D d = read_geometry_2d(path, {});
+  ASSERT_EQ(d.loops.size(), 2u);
+  EXPECT_EQ(d.loops[0].points.size(), 64u);
+  EXPECT_EQ(d.loops[1].points.size(), 32u);
+}
