@@ -233,7 +233,11 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   for (std::size_t k = 0; k + 1 < levels.size(); ++k)
     cad.largest_step = std::max(cad.largest_step, levels[k + 1] - levels[k]);
   Mesh surface = swept_surface(cap.mesh, solid, levels);
-  if (!a.write_surface.empty()) write_mesh(surface, a.write_surface);
+  if (!a.write_surface.empty()) {
+    Mesh grouped = surface;
+    apply_physical_groups(grouped, solid.groups);
+    write_mesh(grouped, a.write_surface);
+  }
   return surface;
 }
 
@@ -339,6 +343,8 @@ Command add_hex(CLI::App& root, const Common& common) {
       result.mesh.names.erase({3, 1});
       result.mesh.names[{3, cad->solid.volume_tag}] =
           name != cad->solid.names.end() ? name->second : "volume";
+      // Output tags are the file's physical groups (the sweep worked on CAD face tags).
+      apply_physical_groups(result.mesh, cad->solid.groups);
     }
     QualityOptions qo;
     qo.file = a->out;

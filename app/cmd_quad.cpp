@@ -295,6 +295,8 @@ Command add_quad(CLI::App& root, const Common& common) {
           e.what(), n ? length / double(n) : 0.0));
     }
     for (const auto& [tag, name] : faces.face_names) result.mesh.names[{2, tag}] = name;
+    // Output tags are the file's physical groups (entity tags served the fields until here).
+    apply_physical_groups(result.mesh, faces.groups);
     if (opt.progress) std::fprintf(stderr, "\r               \r");
     QualityOptions qo;
     qo.file = a->out;

@@ -34,6 +34,18 @@ using SizeFunction = std::function<double(Vec2)>;
 /// remembering the curve of each segment.
 Domain2D read_geometry_2d(const std::string& path, const SizeFunction& size);
 
+/// Physical groups of a geometry file: (dimension, geometric entity tag) -> the tag of the
+/// physical group its elements are written in (Gmsh's physical tag; for a JSON polygon the
+/// smallest tag of the edges that share a name). Several entities may share one group.
+using PhysicalGroups = std::map<std::pair<int, int>, int>;
+
+/// Retag a mesh made from a geometry file by the file's physical groups, as Gmsh writes them: in
+/// each dimension that has groups (segments 1, quads 2, hexes 3), an element of entity t gets the
+/// tag of t's group, or 0 when t is in none, and names keyed by (dimension, t) move to the group's
+/// tag; dimensions without groups keep their entity tags. So `Physical Surface("wall") = {2, 3}`
+/// is one group "wall" in the output, not two groups of one name.
+void apply_physical_groups(Mesh& m, const PhysicalGroups& groups);
+
 /// A planar geometry of one or more faces that share curves (Gmsh surfaces, e.g. made by
 /// BooleanFragments, or a CAD face split in parts): one domain per face, each with an even
 /// number of segments; a curve that bounds two faces is discretised once, so both faces see the
@@ -42,6 +54,7 @@ struct PlanarFaces {
   std::vector<Domain2D> faces;            ///< one per face, in ascending tag order
   std::vector<int> tags;                  ///< each face's geometric tag
   std::map<int, std::string> face_names;  ///< face tag -> physical name (may be empty)
+  PhysicalGroups groups;                  ///< the file's groups of curves (1) and faces (2)
 };
 /// read_geometry_2d for any number of faces (a .json polygon is one face, tag 1). Where a face
 /// would be odd, a curve is split once more: one the face alone bounds if it has one, else one
@@ -76,6 +89,7 @@ struct SweptSolid {
                                      ///< from it
   std::map<std::pair<int, int>, std::string> names;  ///< (2, surface) / (3, volume) -> physical
                                                      ///< name, from the file's physical groups
+  PhysicalGroups groups;  ///< the file's physical groups of surfaces (2) and volumes (3)
   double cad_volume = 0;  ///< the solid's volume as the CAD kernel computes it (0: unknown)
   std::size_t faces = 0;  ///< number of faces of the solid (caps and sides)
 };

@@ -548,6 +548,18 @@ PlanarFaces read_planar_faces(const std::string& path, const SizeFunction& size)
   PlanarFaces f;
   f.faces.push_back(read_geometry_2d(path, size));
   f.tags.push_back(1);
+  // A polygon's groups are its names: the edges that share one are a group, tagged by the
+  // smallest of their tags (so it is no other edge's tag); an unnamed edge is its own group.
+  std::map<std::string, int> first;
+  for (const auto& [tag, name] : f.faces[0].curve_names) {
+    const auto [it, fresh] = first.emplace(name, tag);
+    if (!fresh) it->second = std::min(it->second, tag);
+  }
+  for (const BoundaryLoop& l : f.faces[0].loops)
+    for (const int tag : l.curve_tags) {
+      const auto n = f.faces[0].curve_names.find(tag);
+      f.groups[{1, tag}] = n == f.faces[0].curve_names.end() ? tag : first.at(n->second);
+    }
   return f;
 }
 

@@ -220,17 +220,31 @@ std::vector<CurveMesh> mesh_curves(const std::string& path, const std::vector<in
 
 /// Physical names of the model's entities of dimension `dim`, keyed by geometric tag (the lowest
 /// physical tag wins).
-std::map<int, std::string> physical_names(int dim) {
-  std::map<int, std::string> names;
+std::map<int, int> physical_groups(int dim) {
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups, dim);
+  std::sort(groups.begin(), groups.end());
+  std::map<int, int> named, any;
   for (const auto& [d, ptag] : groups) {
     std::string name;
     gmsh::model::getPhysicalName(d, ptag, name);
     std::vector<int> members;
     gmsh::model::getEntitiesForPhysicalGroup(d, ptag, members);
-    if (!name.empty())
-      for (const int c : members) names.emplace(c, name);
+    for (const int c : members) {
+      if (!name.empty()) named.emplace(c, ptag);
+      any.emplace(c, ptag);
+    }
+  }
+  for (const auto& [c, ptag] : any) named.emplace(c, ptag);
+  return named;
+}
+
+std::map<int, std::string> physical_names(int dim) {
+  std::map<int, std::string> names;
+  for (const auto& [c, ptag] : physical_groups(dim)) {
+    std::string name;
+    gmsh::model::getPhysicalName(dim, ptag, name);
+    if (!name.empty()) names.emplace(c, name);
   }
   return names;
 }
@@ -374,6 +388,8 @@ PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& s
   const std::map<int, std::string> names = physical_names(1);
   PlanarFaces out;
   out.face_names = physical_names(2);
+  for (const int dim : {1, 2})
+    for (const auto& [e, ptag] : physical_groups(dim)) out.groups[{dim, e}] = ptag;
   for (std::size_t f = 0; f < surfaces.size(); ++f) {
     std::vector<CurveMesh> mine;  // in the face's boundary order
     for (const int t : face_curves[f])

@@ -433,6 +433,8 @@ SweptSolid read_swept_in_session(const std::string& path, const SizeFunction3& s
   if (curves.empty()) throw InputError(path + ": the cap has no meshed boundary curve");
   for (const int dim : {2, 3})
     for (const auto& [e, name] : physical_names(dim)) p.names.emplace(std::pair{dim, e}, name);
+  for (const int dim : {2, 3})
+    for (const auto& [e, ptag] : physical_groups(dim)) p.groups[{dim, e}] = ptag;
   PieceLoops loops = chain_loops(curves, size2, path);
   const CurveSize target = [&](Vec2 q, int) { return size2 ? size2(q) : 0.0; };
   p.cap = assemble(std::move(loops), target, {}, path);

@@ -133,8 +133,12 @@ std::vector<CurveMesh> mesh_curves(const std::string& path, const std::vector<in
                                    const std::function<double(double, double, double)>& size,
                                    const PlaneFrame& frame, int dim);
 
-/// Physical names of the model's entities of dimension `dim`, keyed by geometric tag (the lowest
-/// physical tag wins).
+/// The physical group of each of the model's entities of dimension `dim` that is in one: geometric
+/// tag -> physical tag (of several groups, the lowest named one, else the lowest).
+std::map<int, int> physical_groups(int dim);
+
+/// Physical names of the model's entities of dimension `dim`, keyed by geometric tag: the name of
+/// the group physical_groups gives.
 std::map<int, std::string> physical_names(int dim);
 
 /// Run `work` in one SDK session; SDK failures (thrown after logging) become one-line

@@ -169,9 +169,18 @@ c = json.load(open("pipe-elbow.json"))["cad"]
 ok = (c["kind"] == "revolution" and abs(c["angle_degrees"] - 90) < 1e-9
       and abs(abs(c["axis"][1]) - 1) < 1e-12 and abs(c["axis_point"][0] + 3) < 1e-9)
 print(f"  pipe-elbow: {c['kind']} by {c['angle_degrees']:g} degrees about {c['axis']}")
+# Physical groups: "wall" = {out[2], out[3]} (two CAD faces) is one group, written once.
+import meshio, numpy as np
+m = meshio.read("pipe-elbow.msh")
+tags = sorted({int(t) for b, blk in enumerate(m.cells) if blk.type == "quad"
+               for t in m.cell_data["gmsh:physical"][b]})
+names = {k: int(v[0]) for k, v in m.field_data.items()}
+print(f"  pipe-elbow groups: {names}, quad tags {tags}")
+ok = ok and sorted(names) == ["inlet", "outlet", "pipe", "wall"] and tags == sorted(
+    names[k] for k in ("inlet", "outlet", "wall"))
 raise SystemExit(0 if ok else 1)
 PYEOF
-  echo "FAIL pipe-elbow: not reported as a revolution by 90 degrees about x = -3"
+  echo "FAIL pipe-elbow: not reported as a revolution by 90 degrees about x = -3, or its physical groups are not the file's"
   fail=1
 fi
 # The graded size: the side's layers are ~1.0 high below z = 4 and ~1.5 above.

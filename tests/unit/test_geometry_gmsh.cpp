@@ -185,3 +185,33 @@ TEST(GeometryGmsh, ResplitKeepsPointsOnTheTrueCurve) {
     }
   }
 }
+
+// Physical groups of several entities are one group in the output: composite-plate's matrix is
+// `Physical Surface("matrix") = {4, 5}` (two fragments), written once with one physical tag
+// (before 2026-12-19 its quads kept the entity tags 4 and 5: two groups named "matrix").
+TEST(GeometryGmsh, PhysicalGroupsOfSeveralEntitiesAreOneGroup) {
+  const PlanarFaces f = read_planar_faces(std::string(ILA_EXAMPLES) + "/composite-plate.geo", {});
+  ASSERT_EQ(f.groups.count({2, 4}), 1u);
+  ASSERT_EQ(f.groups.count({2, 5}), 1u);
+  EXPECT_EQ(f.groups.at({2, 4}), f.groups.at({2, 5}));
+  EXPECT_NE(f.groups.at({2, 4}), f.groups.at({2, 2}));  // the inclusion is its own group
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  for (int i = 0; i < 4; ++i) m.add_node({double(i), 0, 0});
+  m.quads = {{0, 1, 2, 3}, {0, 1, 2, 3}, {0, 1, 2, 3}};
+  m.quad_tags = {4, 5, 2};
+  m.segs = {{0, 1}};
+  m.seg_tags = {7};  // no physical curves in the file: curve tags stay
+  m.names = {{{2, 4}, "matrix"}, {{2, 5}, "matrix"}, {{2, 2}, "inclusion"}};
+  apply_physical_groups(m, f.groups);
+  const int matrix = f.groups.at({2, 4});
+  EXPECT_EQ(m.quad_tags, (std::vector<int>{matrix, matrix, f.groups.at({2, 2})}));
+  EXPECT_EQ(m.seg_tags, (std::vector<int>{7}));
+  EXPECT_EQ(m.names.size(), 2u);
+  EXPECT_EQ(m.names.at({2, matrix}), "matrix");
+  // An entity in no group of a dimension that has groups is written with tag 0.
+  Mesh other = m;
+  other.quad_tags = {99, 99, 99};
+  apply_physical_groups(other, f.groups);
+  EXPECT_EQ(other.quad_tags, (std::vector<int>{0, 0, 0}));
+}

@@ -226,3 +226,16 @@ TEST(GeometryJson, FileProblems) {
     EXPECT_NE(std::string(e.what()).find("unknown geometry format \".dxf\""), std::string::npos);
   }
 }
+
+// A polygon's physical groups are its curve names: edges that share a name are one group, tagged
+// by the smallest of their tags; unnamed edges are groups of their own.
+TEST(GeometryJson, EdgesSharingANameAreOneGroup) {
+  const std::string path = write_temp("named.json", R"({
+    "outer": [[0, 0], [4, 0], [4, 4], [0, 4]], "size": 1,
+    "curve_names": {"2": "walls", "4": "walls", "1": "floor"}})");
+  const PlanarFaces f = read_planar_faces(path, {});
+  EXPECT_EQ(f.groups.at({1, 1}), 1);
+  EXPECT_EQ(f.groups.at({1, 2}), 2);
+  EXPECT_EQ(f.groups.at({1, 3}), 3);
+  EXPECT_EQ(f.groups.at({1, 4}), 2);
+}
