@@ -380,8 +380,8 @@ Command add_hex(CLI::App& root, const Common& common) {
         j["cad"] = {
             {"kind", p.revolution ? "revolution" : "extrusion"},
             {"volume_tag", p.volume_tag},
-            {"source_face", p.source_tag},
-            {"target_face", p.target_tag},
+            {"source_face", p.source_tag ? nlohmann::json(p.source_tag) : nlohmann::json()},
+            {"target_face", p.target_tag ? nlohmann::json(p.target_tag) : nlohmann::json()},
             {"faces", p.faces},
             {"sweep", {p.sweep.x, p.sweep.y, p.sweep.z}},
             {"cap_segments", cad->cap_segments},
@@ -403,7 +403,12 @@ Command add_hex(CLI::App& root, const Common& common) {
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
-      if (cad)
+      if (cad && cad->solid.source_tag == 0)  // a full turn: no cap faces
+        std::printf(
+            "  CAD solid: revolution of its profile by a full turn (%zu faces); profile %zu "
+            "quads, min scaled Jacobian %.3f; %d slices\n",
+            cad->solid.faces, cad->cap_quads, cad->cap_min_sj, cad->layers);
+      else if (cad)
         std::printf(
             "  CAD solid: %s of face %d to face %d (%zu faces); cap %zu quads, min "
             "scaled Jacobian %.3f; %d layers\n",

@@ -65,10 +65,12 @@ PlanarFaces read_planar_faces(const std::string& path, const SizeFunction& size)
 using SizeFunction3 = std::function<double(Vec3)>;
 
 /// A CAD solid swept from one planar face, read for `ila hex`: an extrusion (a translation:
-/// cylinders, prisms, extruded profiles) or a revolution by less than a full turn (a rotation
-/// about an axis: elbows, sectors of rings). The source cap is discretised in its plane's frame:
-/// the 2-D point (x, y) is origin + x e1 + y e2 in space, e1 x e2 is the cap's normal pointing
-/// into the solid, and the target cap is the source cap moved by the sweep (swept_point at 1).
+/// cylinders, prisms, extruded profiles), a revolution by less than a full turn (a rotation
+/// about an axis: elbows, sectors of rings), or by a full turn (rings: flanges, grooved tubes,
+/// tori; the profile then is no face of the solid). The source cap is discretised in its plane's
+/// frame: the 2-D point (x, y) is origin + x e1 + y e2 in space, e1 x e2 is the cap's normal
+/// pointing into the solid, and the target cap is the source cap moved by the sweep
+/// (swept_point at 1).
 struct SweptSolid {
   Domain2D cap;             ///< the source cap's boundary, discretised (even), in plane coordinates
   Vec3 origin;              ///< plane frame origin (the point of the cap's plane nearest to 0)
@@ -78,12 +80,13 @@ struct SweptSolid {
   Vec3 sweep;               ///< extrusions: translation taking the source cap onto the target
   Vec3 axis_point;          ///< revolutions: a point of the axis
   Vec3 axis;                ///< revolutions: unit direction of the axis (right-handed rotation)
-  double angle = 0;         ///< revolutions: angle in radians (0 < angle < 2 pi) from source to
-                            ///< target
+  double angle = 0;         ///< revolutions: angle in radians from source to target (0 < angle
+                            ///< < 2 pi; exactly 2 pi for a full turn, whose `cap` is the profile
+                            ///< in its meridian half-plane and which has no cap faces)
   Vec3 cap_center;          ///< centre of the source cap's bounding box (layers are sized on
                             ///< its path through the sweep)
   int volume_tag = 0;       ///< CAD tag of the solid
-  int source_tag = 0;       ///< CAD surface tag of the source cap
+  int source_tag = 0;       ///< CAD surface tag of the source cap (0: a full turn, no caps)
   int target_tag = 0;       ///< CAD surface tag of the target cap
   std::map<int, int> side_of_curve;  ///< source cap curve tag -> CAD tag of the side face swept
                                      ///< from it
@@ -96,8 +99,9 @@ struct SweptSolid {
 /// Where the sweep takes point p of the source cap at fraction t (0 = p, 1 = on the target).
 Vec3 swept_point(const SweptSolid& s, Vec3 p, double t);
 /// Read a CAD / .geo file holding one solid swept from one planar face (extruded, or revolved
-/// by less than a turn) and discretise the source cap's boundary with `size` (or the file's own
-/// sizes), even in total. Throws InputError("FILE: ...") naming why a solid is not such a sweep.
+/// by part of a turn or a full turn) and discretise the source cap's boundary with `size` (or the
+/// file's own sizes), even in total. Throws InputError("FILE: ...") naming why a solid is not such
+/// a sweep.
 SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size);
 /// True for the file extensions read through the Gmsh SDK (.geo, .step/.stp, .iges/.igs, .brep).
 bool is_cad_file(const std::string& path);

@@ -104,6 +104,45 @@ Mesh sweep_to_surface(const Mesh& planar, int layers, const std::function<Vec3(V
   return s;
 }
 
+/// A revolution by a whole turn (no caps: the profile's boundary swept round and closed).
+bool is_full_turn(const SweptSolid& s) {
+  return s.revolution && std::fabs(s.angle - 2 * std::acos(-1.0)) < 1e-12;
+}
+
+/// The closed surface of a profile revolved by a whole turn: each boundary edge (a, b) of the
+/// planar mesh (domain on the left) x level k is a quad (a_k, b_k, b_k+1, a_k+1) tagged with the
+/// face swept from its curve, level L being level 0 again. The rotation runs along e1 x e2, so
+/// these quads face outwards as the side quads of an extrusion do.
+Mesh ring_surface(const Mesh& planar, const SweptSolid& prism, const std::vector<double>& levels) {
+  const PlanarBoundary pb = planar_boundary(planar);
+  std::map<std::pair<Index, Index>, int> curve_of;
+  for (std::size_t i = 0; i < planar.segs.size(); ++i) {
+    const auto [a, b] = planar.segs[i];
+    curve_of[{std::min(a, b), std::max(a, b)}] =
+        i < planar.seg_tags.size() ? planar.seg_tags[i] : 0;
+  }
+  const Index n = Index(planar.nodes.size());
+  const int layers = int(levels.size()) - 1;
+  Mesh s;
+  s.kind = MeshKind::Surface;
+  for (int k = 0; k < layers; ++k)
+    for (const Vec3& p : planar.nodes)
+      s.nodes.push_back(swept_point(prism, prism.origin + p.x * prism.e1 + p.y * prism.e2,
+                                    levels[std::size_t(k)]));
+  for (int k = 0; k < layers; ++k) {
+    const Index lo = k * n, up = ((k + 1) % layers) * n;
+    for (const auto& [a, b] : pb.boundary) {
+      s.quads.push_back({a + lo, b + lo, b + up, a + up});
+      const auto c = curve_of.find({std::min(a, b), std::max(a, b)});
+      const auto f =
+          c == curve_of.end() ? prism.side_of_curve.end() : prism.side_of_curve.find(c->second);
+      s.quad_tags.push_back(f == prism.side_of_curve.end() ? 0 : f->second);
+    }
+  }
+  compact(s, prism.names);
+  return s;
+}
+
 }  // namespace
 
 Mesh extrude_surface(const Mesh& planar, double height, int layers) {
@@ -124,6 +163,7 @@ Mesh swept_surface(const Mesh& planar, const SweptSolid& prism, const std::vecto
     throw InputError("prism levels must run from 0 to 1");
   for (std::size_t i = 0; i + 1 < levels.size(); ++i)
     if (!(levels[i] < levels[i + 1])) throw InputError("prism levels must increase");
+  if (is_full_turn(prism)) return ring_surface(planar, prism, levels);
   // Side tag of each boundary edge: the side face swept from the curve of its segment.
   std::map<std::pair<Index, Index>, int> curve_of;
   for (std::size_t i = 0; i < planar.segs.size(); ++i) {

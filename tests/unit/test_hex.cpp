@@ -621,3 +621,47 @@ TEST(HexMesh, RevolvedCapKeepsItsShapeInEveryLayer) {
     EXPECT_TRUE(found) << x.x << " " << x.y << " " << x.z;
   }
 }
+
+// A full turn (the CAD reader's ring: profile in the meridian half-plane, rotation along e1 x e2):
+// swept_surface closes the last slice on the first, makes no caps, faces outwards, tags each quad
+// with the face of its profile curve, and the ring sweep fills it (volume by Pappus, up to the
+// slices' chords: 2 pi x area 4 x centroid radius 2, times sin(t) / t of half a slice).
+TEST(PrismSweep, FullTurnMakesAClosedRingSurface) {
+  Mesh cap = grid2d(2, 2, 1, 0);  // radius 1..3, height 0..2
+  auto id = [](int i, int j) { return Index(j * 3 + i); };
+  for (int i = 0; i < 2; ++i) {
+    cap.segs.push_back({id(i, 0), id(i + 1, 0)});
+    cap.seg_tags.push_back(1);
+    cap.segs.push_back({id(i + 1, 2), id(i, 2)});
+    cap.seg_tags.push_back(3);
+    cap.segs.push_back({id(2, i), id(2, i + 1)});
+    cap.seg_tags.push_back(2);
+    cap.segs.push_back({id(0, i + 1), id(0, i)});
+    cap.seg_tags.push_back(4);
+  }
+  SweptSolid p;
+  p.revolution = true;
+  p.angle = 2 * M_PI;
+  p.axis_point = {0, 0, 0};
+  p.e1 = {1, 0, 0};
+  p.e2 = {0, 0, 1};
+  p.axis = {0, 0, -1};  // turning along e1 x e2 = -y at the profile
+  p.origin = {0, 0, 0};
+  p.side_of_curve = {{1, 11}, {2, 12}, {3, 13}, {4, 14}};
+  const int slices = 24;
+  std::vector<double> levels;
+  for (int k = 0; k <= slices; ++k) levels.push_back(double(k) / slices);
+  const Mesh surf = swept_surface(cap, p, levels);
+  EXPECT_EQ(surf.quads.size(), 8u * slices);
+  EXPECT_EQ(surf.nodes.size(), 8u * slices);
+  std::map<int, int> count;
+  for (int t : surf.quad_tags) ++count[t];
+  EXPECT_EQ(count, (std::map<int, int>{{11, 48}, {12, 48}, {13, 48}, {14, 48}}));
+  Mesh checked = surf;
+  EXPECT_EQ(prepare_hex_surface(checked, {}), 0u);  // closed, outward already
+  const HexResult r = mesh_hex(surf, unit_fields(1), {});
+  const QualityReport q = check_mesh(r.mesh, {});
+  EXPECT_TRUE(q.valid);
+  const double half = M_PI / slices;
+  EXPECT_NEAR(q.measure, 2 * M_PI * 4 * 2 * std::sin(half) / half * std::cos(half), 0.05);
+}
