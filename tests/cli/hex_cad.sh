@@ -97,6 +97,7 @@ cat >torus.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Torus(1) = {0, 0, 0, 3, 1};
 GEO
+# (tests/data/cad/flange-revolved.step is that flange written by Gmsh's OpenCASCADE as STEP.)
 # The elbow's pipe at Gmsh's default sizes (no MeshSize): the thin annulus gets 18 and 12
 # segments, matched to 18 and mapped (it failed before the interval matching); its chords are
 # coarse, hence the volume's tolerance.
@@ -115,6 +116,7 @@ CASES=(
   "sector|sector.geo||28.841887|0.01|0.5|10"
   "flange|flange.geo|--size 0.1|-|0.002|0.9|110"
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
+  "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "revolved-270|revolved-270.geo|--size 0.2|-|0.01|0.5|35"
 )
 for entry in "${CASES[@]}"; do
