@@ -305,6 +305,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     opt.smooth_iterations = a->smooth;
     opt.inward_layers = a->inward_layers;
     opt.validate = a->validate;
+    if (cad) opt.source_tag = cad->solid.source_tag;  // the sweep's source cap is known
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {

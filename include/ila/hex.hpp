@@ -38,6 +38,10 @@ struct HexOptions {
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes over the new nodes (0 = off)
   int inward_layers = 2;      ///< general front: inward ILA layers tried before the mapped core
   bool relax_general = true;  ///< general front: relax + min-SJ ascent of its new nodes
+  /// Tag of the input quads known to be a sweep's source cap (CAD input; 0 = none): their flat
+  /// patch is tried first as the source of a prismatic sweep, before the largest patches (the
+  /// side walls of a revolved star-shaped profile are many larger flat patches).
+  int source_tag = 0;
   /// Debug: replay the finished mesh hex by hex against the front (front3d/overlap.hpp: every
   /// hex touches the front only where it shares nodes, no front node inside it); a conflict is
   /// a MeshingError. Slow (about the cost of the meshing itself on sweeps).

@@ -386,7 +386,11 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     front3d::SweepSearch search;
     std::optional<front3d::RingSearch> ring;  // rotational sweep: a ring of slices, no caps
     if (bf.shells == 1) {
-      search = front3d::find_prismatic_sweep(bf);
+      // A known source cap (CAD input): its first face in this body.
+      Index hint = kNone;
+      for (std::size_t k = 0; k < ids.size() && o.source_tag != 0 && hint == kNone; ++k)
+        if (mesh.quad_tags[ids[k]] == o.source_tag) hint = Index(k);
+      search = front3d::find_prismatic_sweep(bf, 16, hint);
       // Rings are tried after the prismatic plans (a ring with flat caps is both).
       ring = front3d::find_ring_sweep(bf);
       if (!search.plan && !search.mismatch && ring->genus_one && ring->plans.empty())

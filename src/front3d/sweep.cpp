@@ -250,7 +250,7 @@ std::vector<int> flat_patches(const Front& fr, int* count) {
   return patch;
 }
 
-SweepSearch find_prismatic_sweep(const Front& fr, int max_tries) {
+SweepSearch find_prismatic_sweep(const Front& fr, int max_tries, Index first) {
   int n = 0;
   const std::vector<int> patch = flat_patches(fr, &n);
   std::vector<double> area(static_cast<std::size_t>(n), 0);
@@ -258,6 +258,10 @@ SweepSearch find_prismatic_sweep(const Front& fr, int max_tries) {
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return area[a] > area[b]; });
+  if (first != kNone && std::size_t(first) < patch.size()) {
+    const auto at = std::find(order.begin(), order.end(), patch[first]);
+    std::rotate(order.begin(), at, at + 1);  // the hinted patch first, the rest in order
+  }
   SweepSearch best;
   best.reason = "no flat patch to start from";
   SweepSearch found;

@@ -42,8 +42,8 @@ struct SweepSearch {
 std::vector<int> flat_patches(const Front& front, int* count);
 
 /// Look for a prismatic sweep on a one-shell front: try the flat patches, largest first, as the
-/// source cap (at most `max_tries`).
-SweepSearch find_prismatic_sweep(const Front& front, int max_tries = 16);
+/// source cap (at most `max_tries`); the patch of face `first` (kNone: none) before them.
+SweepSearch find_prismatic_sweep(const Front& front, int max_tries = 16, Index first = kNone);
 
 /// Look for a two-shell sweep: exactly two shells, the inner one (`inner`) a cavity, with the
 /// same quad topology as the outer one. `layers` (>= 1) is set in the plan by the caller.

@@ -137,12 +137,14 @@ struct Motion {
 };
 
 /// Angle of p about the motion's axis from the half-plane of cap a (the axis lies in a's plane;
-/// `ref` is the unit direction in that plane from the axis towards a), in [-pi/2, 3 pi / 2) so
-/// that points of a are near 0 whatever side of 0 rounding puts them.
+/// `ref` is the unit direction in that plane from the axis towards a), in [-1e-7, 2 pi - 1e-7)
+/// so that points of a are near 0 whatever side of 0 rounding puts them, and angles up to
+/// almost a full turn are kept (a revolution by 278 degrees was missed while the range was
+/// [-pi/2, 3 pi/2)).
 double angle_about(const Motion& m, Vec3 ref, Vec3 p) {
   const Vec3 w = p - m.ap;
   double phi = std::atan2(dot(cross(m.u, ref), w), dot(ref, w));
-  if (phi < -0.5 * std::acos(-1.0)) phi += 2 * std::acos(-1.0);
+  if (phi < -1e-7) phi += 2 * std::acos(-1.0);
   return phi;
 }
 
@@ -621,6 +623,12 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
   const CurveSize target = [&](Vec2 q, int) { return size2 ? size2(q) : 0.0; };
   p.cap = assemble(std::move(loops), target, {}, path);
   check_and_orient(p.cap.loops, path, "curve", true);
+  if (p.cap.loops.size() > 1) {
+    why =
+        "its profile has a hole (a ring with a ring-shaped cavity), which the ring sweep "
+        "cannot fill yet";
+    return std::nullopt;
+  }
   // The rotation runs along e1 x e2 (into the solid from the profile): about -u.
   p.revolution = true;
   p.axis_point = a;
