@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Pictures of the `ila hex` examples for the README: clipped views rendered by
 # scripts/render_hex.py into docs/img/hex-NAME.png from the meshes tests/cli/hex_examples.sh
-# leaves in its work folder (run `ctest --test-dir build -R hex_examples` first).
-#   scripts/hex_pictures.sh [WORK_DIR]   (default build/tests/cli_tmp/hex_examples)
+# leaves in its work folder, and of the CAD examples from tests/cli/hex_cad.sh's (run `ctest
+# --test-dir build -R 'hex_examples|hex_cad'` first).
+#   scripts/hex_pictures.sh [WORK_DIR [CAD_DIR]]   (default build/tests/cli_tmp/hex_examples and
+#   build/tests/cli_tmp/hex_cad)
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-$src/build/tests/cli_tmp/hex_examples}
+cad=${2:-$src/build/tests/cli_tmp/hex_cad}
 PY=${PYTHON:-/usr/bin/python3}
 out=$src/docs/img
 # name | mesh file in the work folder | render_hex.py options
@@ -21,10 +24,13 @@ VIEWS=(
   "subway-station|subway-station/hex.vtu|--up 0,1,0 --normal 0,0,1 --view=25,12"
   "subway-concourse|subway-concourse/hex.vtu|--normal 0,0,1 --offset 0.2 --view=-75,50"
   "subway-station-fine|subway-station/fine.vtu|--up 0,1,0 --normal 0,0,1 --view=25,12"
+  "pipe-elbow|@cad/pipe-elbow.msh|--normal 0,-1,0 --view=-60,35"
+  "flange|@cad/flange.msh|--normal 0,0,1 --view=-60,35"
 )
 for entry in "${VIEWS[@]}"; do
   IFS='|' read -r name mesh opts <<<"$entry"
-  [ -f "$work/$mesh" ] || { echo "hex_pictures: $work/$mesh missing (run hex_examples)"; exit 1; }
+  case $mesh in @cad/*) file=$cad/${mesh#@cad/} ;; *) file=$work/$mesh ;; esac
+  [ -f "$file" ] || { echo "hex_pictures: $file missing (run hex_examples and hex_cad)"; exit 1; }
   # shellcheck disable=SC2086
-  "$PY" "$src/scripts/render_hex.py" "$work/$mesh" -o "$out/hex-$name.png" $opts
+  "$PY" "$src/scripts/render_hex.py" "$file" -o "$out/hex-$name.png" $opts
 done

@@ -80,24 +80,15 @@ BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
 Extrude{ {0, 1, 0}, {0, 0, 0}, 1.5*Pi } { Surface{1}; }
 GEO
 # Full turns (rings): the profile is no face of the solid; it is rebuilt in the meridian half-plane
-# from the seams and the plane annuli, and the ring sweep fills the revolved surface. A flanged
-# tube (an L profile, not an extrusion) and OpenCASCADE's torus (both seams are circles).
-cat >flange.geo <<'GEO'
-SetFactory("OpenCASCADE");
-Point(1) = {1, 0, 0}; Point(2) = {2.5, 0, 0}; Point(3) = {2.5, 0.4, 0}; Point(4) = {1.3, 0.4, 0};
-Point(5) = {1.3, 3, 0}; Point(6) = {1, 3, 0};
-Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6};
-Line(6) = {6, 1};
-Curve Loop(1) = {1:6};
-Plane Surface(1) = {1};
-out[] = Extrude{ {0, 1, 0}, {0, 0, 0}, 2*Pi } { Surface{1}; };
-Physical Volume("flange") = {out[1]};
-GEO
+# from the seams and the plane annuli, and the ring sweep fills the revolved surface. The flanged
+# tube of examples/flange.geo (an L profile, not an extrusion) and OpenCASCADE's torus (both
+# seams are circles).
 cat >torus.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Torus(1) = {0, 0, 0, 3, 1};
 GEO
-# (tests/data/cad/flange-revolved.step is that flange written by Gmsh's OpenCASCADE as STEP.)
+# (tests/data/cad/flange-revolved.step is that flange, without its sizes, written by Gmsh's
+# OpenCASCADE as STEP.)
 # The elbow's pipe at Gmsh's default sizes (no MeshSize): the thin annulus gets 18 and 12
 # segments, matched to 18 and mapped (it failed before the interval matching); its chords are
 # coarse, hence the volume's tolerance.
@@ -114,7 +105,7 @@ CASES=(
   "pipe-elbow|$src/examples/pipe-elbow.geo||-|0.005|0.9|37"
   "elbow-default-sizes|elbow-default-sizes.geo||-|0.06|0.9|-"
   "sector|sector.geo||28.841887|0.01|0.5|10"
-  "flange|flange.geo|--size 0.1|-|0.002|0.9|110"
+  "flange|$src/examples/flange.geo||-|0.002|0.9|110"
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "revolved-270|revolved-270.geo|--size 0.2|-|0.01|0.5|35"
