@@ -53,7 +53,8 @@ file(GLOB_RECURSE ILA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 # ~100 libraries (OpenCASCADE, ...) whose loading cost ~0.2 s at every start, which inputs that
 # need no CAD (JSON polygons, meshes) should not pay.
 list(REMOVE_ITEM ILA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp)
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp)
 add_library(ila ${ILA_SOURCES})
 add_library(ila::ila ALIAS ila)
 set_target_properties(ila PROPERTIES EXPORT_NAME ila OUTPUT_NAME ilamesh POSITION_INDEPENDENT_CODE ON)
@@ -68,7 +69,8 @@ target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
 # the entry point is exported), linked to libgmsh. Looked up at run time in the build tree, then
 # in the install libdir (ILA_GMSH_PLUGIN in the environment overrides both).
 add_library(ila_gmsh MODULE ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
-                            ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp)
+                            ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp
+                            ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp)
 set_target_properties(ila_gmsh PROPERTIES OUTPUT_NAME ilamesh_gmsh PREFIX "lib")
 target_include_directories(ila_gmsh PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMSH_INCLUDE_DIR})
 target_link_libraries(ila_gmsh PRIVATE ila ila_flags fmt::fmt ${GMSH_LIBRARY})
