@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "commands.hpp"
 #include "ila/error.hpp"
@@ -44,12 +46,12 @@ struct HexArgs {
 
 /// What the CAD route did before the hex meshing (reported).
 struct CadInput {
-  SweptSolid solid;              ///< the sweep found in the file
-  std::size_t cap_quads = 0;     ///< quads of the source cap's 2-D mesh
-  double cap_min_sj = 0;         ///< its minimum scaled Jacobian
-  std::size_t cap_segments = 0;  ///< boundary segments of the cap
-  int layers = 0;                ///< quads along the sweep on the sides
-  double largest_step = 0;       ///< largest gap between successive levels (fraction of the sweep)
+  std::vector<SweptSolid> solids;  ///< the sweeps found in the file (one per volume)
+  std::size_t cap_quads = 0;       ///< quads of the source cap's 2-D mesh
+  double cap_min_sj = 0;           ///< its minimum scaled Jacobian
+  std::size_t cap_segments = 0;    ///< boundary segments of the cap
+  int layers = 0;                  ///< quads along the sweep on the sides
+  double largest_step = 0;  ///< largest gap between successive levels (fraction of the sweep)
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -154,12 +156,60 @@ Box swept_box(const SweptSolid& p) {
   return mesh_box(pts);
 }
 
-/// The CAD route of `ila hex`: a solid that is an extrusion or a revolution of a planar face. Its
-/// source cap is meshed with 2-D ILA in the cap's plane (sizes from --size / --size-expr / --fields
-/// sampled in space through the plane frame, or the file's own sizes), swept through graded levels
-/// into a closed quad surface whose quads carry the CAD face tags; that surface is what mesh_hex
-/// fills.
-Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
+/// Nodes, quads and hexes of several meshes in one: nodes at exactly equal coordinates are one
+/// (the sweeps of one section place shared nodes by the same arithmetic). A quad met twice (an
+/// interface between volumes, once from each side) is kept once, as met first, or, with
+/// `drop_shared` (the closed surface of the whole), not at all.
+Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared = false) {
+  Mesh out;
+  out.kind = parts.empty() ? MeshKind::Surface : parts[0].kind;
+  std::map<std::array<double, 3>, Index> at;
+  std::map<std::array<Index, 4>, int> uses;
+  std::vector<std::pair<Quad, int>> quads;
+  for (const Mesh& m : parts) {
+    std::vector<Index> id(m.nodes.size());
+    for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+      const auto [it, fresh] = at.emplace(
+          std::array<double, 3>{m.nodes[v].x, m.nodes[v].y, m.nodes[v].z}, Index(out.nodes.size()));
+      if (fresh) out.nodes.push_back(m.nodes[v]);
+      id[v] = it->second;
+    }
+    for (std::size_t q = 0; q < m.quads.size(); ++q) {
+      Quad g;
+      for (int i = 0; i < 4; ++i) g[i] = id[m.quads[q][i]];
+      quads.emplace_back(g, q < m.quad_tags.size() ? m.quad_tags[q] : 0);
+    }
+    for (std::size_t h = 0; h < m.hexes.size(); ++h) {
+      Hex g;
+      for (int i = 0; i < 8; ++i) g[i] = id[m.hexes[h][i]];
+      out.hexes.push_back(g);
+      out.hex_tags.push_back(h < m.hex_tags.size() ? m.hex_tags[h] : 0);
+    }
+    out.names.insert(m.names.begin(), m.names.end());
+  }
+  auto key = [](const Quad& g) {
+    std::array<Index, 4> k{g[0], g[1], g[2], g[3]};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (const auto& [g, tag] : quads) ++uses[key(g)];
+  for (const auto& [g, tag] : quads) {
+    int& n = uses[key(g)];
+    if (n == 0 || (drop_shared && n > 1)) continue;
+    n = 0;  // emitted: a second copy is skipped
+    out.quads.push_back(g);
+    out.quad_tags.push_back(tag);
+  }
+  return out;
+}
+
+/// The CAD route of `ila hex`: solids that are extrusions or revolutions of a planar face (or
+/// several volumes extruded from one planar section). The source caps are meshed with 2-D ILA in
+/// their plane (sizes from --size / --size-expr / --fields sampled in space through the plane
+/// frame, or the file's own sizes; several caps face by face, joined along shared curves), swept
+/// through graded levels into closed quad surfaces whose quads carry the CAD face tags: one per
+/// volume, each what mesh_hex fills.
+std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput& cad) {
   const FieldsConfig cfg = hex_fields_config(a);
   if (cfg.size.kind == FieldSpec::Kind::Rules)
     throw InputError(a.fields +
@@ -169,12 +219,17 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   SizeFunction3 size3;
   if (cfg.size.kind != FieldSpec::Kind::Unset) {
     // The box of the size field comes from a first read at the file's own sizes.
-    const SweptSolid probe = read_swept_solid(a.surface, {});
+    Mesh corners;
+    for (const SweptSolid& probe : read_swept_solids(a.surface, {})) {
+      const Box b = swept_box(probe);
+      corners.nodes.push_back(b.lo);
+      corners.nodes.push_back(b.hi);
+    }
     FieldsConfig only_size;
     only_size.size = cfg.size;
     only_size.grid_cells = cfg.grid_cells;
     try {
-      f3 = Fields::build(only_size, swept_box(probe), 3, {}, 1.0);
+      f3 = Fields::build(only_size, mesh_box(corners), 3, {}, 1.0);
     } catch (const InputError& e) {
       const std::string from =
           !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
@@ -182,8 +237,13 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
     }
     size3 = [&f3](Vec3 p) { return f3->size(p); };
   }
-  cad.solid = read_swept_solid(a.surface, size3);
-  const SweptSolid& solid = cad.solid;
+  cad.solids = read_swept_solids(a.surface, size3);
+  const SweptSolid& solid = cad.solids[0];
+  // All caps' loops in one domain: the fields' geometry (one cap: that cap).
+  Domain2D all = solid.cap;
+  for (std::size_t i = 1; i < cad.solids.size(); ++i)
+    all.loops.insert(all.loops.end(), cad.solids[i].cap.loops.begin(),
+                     cad.solids[i].cap.loops.end());
   // The cap's 2-D fields: the size in space seen through the plane frame (or, unset, the
   // boundary-interpolated default of `ila quad`); aspect and priority as given, in the cap's
   // plane coordinates, rules on its curve tags.
@@ -192,13 +252,13 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   Fields f2;
   try {
     if (f3) {
-      const Box box2 = bounding_box(solid.cap);
+      const Box box2 = bounding_box(all);
       const GridField g = GridField::sample(box2, cfg.grid_cells, 2, [&](Vec3 q) {
         return f3->size(solid.origin + q.x * solid.e1 + q.y * solid.e2);
       });
-      f2 = Fields::build(cfg2, box2, 2, rule_geometry(solid.cap), g);
+      f2 = Fields::build(cfg2, box2, 2, rule_geometry(all), g);
     } else {
-      f2 = Fields::from_boundary(solid.cap, cfg2);
+      f2 = Fields::from_boundary(all, cfg2);
     }
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -212,7 +272,17 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
     qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
   QuadResult cap;
   try {
-    cap = mesh_quad(solid.cap, f2, qo);
+    if (cad.solids.size() == 1) {
+      cap = mesh_quad(solid.cap, f2, qo);
+    } else {
+      std::vector<Domain2D> caps;
+      std::vector<int> tags;
+      for (const SweptSolid& s : cad.solids) {
+        caps.push_back(s.cap);
+        tags.push_back(s.source_tag);
+      }
+      cap = mesh_quad_faces(caps, tags, f2, qo);
+    }
   } catch (const MeshingError& e) {
     throw MeshingError(fmt::format("{}: the 2-D mesh of the cap (face {}) failed: {}", a.surface,
                                    solid.source_tag, e.what()));
@@ -222,9 +292,9 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   q2.file = a.surface;
   cad.cap_min_sj = check_mesh(cap.mesh, q2).scaled_jacobian.min;
   cad.cap_quads = cap.mesh.quads.size();
-  cad.cap_segments = solid.cap.segment_count();
+  cad.cap_segments = all.segment_count();
   double mean_seg = 0;
-  for (const BoundaryLoop& l : solid.cap.loops)
+  for (const BoundaryLoop& l : all.loops)
     for (std::size_t i = 0; i < l.points.size(); ++i)
       mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
   mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
@@ -232,13 +302,28 @@ Mesh cad_surface(const HexArgs& a, const Common& common, CadInput& cad) {
   cad.layers = int(levels.size()) - 1;
   for (std::size_t k = 0; k + 1 < levels.size(); ++k)
     cad.largest_step = std::max(cad.largest_step, levels[k + 1] - levels[k]);
-  Mesh surface = swept_surface(cap.mesh, solid, levels);
+  std::vector<Mesh> surfaces;
+  for (const SweptSolid& s : cad.solids) {
+    if (cad.solids.size() == 1) {
+      surfaces.push_back(swept_surface(cap.mesh, s, levels));
+      break;
+    }
+    Mesh mine = cap.mesh;  // this volume's cap quads (the boundary and interface segments stay)
+    mine.quads.clear();
+    mine.quad_tags.clear();
+    for (std::size_t q = 0; q < cap.mesh.quads.size(); ++q)
+      if (cap.mesh.quad_tags[q] == s.source_tag) {
+        mine.quads.push_back(cap.mesh.quads[q]);
+        mine.quad_tags.push_back(s.source_tag);
+      }
+    surfaces.push_back(swept_surface(mine, s, levels));
+  }
   if (!a.write_surface.empty()) {
-    Mesh grouped = surface;
+    Mesh grouped = surfaces.size() == 1 ? surfaces[0] : join_meshes(surfaces, true);
     apply_physical_groups(grouped, solid.groups);
     write_mesh(grouped, a.write_surface);
   }
-  return surface;
+  return surfaces;
 }
 
 }  // namespace
@@ -283,29 +368,30 @@ Command add_hex(CLI::App& root, const Common& common) {
     if (!a->write_surface.empty() && !is_cad_file(a->surface))
       throw InputError("--write-surface: only for CAD / .geo input (" + a->surface +
                        " is already a surface)");
-    Mesh surface;
+    std::vector<Mesh> surfaces;  // one per volume (CAD: one per swept volume)
     if (is_cad_file(a->surface)) {
       cad.emplace();
-      surface = cad_surface(*a, common, *cad);
+      surfaces = cad_surfaces(*a, common, *cad);
     } else {
-      surface = read_mesh(a->surface);
+      surfaces.push_back(read_mesh(a->surface));
     }
     // The surface is checked here once so that its problems name the file.
     try {
-      prepare_hex_surface(surface, [&](const std::string& w) {
-        std::fprintf(stderr, "ila: warning: %s: %s\n", a->surface.c_str(), w.c_str());
-      });
+      for (Mesh& surface : surfaces)
+        prepare_hex_surface(surface, [&](const std::string& w) {
+          std::fprintf(stderr, "ila: warning: %s: %s\n", a->surface.c_str(), w.c_str());
+        });
     } catch (const InputError& e) {
       throw InputError(a->surface + ": " + e.what());
     }
-    const Fields fields = hex_fields(*a, surface);
+    const Fields fields =
+        hex_fields(*a, surfaces.size() == 1 ? surfaces[0] : join_meshes(surfaces, true));
     HexOptions opt;
     opt.threads = common.threads;
     opt.allow_boundary_change = a->allow_change;
     opt.smooth_iterations = a->smooth;
     opt.inward_layers = a->inward_layers;
     opt.validate = a->validate;
-    if (cad) opt.source_tag = cad->solid.source_tag;  // the sweep's source cap is known
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {
@@ -330,23 +416,53 @@ Command add_hex(CLI::App& root, const Common& common) {
         std::fprintf(stderr, "ila: state written to %s/front.vtu%s\n", dir.c_str(),
                      partial.hexes.empty() ? " (no hexes made)" : " and partial.vtu");
       };
-    HexResult result;
-    try {
-      result = mesh_hex(surface, fields, opt);
-    } catch (const MeshingError& e) {
-      throw MeshingError(a->surface + ": " + e.what());
+    std::vector<HexResult> parts;
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+      // CAD: the sweep's source cap is known.
+      if (cad) opt.source_tag = cad->solids[i].source_tag;
+      try {
+        parts.push_back(mesh_hex(surfaces[i], fields, opt));
+      } catch (const MeshingError& e) {
+        throw MeshingError(a->surface + ": " +
+                           (surfaces.size() > 1
+                                ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
+                                : std::string()) +
+                           e.what());
+      }
+      if (cad) {
+        // The hexes belong to the CAD volume: its tag and physical name.
+        const SweptSolid& solid = cad->solids[i];
+        Mesh& m = parts.back().mesh;
+        m.hex_tags.assign(m.hexes.size(), solid.volume_tag);
+        const auto name = solid.names.find({3, solid.volume_tag});
+        m.names.erase({3, 1});
+        m.names[{3, solid.volume_tag}] = name != solid.names.end() ? name->second : "volume";
+      }
     }
     if (opt.progress) std::fprintf(stderr, "\r              \r");
-    if (cad) {
-      // The hexes belong to the CAD volume: its tag and physical name.
-      result.mesh.hex_tags.assign(result.mesh.hexes.size(), cad->solid.volume_tag);
-      const auto name = cad->solid.names.find({3, cad->solid.volume_tag});
-      result.mesh.names.erase({3, 1});
-      result.mesh.names[{3, cad->solid.volume_tag}] =
-          name != cad->solid.names.end() ? name->second : "volume";
-      // Output tags are the file's physical groups (the sweep worked on CAD face tags).
-      apply_physical_groups(result.mesh, cad->solid.groups);
+    HexResult result = std::move(parts[0]);
+    if (parts.size() > 1) {
+      // Volumes extruded from one section: joined along their shared side faces.
+      std::vector<Mesh> meshes;
+      std::string strategy;
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        meshes.push_back(i == 0 ? result.mesh : parts[i].mesh);
+        const HexStats& p = i == 0 ? result.stats : parts[i].stats;
+        strategy +=
+            fmt::format("{}volume {}: {}", i ? "; " : "", cad->solids[i].volume_tag, p.strategy);
+        if (i == 0) continue;
+        for (int k = 0; k < 9; ++k) result.stats.pattern[k] += p.pattern[k];
+        result.stats.source_faces += p.source_faces;
+        result.stats.flipped_faces += p.flipped_faces;
+        result.stats.smoothed_nodes += p.smoothed_nodes;
+        result.stats.layers = std::max(result.stats.layers, p.layers);
+      }
+      result.mesh = join_meshes(meshes);
+      result.mesh.kind = MeshKind::Volume;
+      result.stats.strategy = strategy;
     }
+    // Output tags are the file's physical groups (the sweep worked on CAD face tags).
+    if (cad) apply_physical_groups(result.mesh, cad->solids[0].groups);
     QualityOptions qo;
     qo.file = a->out;
     const QualityReport q = check_mesh(result.mesh, qo);
@@ -377,9 +493,10 @@ Command add_hex(CLI::App& root, const Common& common) {
                             {"edge_ratio", qj.value("edge_ratio", nlohmann::json())},
                             {"volume", q.measure}}}};
       if (cad) {
-        const SweptSolid& p = cad->solid;
+        const SweptSolid& p = cad->solids[0];
         j["cad"] = {
             {"kind", p.revolution ? "revolution" : "extrusion"},
+            {"volumes", cad->solids.size()},
             {"volume_tag", p.volume_tag},
             {"source_face", p.source_tag ? nlohmann::json(p.source_tag) : nlohmann::json()},
             {"target_face", p.target_tag ? nlohmann::json(p.target_tag) : nlohmann::json()},
@@ -404,21 +521,26 @@ Command add_hex(CLI::App& root, const Common& common) {
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
-      if (cad && cad->solid.source_tag == 0)  // a full turn: no cap faces
+      if (cad && cad->solids.size() > 1)
+        std::printf(
+            "  CAD solids: %zu volumes extruded from one section (caps %zu quads, min scaled "
+            "Jacobian %.3f); %d layers\n",
+            cad->solids.size(), cad->cap_quads, cad->cap_min_sj, cad->layers);
+      else if (cad && cad->solids[0].source_tag == 0)  // a full turn: no cap faces
         std::printf(
             "  CAD solid: revolution of its profile by a full turn (%zu faces); profile %zu "
             "quads, min scaled Jacobian %.3f; %d slices\n",
-            cad->solid.faces, cad->cap_quads, cad->cap_min_sj, cad->layers);
+            cad->solids[0].faces, cad->cap_quads, cad->cap_min_sj, cad->layers);
       else if (cad)
         std::printf(
             "  CAD solid: %s of face %d to face %d (%zu faces); cap %zu quads, min "
             "scaled Jacobian %.3f; %d layers\n",
-            cad->solid.revolution ? fmt::format("revolution by {:.4g} degrees",
-                                                cad->solid.angle * 180 / std::acos(-1.0))
-                                        .c_str()
-                                  : "extrusion",
-            cad->solid.source_tag, cad->solid.target_tag, cad->solid.faces, cad->cap_quads,
-            cad->cap_min_sj, cad->layers);
+            cad->solids[0].revolution ? fmt::format("revolution by {:.4g} degrees",
+                                                    cad->solids[0].angle * 180 / std::acos(-1.0))
+                                            .c_str()
+                                      : "extrusion",
+            cad->solids[0].source_tag, cad->solids[0].target_tag, cad->solids[0].faces,
+            cad->cap_quads, cad->cap_min_sj, cad->layers);
       std::printf("  %s\n", st.strategy.c_str());
       std::printf("  nodes %zu, hexes %zu, boundary quads %zu, %.3f s\n", result.mesh.nodes.size(),
                   result.mesh.hexes.size(), result.mesh.quads.size(), secs);

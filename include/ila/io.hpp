@@ -103,6 +103,11 @@ Vec3 swept_point(const SweptSolid& s, Vec3 p, double t);
 /// file's own sizes), even in total. Throws InputError("FILE: ...") naming why a solid is not such
 /// a sweep.
 SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size);
+/// read_swept_solid for a file of one or more volumes: several are read when each is an
+/// extrusion by one translation with its source cap in one plane (a multi-material extruded
+/// part), their caps discretised together so that shared curves have the same points; one per
+/// volume, in Gmsh's order.
+std::vector<SweptSolid> read_swept_solids(const std::string& path, const SizeFunction3& size);
 /// True for the file extensions read through the Gmsh SDK (.geo, .step/.stp, .iges/.igs, .brep).
 bool is_cad_file(const std::string& path);
 

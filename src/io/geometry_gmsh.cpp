@@ -249,45 +249,6 @@ std::map<int, std::string> physical_names(int dim) {
   return names;
 }
 
-}  // namespace sdk
-
-namespace {
-
-using namespace sdk;
-
-/// Check the model is planar surfaces and nothing of higher dimension; their tags, ascending.
-std::vector<int> planar_surfaces(const std::string& path) {
-  gmsh::vectorpair volumes, surfaces;
-  gmsh::model::getEntities(volumes, 3);
-  if (!volumes.empty())
-    throw InputError(fmt::format("{}: has {}; ila quad needs a planar 2-D geometry", path,
-                                 count(volumes.size(), "volume")));
-  gmsh::model::getEntities(surfaces, 2);
-  if (surfaces.empty())
-    throw InputError(path +
-                     ": has no surface; ila quad needs one planar surface (e.g. a Plane "
-                     "Surface)");
-  // Planar within 1e-6 of the model's size (not the face's: OpenCASCADE pads every box by its
-  // 1e-7 tolerance, which a small fragment of a large model exceeds relative to itself).
-  double mx0, my0, mz0, mx1, my1, mz1;
-  gmsh::model::getBoundingBox(-1, -1, mx0, my0, mz0, mx1, my1, mz1);
-  const double model = std::max(mx1 - mx0, my1 - my0);
-  std::vector<int> tags;
-  for (const auto& [dim, tag] : surfaces) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
-    const double extent = std::max({x1 - x0, y1 - y0, model});
-    if (!(z1 - z0 <= 1e-6 * extent))
-      throw InputError(
-          fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "
-                      "{:g}); ila quad needs a planar 2-D geometry",
-                      path, tag, z0, z1));
-    tags.push_back(tag);
-  }
-  std::sort(tags.begin(), tags.end());
-  return tags;
-}
-
 /// Give every face an even number of boundary segments by adding one segment to some curves
 /// (a T-join on the tree of faces grown from the outside: a face next to the outside hangs off a
 /// curve it alone bounds, the others off a curve shared with their parent). A curve shared by
@@ -360,11 +321,11 @@ void make_faces_even(std::vector<CurveMesh>& curves, const std::vector<std::vect
 }
 
 /// Every planar face of the model under one session, sharing the curve discretisations.
-PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& size) {
-  gmsh::open(path);
-  if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + without_path(e, path));
-  const std::vector<int> surfaces = planar_surfaces(path);
+std::vector<Domain2D> discretise_faces(const std::string& path, const std::vector<int>& surfaces,
+                                       const SizeFunction& size,
+                                       const std::function<double(double, double, double)>& h,
+                                       const PlaneFrame& frame, int dim,
+                                       const std::map<int, std::string>& names) {
   // Curves in the order the faces' boundaries give them (first appearance): one face reads as it
   // always did, its loops starting where they always started.
   std::vector<std::vector<int>> face_curves;
@@ -374,22 +335,16 @@ PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& s
     gmsh::vectorpair boundary;
     gmsh::model::getBoundary({{2, s}}, boundary, false, false, false);
     auto& fc = face_curves.emplace_back();
-    for (const auto& [dim, tag] : boundary) {
+    for (const auto& [d, tag] : boundary) {
       fc.push_back(std::abs(tag));
       if (seen.insert(std::abs(tag)).second) curve_tags.push_back(std::abs(tag));
     }
   }
-  if (size) check_size_budget(curve_tags, size, path);
-  std::function<double(double, double, double)> h;
-  if (size) h = [&size](double x, double y, double) { return size({x, y}); };
-  std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, {}, 2);
+  if (size) check_size_budget(curve_tags, size, path, frame);
+  std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, frame, dim);
   if (curves.empty()) throw InputError(path + ": the surface has no meshed boundary curve");
   if (surfaces.size() > 1) make_faces_even(curves, face_curves, size, path, surfaces);
-  const std::map<int, std::string> names = physical_names(1);
-  PlanarFaces out;
-  out.face_names = physical_names(2);
-  for (const int dim : {1, 2})
-    for (const auto& [e, ptag] : physical_groups(dim)) out.groups[{dim, e}] = ptag;
+  std::vector<Domain2D> out;
   for (std::size_t f = 0; f < surfaces.size(); ++f) {
     std::vector<CurveMesh> mine;  // in the face's boundary order
     for (const int t : face_curves[f])
@@ -412,9 +367,63 @@ PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& s
         if (const auto it = names.find(c.tag); it != names.end()) own.insert(*it);
     Domain2D d = assemble(std::move(loops), target, std::move(own), path);
     check_and_orient(d.loops, path, "curve", true);
-    out.faces.push_back(std::move(d));
-    out.tags.push_back(surfaces[f]);
+    out.push_back(std::move(d));
   }
+  return out;
+}
+
+}  // namespace sdk
+
+namespace {
+
+using namespace sdk;
+
+/// Check the model is planar surfaces and nothing of higher dimension; their tags, ascending.
+std::vector<int> planar_surfaces(const std::string& path) {
+  gmsh::vectorpair volumes, surfaces;
+  gmsh::model::getEntities(volumes, 3);
+  if (!volumes.empty())
+    throw InputError(fmt::format("{}: has {}; ila quad needs a planar 2-D geometry", path,
+                                 count(volumes.size(), "volume")));
+  gmsh::model::getEntities(surfaces, 2);
+  if (surfaces.empty())
+    throw InputError(path +
+                     ": has no surface; ila quad needs one planar surface (e.g. a Plane "
+                     "Surface)");
+  // Planar within 1e-6 of the model's size (not the face's: OpenCASCADE pads every box by its
+  // 1e-7 tolerance, which a small fragment of a large model exceeds relative to itself).
+  double mx0, my0, mz0, mx1, my1, mz1;
+  gmsh::model::getBoundingBox(-1, -1, mx0, my0, mz0, mx1, my1, mz1);
+  const double model = std::max(mx1 - mx0, my1 - my0);
+  std::vector<int> tags;
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
+    const double extent = std::max({x1 - x0, y1 - y0, model});
+    if (!(z1 - z0 <= 1e-6 * extent))
+      throw InputError(
+          fmt::format("{}: surface {} is not in a plane z = const (z from {:g} to "
+                      "{:g}); ila quad needs a planar 2-D geometry",
+                      path, tag, z0, z1));
+    tags.push_back(tag);
+  }
+  std::sort(tags.begin(), tags.end());
+  return tags;
+}
+
+PlanarFaces read_faces_in_session(const std::string& path, const SizeFunction& size) {
+  gmsh::open(path);
+  if (const std::string e = Session::first_error(); !e.empty())
+    throw InputError(path + ": " + without_path(e, path));
+  const std::vector<int> surfaces = planar_surfaces(path);
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double) { return size({x, y}); };
+  PlanarFaces out;
+  out.faces = discretise_faces(path, surfaces, size, h, {}, 2, physical_names(1));
+  out.tags = surfaces;
+  out.face_names = physical_names(2);
+  for (const int dim : {1, 2})
+    for (const auto& [e, ptag] : physical_groups(dim)) out.groups[{dim, e}] = ptag;
   return out;
 }
 

@@ -282,7 +282,7 @@ std::optional<Motion> rotation_candidate(const FaceInfo& a, const FaceInfo& b,
 
 /// The sweep found in the open model: caps, frame, side faces; the cap not yet discretised.
 std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction3& size, int volume,
-                                     std::string& why) {
+                                     std::string& why, const SweptSolid* like = nullptr) {
   const auto [vlo, vhi] = entity_box(3, volume);
   const double diag = norm(vhi - vlo);
   const double tol = 1e-6 * diag + 1e-9;
@@ -299,9 +299,20 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
       Motion m;
       const bool parallel = std::fabs(dot(a.normal, b.normal)) >= 1 - 1e-9;
       const Vec3 d = 0.5 * (b.lo + b.hi) - 0.5 * (a.lo + a.hi);
+      // Another volume of the same section (`like`): only its translation, from its plane.
+      int sense = 0;  // like: +1 when a -> b runs along like's sweep, -1 against it
+      if (like) {
+        if (norm(d - like->sweep) <= 10 * tol) sense = 1;
+        if (norm(d + like->sweep) <= 10 * tol) sense = -1;
+        const Vec3 n = cross(like->e1, like->e2);
+        const FaceInfo& from = sense > 0 ? a : b;
+        if (sense == 0 || std::fabs(dot(from.point - like->origin, n)) > 10 * tol) continue;
+      }
       if (parallel && norm((b.hi - b.lo) - (a.hi - a.lo)) <= 10 * tol &&
           std::fabs(dot(d, a.normal)) > tol) {
         m.d = d;
+      } else if (like) {
+        continue;
       } else if (const std::optional<Motion> r = rotation_candidate(a, b, faces, tol)) {
         m = *r;
       } else {
@@ -326,6 +337,7 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
         const double ha = size(0.5 * (a.lo + a.hi)), hb = size(0.5 * (b.lo + b.hi));
         if (ha != hb) flip = hb < ha;
       }
+      if (like) flip = sense < 0;
       const FaceInfo& src = flip ? b : a;
       const FaceInfo& dst = flip ? a : b;
       SweptSolid p;
@@ -410,7 +422,76 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
 }
 
 /// Everything of read_swept_solid under one session.
-SweptSolid read_swept_in_session(const std::string& path, const SizeFunction3& size) {
+/// Several volumes, each an extrusion by one translation with its source cap in one plane
+/// (multi-material extruded parts, blocks side by side): their caps are discretised together, so
+/// that a curve two caps share is split once and the side faces between volumes match.
+std::vector<SweptSolid> extruded_volumes(const std::string& path, const SizeFunction3& size,
+                                         const gmsh::vectorpair& volumes) {
+  // Each volume's own sweep first; the one whose cap has the most curves (the least symmetric:
+  // a box has three) sets the translation and the plane the others must share.
+  std::vector<SweptSolid> solids;
+  std::size_t ref = 0, most = 0;
+  for (const auto& [d, v] : volumes) {
+    std::string why;
+    std::optional<SweptSolid> s = find_sweep(path, size, v, why);
+    if (!s || s->revolution)
+      throw InputError(fmt::format(
+          "{}: has {}; ila hex meshes several when each is an extrusion of one planar section "
+          "by one translation, and volume {} is not ({})",
+          path, count(volumes.size(), "volume"), v, s ? "it is a revolution" : why));
+    const std::size_t curves = boundary_tags(2, s->source_tag).size();
+    if (curves > most) most = curves, ref = solids.size();
+    solids.push_back(std::move(*s));
+  }
+  const SweptSolid reference = solids[ref];
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    if (i == ref) continue;
+    std::string why;
+    std::optional<SweptSolid> s = find_sweep(path, size, solids[i].volume_tag, why, &reference);
+    if (!s)
+      throw InputError(fmt::format(
+          "{}: volumes {} and {} are not extruded by one translation from one plane (volume {} "
+          "has no caps moved by ({:g}, {:g}, {:g})); ila hex meshes several volumes only as one "
+          "planar section extruded once",
+          path, reference.volume_tag, solids[i].volume_tag, solids[i].volume_tag, reference.sweep.x,
+          reference.sweep.y, reference.sweep.z));
+    solids[i] = std::move(*s);
+  }
+  const SweptSolid& s0 = solids[ref];
+  const auto [mlo, mhi] = entity_box(-1, -1);
+  const double tol = 1e-6 * norm(mhi - mlo) + 1e-9;
+  for (const SweptSolid& s : solids)
+    if (norm(s.sweep - s0.sweep) > 10 * tol || norm(s.origin - s0.origin) > 10 * tol ||
+        norm(s.e1 - s0.e1) > 1e-9 || norm(s.e2 - s0.e2) > 1e-9)
+      throw InputError(fmt::format(
+          "{}: volumes {} and {} are not extruded by one translation from one plane (sweeps "
+          "({:g}, {:g}, {:g}) and ({:g}, {:g}, {:g})); ila hex meshes several volumes only as "
+          "one planar section extruded once",
+          path, s0.volume_tag, s.volume_tag, s0.sweep.x, s0.sweep.y, s0.sweep.z, s.sweep.x,
+          s.sweep.y, s.sweep.z));
+  PlaneFrame frame;
+  frame.origin = s0.origin;
+  frame.e1 = s0.e1;
+  frame.e2 = s0.e2;
+  SizeFunction size2;
+  if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
+  std::vector<int> caps;
+  for (const SweptSolid& s : solids) caps.push_back(s.source_tag);
+  std::vector<Domain2D> sections = discretise_faces(path, caps, size2, h, frame, 3, {});
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    solids[i].cap = std::move(sections[i]);
+    for (const int dim : {2, 3}) {
+      for (const auto& [e, name] : physical_names(dim))
+        solids[i].names.emplace(std::pair{dim, e}, name);
+      for (const auto& [e, ptag] : physical_groups(dim)) solids[i].groups[{dim, e}] = ptag;
+    }
+  }
+  return solids;
+}
+
+std::vector<SweptSolid> read_swept_in_session(const std::string& path, const SizeFunction3& size) {
   gmsh::open(path);
   if (const std::string e = Session::first_error(); !e.empty())
     throw InputError(path + ": " + without_path(e, path));
@@ -419,9 +500,7 @@ SweptSolid read_swept_in_session(const std::string& path, const SizeFunction3& s
   if (volumes.empty())
     throw InputError(path +
                      ": has no volume; ila hex needs a solid (or the closed quad surface of one)");
-  if (volumes.size() > 1)
-    throw InputError(fmt::format("{}: has {}; ila hex meshes one solid for now", path,
-                                 count(volumes.size(), "volume")));
+  if (volumes.size() > 1) return extruded_volumes(path, size, volumes);
   const int volume = volumes[0].second;
   std::string why;
   std::optional<SweptSolid> found = find_sweep(path, size, volume, why);
@@ -443,7 +522,7 @@ SweptSolid read_swept_in_session(const std::string& path, const SizeFunction3& s
       for (const auto& [e, name] : physical_names(dim)) r.names.emplace(std::pair{dim, e}, name);
     for (const int dim : {2, 3})
       for (const auto& [e, ptag] : physical_groups(dim)) r.groups[{dim, e}] = ptag;
-    return r;
+    return {std::move(r)};
   }
   SweptSolid p = std::move(*found);
   PlaneFrame frame;
@@ -466,13 +545,13 @@ SweptSolid read_swept_in_session(const std::string& path, const SizeFunction3& s
   const CurveSize target = [&](Vec2 q, int) { return size2 ? size2(q) : 0.0; };
   p.cap = assemble(std::move(loops), target, {}, path);
   check_and_orient(p.cap.loops, path, "curve", true);
-  return p;
+  return {std::move(p)};
 }
 
 }  // namespace
 
 /// read_swept_solid's work, inside the plugin.
-SweptSolid read_swept_sdk(const std::string& path, const SizeFunction3& size) {
+std::vector<SweptSolid> read_swept_sdk(const std::string& path, const SizeFunction3& size) {
   return sdk::in_session(path, [&] { return read_swept_in_session(path, size); });
 }
 
@@ -480,9 +559,10 @@ SweptSolid read_swept_sdk(const std::string& path, const SizeFunction3& size) {
 
 // The plugin's entry point for solids (the planar ones are in geometry_gmsh.cpp), with C linkage
 // so that dlsym finds it by name.
-// A solid that is an extrusion or a revolution, for `ila hex`:
+// Solids that are extrusions or revolutions, for `ila hex`:
 extern "C" __attribute__((visibility("default"))) int ila_gmsh_read_swept(
-    const char* path, const ila::SizeFunction3* size, ila::SweptSolid* out, std::string* message) {
+    const char* path, const ila::SizeFunction3* size, std::vector<ila::SweptSolid>* out,
+    std::string* message) {
   return ila::geometry::sdk::guarded(message,
                                      [&] { *out = ila::geometry::read_swept_sdk(path, *size); });
 }

@@ -3,6 +3,7 @@
 // loading and relocation took ~0.2 s at every start of `ila`, also for runs that read only JSON
 // polygons or meshes; now only runs that need the SDK pay it.
 #include <dlfcn.h>
+#include <fmt/format.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -19,7 +20,8 @@ namespace ila::geometry {
 namespace {
 
 /// The adapter's entry points (at the ends of geometry_gmsh.cpp and geometry_gmsh_swept.cpp).
-using ReadSweptFn = int (*)(const char*, const SizeFunction3*, SweptSolid*, std::string*);
+using ReadSweptFn = int (*)(const char*, const SizeFunction3*, std::vector<SweptSolid>*,
+                            std::string*);
 using ReadFacesFn = int (*)(const char*, const SizeFunction*, PlanarFaces*, std::string*);
 
 /// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
@@ -85,16 +87,23 @@ PlanarFaces read_planar_faces_gmsh(const std::string& path, const SizeFunction& 
 
 namespace ila {
 
-SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size) {
+std::vector<SweptSolid> read_swept_solids(const std::string& path, const SizeFunction3& size) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": cannot open (no such file)");
   const auto read =
       reinterpret_cast<geometry::ReadSweptFn>(geometry::load(path, "ila_gmsh_read_swept"));
-  SweptSolid p;
+  std::vector<SweptSolid> p;
   std::string message;
   geometry::check_code(read(path.c_str(), &size, &p, &message), path, message);
   return p;
+}
+
+SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size) {
+  std::vector<SweptSolid> all = read_swept_solids(path, size);
+  if (all.size() != 1)
+    throw InputError(fmt::format("{}: has {} volumes; one solid is needed here", path, all.size()));
+  return std::move(all[0]);
 }
 
 }  // namespace ila

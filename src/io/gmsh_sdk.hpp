@@ -133,6 +133,17 @@ std::vector<CurveMesh> mesh_curves(const std::string& path, const std::vector<in
                                    const std::function<double(double, double, double)>& size,
                                    const PlaneFrame& frame, int dim);
 
+/// The boundaries of faces that share curves, discretised once per curve in `frame`'s plane
+/// coordinates (Gmsh's 1-D mesh with h in space, or the file's sizes), every face made even by a
+/// T-join (a curve split once more), each face chained into loops, made even per loop,
+/// interval-matched when a thin annulus, checked and oriented: one Domain2D per face, in order.
+/// `size` is h seen in the plane (parity and re-splits); faces keep the `names` of their curves.
+std::vector<Domain2D> discretise_faces(const std::string& path, const std::vector<int>& surfaces,
+                                       const SizeFunction& size,
+                                       const std::function<double(double, double, double)>& h,
+                                       const PlaneFrame& frame, int dim,
+                                       const std::map<int, std::string>& names);
+
 /// The physical group of each of the model's entities of dimension `dim` that is in one: geometric
 /// tag -> physical tag (of several groups, the lowest named one, else the lowest).
 std::map<int, int> physical_groups(int dim);

@@ -89,6 +89,15 @@ Torus(1) = {0, 0, 0, 3, 1};
 GEO
 # (tests/data/cad/flange-revolved.step is that flange, without its sizes, written by Gmsh's
 # OpenCASCADE as STEP.)
+# Several volumes extruded from one section: examples/composite-plate.geo's four faces (matrix in
+# two fragments, inclusion, strip) extruded by 2 (BooleanFragments' faces, OpenCASCADE volumes
+# sharing their side faces): the caps are meshed together, each volume swept, the hexes joined
+# conformingly (the written surface is the outer boundary; interface quads stay as elements).
+grep -v '^Physical' "$src/examples/composite-plate.geo" >composite-block.geo
+cat >>composite-block.geo <<'GEO'
+Extrude{0, 0, 2} { Surface{:}; }
+Physical Volume("block") = {1:4};
+GEO
 # The elbow's pipe at Gmsh's default sizes (no MeshSize): the thin annulus gets 18 and 12
 # segments, matched to 18 and mapped (it failed before the interval matching); its chords are
 # coarse, hence the volume's tolerance.
@@ -108,6 +117,7 @@ CASES=(
   "flange|$src/examples/flange.geo||-|0.002|0.9|110"
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
+  "composite-block|composite-block.geo||120|1e-9|0.7|5"
   "revolved-270|revolved-270.geo|--size 0.2|-|0.01|0.5|35"
 )
 for entry in "${CASES[@]}"; do
@@ -172,6 +182,9 @@ done
 for want in '"steel"' '"wall"' '"bottom"' '"top"'; do
   grep -q "$want" cylinder.msh || { echo "FAIL cylinder: physical name $want missing"; fail=1; }
 done
+grep -q '"block"' composite-block.msh || { echo "FAIL composite-block: physical name block missing"; fail=1; }
+grep -q "4 volumes extruded from one section" composite-block.txt ||
+  { echo "FAIL composite-block: not meshed as 4 volumes of one section"; fail=1; }
 for want in '"pipe"' '"wall"' '"inlet"' '"outlet"'; do
   grep -q "$want" pipe-elbow.msh || { echo "FAIL pipe-elbow: physical name $want missing"; fail=1; }
 done
@@ -243,7 +256,7 @@ GEO
 BAD=(
   "sphere.geo|not an extrusion or a revolution of a planar face"
   "on-axis.geo|touches the revolution axis"
-  "two-boxes.geo|has 2 volumes"
+  "two-boxes.geo|not extruded by one translation from one plane"
   "grooved.geo|not an extrusion"
   "flat.geo|has no volume"
 )
