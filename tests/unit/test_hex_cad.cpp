@@ -6,12 +6,15 @@
 // ILA_KEEP_REVOLVED=1 keeps the .geo files in the temp directory).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
@@ -94,5 +97,94 @@ TEST(CadSweep, RandomRevolvedProfilesAreFoundAndFilled) {
     const QualityReport q = check_mesh(r.mesh, {});
     EXPECT_TRUE(q.valid);
     EXPECT_NEAR(q.measure, s.cad_volume, 0.03 * s.cad_volume) << r.stats.strategy;
+  }
+}
+
+// Several volumes extruded from one section: a 10 x 6 plate fragmented by 1-3 random disks
+// (BooleanFragments), all faces extruded by 2 at once (OpenCASCADE volumes sharing side faces).
+// The volumes must be read as extrusions by one translation from one plane, with caps whose
+// shared curves match; their swept surfaces must each be filled by valid hexes, the volumes must
+// add up to 120, and every surface quad must be either on the outside (once) or an interface
+// met by exactly two volumes at the same points (so the joined mesh conforms). 4 trials;
+// ILA_FRAGMENTS3D_TRIALS=N runs N.
+TEST(CadSweep, RandomFragmentsExtrudedJoinConformingly) {
+  std::mt19937 rng(20261220);
+  std::uniform_real_distribution<double> u(0, 1);
+  const char* more = std::getenv("ILA_FRAGMENTS3D_TRIALS");  // more trials by hand
+  const int trials = more ? std::atoi(more) : 4;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int disks = 1 + int(u(rng) * 3);
+    std::string geo = "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {0, 0, 0, 10, 6};\n";
+    std::vector<std::array<double, 3>> placed;
+    while (int(placed.size()) < disks) {
+      const double r = 0.6 + u(rng), x = 0.3 + r + u(rng) * (9.4 - 2 * r),
+                   y = 0.3 + r + u(rng) * (5.4 - 2 * r);
+      bool clear = true;
+      for (const auto& [px, py, pr] : placed) {
+        const double dist = std::hypot(x - px, y - py);
+        clear &= std::fabs(dist - (r + pr)) > 0.3 && std::fabs(dist - std::fabs(r - pr)) > 0.3;
+      }
+      if (!clear) continue;
+      placed.push_back({x, y, r});
+      geo += "Disk(" + std::to_string(placed.size() + 1) + ") = {" + std::to_string(x) + ", " +
+             std::to_string(y) + ", 0, " + std::to_string(r) + "};\n";
+    }
+    geo += "BooleanFragments{ Surface{1}; Delete; }{ Surface{2:" + std::to_string(disks + 1) +
+           "}; Delete; }\nExtrude{0, 0, 2} { Surface{:}; }\n";
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("ila_fragments3d_" + std::to_string(trial) + ".geo");
+    std::ofstream(path) << geo;
+    SCOPED_TRACE(geo);
+    const double h = 0.4;
+    std::vector<SweptSolid> solids;
+    try {
+      solids = read_swept_solids(path.string(), [h](Vec3) { return h; });
+    } catch (const InputError& e) {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    std::filesystem::remove(path);
+    ASSERT_GE(solids.size(), 2u);
+    std::vector<Domain2D> caps;
+    std::vector<int> tags;
+    for (const SweptSolid& s : solids) {
+      EXPECT_FALSE(s.revolution);
+      EXPECT_NEAR(norm(s.sweep - solids[0].sweep), 0, 1e-9);
+      caps.push_back(s.cap);
+      tags.push_back(s.source_tag);
+    }
+    const QuadResult cap =
+        mesh_quad_faces(caps, tags, Fields::constant(h, {{-1, -1, 0}, {11, 7, 0}}, 2), {});
+    const std::vector<double> levels = sweep_levels(solids[0], {}, h);
+    double volume = 0;
+    std::map<std::vector<std::array<double, 3>>, std::vector<std::size_t>> seen;
+    for (std::size_t i = 0; i < solids.size(); ++i) {
+      Mesh mine = cap.mesh;
+      mine.quads.clear();
+      mine.quad_tags.clear();
+      for (std::size_t q = 0; q < cap.mesh.quads.size(); ++q)
+        if (cap.mesh.quad_tags[q] == solids[i].source_tag) {
+          mine.quads.push_back(cap.mesh.quads[q]);
+          mine.quad_tags.push_back(solids[i].source_tag);
+        }
+      const Mesh surface = swept_surface(mine, solids[i], levels);
+      for (const Quad& q : surface.quads) {
+        std::vector<std::array<double, 3>> key;
+        for (Index v : q)
+          key.push_back({surface.nodes[v].x, surface.nodes[v].y, surface.nodes[v].z});
+        std::sort(key.begin(), key.end());
+        seen[key].push_back(i);
+      }
+      HexOptions o;
+      o.source_tag = solids[i].source_tag;
+      const HexResult r = mesh_hex(surface, Fields::constant(h, {{-1, -1, -1}, {11, 7, 3}}, 3), o);
+      const QualityReport q = check_mesh(r.mesh, {});
+      EXPECT_TRUE(q.valid) << "volume " << solids[i].volume_tag;
+      volume += q.measure;
+    }
+    EXPECT_NEAR(volume, 120, 1e-6);
+    for (const auto& [key, who] : seen)
+      EXPECT_TRUE(who.size() == 1 || (who.size() == 2 && who[0] != who[1]))
+          << "a quad met " << who.size() << " times";
   }
 }
