@@ -156,24 +156,40 @@ Box swept_box(const SweptSolid& p) {
   return mesh_box(pts);
 }
 
-/// Nodes, quads and hexes of several meshes in one: nodes at exactly equal coordinates are one
-/// (the sweeps of one section place shared nodes by the same arithmetic). A quad met twice (an
+/// Nodes, quads and hexes of several meshes in one: nodes at equal coordinates (within 1e-9 of
+/// the model's size) are one. A quad met twice (an
 /// interface between volumes, once from each side) is kept once, as met first, or, with
 /// `drop_shared` (the closed surface of the whole), not at all.
 Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared = false) {
   Mesh out;
   out.kind = parts.empty() ? MeshKind::Surface : parts[0].kind;
-  std::map<std::array<double, 3>, Index> at;
+  // Nodes within 1e-9 of the model's size are one: stacked layers place their shared cap from
+  // either side by different sums (origin + x e1 + y e2 + 1 x sweep, and the next origin).
+  Mesh every;
+  for (const Mesh& m : parts) every.nodes.insert(every.nodes.end(), m.nodes.begin(), m.nodes.end());
+  const Box box = mesh_box(every);
+  const double eps = 1e-9 * std::max(1e-300, norm(box.hi - box.lo));
+  std::map<std::array<long long, 3>, std::vector<Index>> cells;
+  auto find_or_add = [&](Vec3 p) {
+    const std::array<long long, 3> c{std::llround(p.x / eps), std::llround(p.y / eps),
+                                     std::llround(p.z / eps)};
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (const Index q : it->second)
+            if (norm(out.nodes[q] - p) <= eps) return q;
+        }
+    cells[c].push_back(Index(out.nodes.size()));
+    out.nodes.push_back(p);
+    return Index(out.nodes.size() - 1);
+  };
   std::map<std::array<Index, 4>, int> uses;
   std::vector<std::pair<Quad, int>> quads;
   for (const Mesh& m : parts) {
     std::vector<Index> id(m.nodes.size());
-    for (std::size_t v = 0; v < m.nodes.size(); ++v) {
-      const auto [it, fresh] = at.emplace(
-          std::array<double, 3>{m.nodes[v].x, m.nodes[v].y, m.nodes[v].z}, Index(out.nodes.size()));
-      if (fresh) out.nodes.push_back(m.nodes[v]);
-      id[v] = it->second;
-    }
+    for (std::size_t v = 0; v < m.nodes.size(); ++v) id[v] = find_or_add(m.nodes[v]);
     for (std::size_t q = 0; q < m.quads.size(); ++q) {
       Quad g;
       for (int i = 0; i < 4; ++i) g[i] = id[m.quads[q][i]];
@@ -240,8 +256,10 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   cad.solids = read_swept_solids(a.surface, size3);
   const SweptSolid& solid = cad.solids[0];
   // All caps' loops in one domain: the fields' geometry (one cap: that cap).
+  // Stacked volumes (layers of one section) all take the first one's cap.
+  const bool stacked = solid.stacked;
   Domain2D all = solid.cap;
-  for (std::size_t i = 1; i < cad.solids.size(); ++i)
+  for (std::size_t i = 1; i < cad.solids.size() && !stacked; ++i)
     all.loops.insert(all.loops.end(), cad.solids[i].cap.loops.begin(),
                      cad.solids[i].cap.loops.end());
   // The cap's 2-D fields: the size in space seen through the plane frame (or, unset, the
@@ -272,7 +290,7 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
     qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
   QuadResult cap;
   try {
-    if (cad.solids.size() == 1) {
+    if (cad.solids.size() == 1 || stacked) {
       cap = mesh_quad(solid.cap, f2, qo);
     } else {
       std::vector<Domain2D> caps;
@@ -307,6 +325,12 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
     if (cad.solids.size() == 1) {
       surfaces.push_back(swept_surface(cap.mesh, s, levels));
       break;
+    }
+    if (stacked) {  // each layer through its own levels
+      const std::vector<double> mine = sweep_levels(s, size3, mean_seg);
+      if (&s != &solid) cad.layers += int(mine.size()) - 1;
+      surfaces.push_back(swept_surface(cap.mesh, s, mine));
+      continue;
     }
     Mesh mine = cap.mesh;  // this volume's cap quads (the boundary and interface segments stay)
     mine.quads.clear();

@@ -93,6 +93,8 @@ struct SweptSolid {
   std::map<std::pair<int, int>, std::string> names;  ///< (2, surface) / (3, volume) -> physical
                                                      ///< name, from the file's physical groups
   PhysicalGroups groups;  ///< the file's physical groups of surfaces (2) and volumes (3)
+  bool stacked = false;   ///< one of several volumes stacked along one sweep direction, each
+                          ///< with the same section (its cap), in its own lifted frame
   double cad_volume = 0;  ///< the solid's volume as the CAD kernel computes it (0: unknown)
   std::size_t faces = 0;  ///< number of faces of the solid (caps and sides)
 };

@@ -158,8 +158,10 @@ double angle_about(const Motion& m, Vec3 ref, Vec3 p) {
 /// curve of b is a curve of a moved; every other curve of the solid is a straight segment along
 /// d (translation) or an arc about the axis (rotation) from a's boundary to b's; every other face
 /// touches a.
-std::string sweep_mismatch(const FaceInfo& a, const FaceInfo& b, const Motion& m,
-                           const std::vector<FaceInfo>& faces, double tol) {
+/// Why cap b is not cap a moved by m curve by curve, or "": every curve of b, sampled, lies on
+/// a curve of a once moved back. `pairs` (when given) receives b's curve -> a's curve.
+std::string curves_moved(const FaceInfo& a, const FaceInfo& b, const Motion& m, double tol,
+                         std::map<int, int>* pairs = nullptr) {
   if (a.curves.size() != b.curves.size()) return "the caps have different numbers of curves";
   std::vector<bool> used(a.curves.size(), false);
   for (const int cb : b.curves) {
@@ -178,12 +180,21 @@ std::string sweep_mismatch(const FaceInfo& a, const FaceInfo& b, const Motion& m
           on = false;
           break;
         }
-      if (on) used[i] = found = true;
+      if (on) {
+        used[i] = found = true;
+        if (pairs) (*pairs)[cb] = a.curves[i];
+      }
     }
     if (!found)
       return fmt::format("curve {} of the cap {} is not a curve of the cap {} moved", cb, b.tag,
                          a.tag);
   }
+  return "";
+}
+
+std::string sweep_mismatch(const FaceInfo& a, const FaceInfo& b, const Motion& m,
+                           const std::vector<FaceInfo>& faces, double tol) {
+  if (std::string why = curves_moved(a, b, m, tol); !why.empty()) return why;
   const double along = dot(m.d, a.normal);
   const Vec3 ref = m.rotation ? unit(cross(a.normal, m.u)) : Vec3{};
   const Vec3 toward = m.rotation && dot(a.point - m.ap, ref) < 0 ? -1.0 * ref : ref;
@@ -282,7 +293,8 @@ std::optional<Motion> rotation_candidate(const FaceInfo& a, const FaceInfo& b,
 
 /// The sweep found in the open model: caps, frame, side faces; the cap not yet discretised.
 std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction3& size, int volume,
-                                     std::string& why, const SweptSolid* like = nullptr) {
+                                     std::string& why, const SweptSolid* like = nullptr,
+                                     bool stacked = false) {
   const auto [vlo, vhi] = entity_box(3, volume);
   const double diag = norm(vhi - vlo);
   const double tol = 1e-6 * diag + 1e-9;
@@ -290,6 +302,7 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
   for (const int f : boundary_tags(3, volume)) faces.push_back(face_info(f, tol));
   why = "it has no two planar faces that are translates or rotations of each other";
   int best_curves = -1;
+  std::map<int, int> best_to_like;  // stacked: source cap curve -> like's cap curve
   SweptSolid best;
   for (std::size_t i = 0; i < faces.size(); ++i)
     for (std::size_t j = i + 1; j < faces.size(); ++j) {
@@ -301,12 +314,28 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
       const Vec3 d = 0.5 * (b.lo + b.hi) - 0.5 * (a.lo + a.hi);
       // Another volume of the same section (`like`): only its translation, from its plane.
       int sense = 0;  // like: +1 when a -> b runs along like's sweep, -1 against it
-      if (like) {
+      // Stacked on it (`stacked`): along its sweep's direction, from a translate of its cap.
+      std::map<int, int> to_like;  // stacked: this volume's cap curve -> like's cap curve
+      Vec3 lift;                   // stacked: translation from like's source cap to ours
+      if (like && !stacked) {
         if (norm(d - like->sweep) <= 10 * tol) sense = 1;
         if (norm(d + like->sweep) <= 10 * tol) sense = -1;
         const Vec3 n = cross(like->e1, like->e2);
         const FaceInfo& from = sense > 0 ? a : b;
         if (sense == 0 || std::fabs(dot(from.point - like->origin, n)) > 10 * tol) continue;
+      } else if (like) {
+        const Vec3 n = cross(like->e1, like->e2);
+        const double along = dot(d, n);
+        if (norm(d - along * n) > 10 * tol || std::fabs(along) <= tol) continue;
+        sense = along > 0 ? 1 : -1;
+        const FaceInfo& from = sense > 0 ? a : b;
+        const FaceInfo base = face_info(like->source_tag, tol);
+        lift = 0.5 * (from.lo + from.hi) - 0.5 * (base.lo + base.hi);
+        Motion up;
+        up.d = lift;
+        if (norm(lift - dot(lift, n) * n) > 10 * tol ||
+            !curves_moved(base, from, up, tol, &to_like).empty())
+          continue;
       }
       if (parallel && norm((b.hi - b.lo) - (a.hi - a.lo)) <= 10 * tol &&
           std::fabs(dot(d, a.normal)) > tol) {
@@ -341,6 +370,10 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
       const FaceInfo& src = flip ? b : a;
       const FaceInfo& dst = flip ? a : b;
       SweptSolid p;
+      if (like && stacked) {
+        p.stacked = true;
+        best_to_like = to_like;
+      }
       p.revolution = m.rotation;
       Vec3 motion;  // direction the source cap leaves in
       if (m.rotation) {
@@ -357,6 +390,11 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
       p.e1 = unit(axis - dot(axis, n) * n);
       p.e2 = cross(n, p.e1);
       p.origin = dot(src.point, n) * n;
+      if (like && stacked) {  // like's frame, lifted: the caps share plane coordinates
+        p.e1 = like->e1;
+        p.e2 = like->e2;
+        p.origin = like->origin + dot(lift, n) * n;
+      }
       p.cap_center = 0.5 * (src.lo + src.hi);
       p.source_tag = src.tag;
       p.target_tag = dst.tag;
@@ -379,6 +417,12 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
     if (!best.side_of_curve.count(c))
       throw InputError(
           fmt::format("{}: curve {} of the cap {} borders no side face", path, c, best.source_tag));
+  }
+  // Stacked: the cap is meshed as like's, whose curve tags the segments carry.
+  if (best.stacked) {
+    std::map<int, int> by_like;
+    for (const auto& [c, f] : best.side_of_curve) by_like[best_to_like.at(c)] = f;
+    best.side_of_curve = std::move(by_like);
   }
   // A revolved cap must keep off the axis: where it touches it, the sweep's hexes would be
   // degenerate (wedges with an edge of length 0).
@@ -422,6 +466,44 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
 }
 
 /// Everything of read_swept_solid under one session.
+/// Volumes stacked along one sweep direction, each an extrusion of the same section (layers of a
+/// laminate): the reference's cap is discretised once and every volume takes it, in its own
+/// lifted frame, so that the caps between layers are the same quads. Their extents along the
+/// sweep must not overlap.
+std::vector<SweptSolid> stacked_volumes(const std::string& path, const SizeFunction3& size,
+                                        std::vector<SweptSolid> solids, std::size_t ref,
+                                        double tol) {
+  SweptSolid& r = solids[ref];
+  r.stacked = true;
+  const Vec3 n = cross(r.e1, r.e2);
+  std::vector<std::pair<double, double>> spans;
+  for (const SweptSolid& s : solids) {
+    const double t = dot(s.origin - r.origin, n);
+    spans.emplace_back(t, t + dot(s.sweep, n));
+  }
+  std::sort(spans.begin(), spans.end());
+  for (std::size_t i = 0; i + 1 < spans.size(); ++i)
+    if (spans[i].second > spans[i + 1].first + 10 * tol)
+      throw InputError(fmt::format("{}: stacked volumes overlap along the sweep", path));
+  PlaneFrame frame;
+  frame.origin = r.origin;
+  frame.e1 = r.e1;
+  frame.e2 = r.e2;
+  SizeFunction size2;
+  if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
+  const Domain2D cap = discretise_faces(path, {r.source_tag}, size2, h, frame, 3, {})[0];
+  for (SweptSolid& s : solids) {
+    s.cap = cap;
+    for (const int dim : {2, 3}) {
+      for (const auto& [e, name] : physical_names(dim)) s.names.emplace(std::pair{dim, e}, name);
+      for (const auto& [e, ptag] : physical_groups(dim)) s.groups[{dim, e}] = ptag;
+    }
+  }
+  return solids;
+}
+
 /// Several volumes, each an extrusion by one translation with its source cap in one plane
 /// (multi-material extruded parts, blocks side by side): their caps are discretised together, so
 /// that a curve two caps share is split once and the side faces between volumes match.
@@ -444,22 +526,36 @@ std::vector<SweptSolid> extruded_volumes(const std::string& path, const SizeFunc
     solids.push_back(std::move(*s));
   }
   const SweptSolid reference = solids[ref];
+  int stacked = -1;  // 0: side by side, 1: stacked along the sweep (each volume the same)
   for (std::size_t i = 0; i < solids.size(); ++i) {
     if (i == ref) continue;
     std::string why;
-    std::optional<SweptSolid> s = find_sweep(path, size, solids[i].volume_tag, why, &reference);
+    std::optional<SweptSolid> s;
+    if (stacked != 1) s = find_sweep(path, size, solids[i].volume_tag, why, &reference);
+    if (!s && stacked != 0) s = find_sweep(path, size, solids[i].volume_tag, why, &reference, true);
+    if (s) {
+      const int mode = s->stacked ? 1 : 0;
+      if (stacked >= 0 && mode != stacked)
+        throw InputError(fmt::format(
+            "{}: volumes side by side and stacked along the sweep in one file (volume {}); ila "
+            "hex meshes one of the two arrangements",
+            path, solids[i].volume_tag));
+      stacked = mode;
+    }
     if (!s)
       throw InputError(fmt::format(
           "{}: volumes {} and {} are not extruded by one translation from one plane (volume {} "
-          "has no caps moved by ({:g}, {:g}, {:g})); ila hex meshes several volumes only as one "
-          "planar section extruded once",
+          "has no caps moved by ({:g}, {:g}, {:g}), nor its section moved along it); ila hex "
+          "meshes several volumes as one planar section extruded once, or as layers of one "
+          "section stacked along one direction",
           path, reference.volume_tag, solids[i].volume_tag, solids[i].volume_tag, reference.sweep.x,
           reference.sweep.y, reference.sweep.z));
     solids[i] = std::move(*s);
   }
-  const SweptSolid& s0 = solids[ref];
   const auto [mlo, mhi] = entity_box(-1, -1);
   const double tol = 1e-6 * norm(mhi - mlo) + 1e-9;
+  if (stacked == 1) return stacked_volumes(path, size, std::move(solids), ref, tol);
+  const SweptSolid& s0 = solids[ref];
   for (const SweptSolid& s : solids)
     if (norm(s.sweep - s0.sweep) > 10 * tol || norm(s.origin - s0.origin) > 10 * tol ||
         norm(s.e1 - s0.e1) > 1e-9 || norm(s.e2 - s0.e2) > 1e-9)

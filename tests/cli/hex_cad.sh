@@ -98,6 +98,27 @@ cat >>composite-block.geo <<'GEO'
 Extrude{0, 0, 2} { Surface{:}; }
 Physical Volume("block") = {1:4};
 GEO
+# Volumes stacked along one sweep (a laminate: skins 0.5 and 0.3 on a core 1.0 thick, one section
+# with a hole, each layer extruded from the one below): the section is meshed once and every
+# layer swept through its own levels; the caps between layers are shared quads.
+cat >laminate.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {0, 0, 0, 4, 3};
+Disk(2) = {2, 1.5, 0, 0.6};
+BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
+a[] = Extrude{0, 0, 0.5} { Surface{1}; };
+b[] = Extrude{0, 0, 1} { Surface{a[0]}; };
+c[] = Extrude{0, 0, 0.3} { Surface{b[0]}; };
+Physical Volume("core") = {b[1]};
+Physical Volume("skins") = {a[1], c[1]};
+GEO
+# Two separate boxes (refused before 2026-12-19: "has 2 volumes"): the same section, one behind
+# the other along x, so meshed as a stack with a gap.
+cat >two-boxes.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 1, 1, 1};
+Box(2) = {2, 0, 0, 1, 1, 1};
+GEO
 # The elbow's pipe at Gmsh's default sizes (no MeshSize): the thin annulus gets 18 and 12
 # segments, matched to 18 and mapped (it failed before the interval matching); its chords are
 # coarse, hence the volume's tolerance.
@@ -118,6 +139,8 @@ CASES=(
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "composite-block|composite-block.geo||120|1e-9|0.7|5"
+  "laminate|laminate.geo|--size 0.2|19.564248|0.005|0.75|10"
+  "two-boxes|two-boxes.geo|--size 0.25|2|1e-9|0.99|8"
   "revolved-270|revolved-270.geo|--size 0.2|-|0.01|0.5|35"
 )
 for entry in "${CASES[@]}"; do
@@ -183,6 +206,9 @@ for want in '"steel"' '"wall"' '"bottom"' '"top"'; do
   grep -q "$want" cylinder.msh || { echo "FAIL cylinder: physical name $want missing"; fail=1; }
 done
 grep -q '"block"' composite-block.msh || { echo "FAIL composite-block: physical name block missing"; fail=1; }
+for want in '"core"' '"skins"'; do
+  grep -q "$want" laminate.msh || { echo "FAIL laminate: physical name $want missing"; fail=1; }
+done
 grep -q "4 volumes extruded from one section" composite-block.txt ||
   { echo "FAIL composite-block: not meshed as 4 volumes of one section"; fail=1; }
 for want in '"pipe"' '"wall"' '"inlet"' '"outlet"'; do
@@ -229,10 +255,10 @@ cat >sphere.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Sphere(1) = {0, 0, 0, 1};
 GEO
-cat >two-boxes.geo <<'GEO'
+cat >box-and-cylinder.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 1, 1, 1};
-Box(2) = {2, 0, 0, 1, 1, 1};
+Cylinder(2) = {3, 0, 0, 0, 1, 0, 0.5};
 GEO
 cat >grooved.geo <<'GEO'
 SetFactory("OpenCASCADE");
@@ -256,7 +282,7 @@ GEO
 BAD=(
   "sphere.geo|not an extrusion or a revolution of a planar face"
   "on-axis.geo|touches the revolution axis"
-  "two-boxes.geo|not extruded by one translation from one plane"
+  "box-and-cylinder.geo|not extruded by one translation from one plane"
   "grooved.geo|not an extrusion"
   "flat.geo|has no volume"
 )
