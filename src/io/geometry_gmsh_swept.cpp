@@ -466,6 +466,29 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
 }
 
 /// Everything of read_swept_solid under one session.
+/// The boundaries of source caps discretised together in the plane frame of `s` (the size in
+/// space seen in that plane, or the file's own sizes): a curve two caps share is split once.
+std::vector<Domain2D> discretise_caps(const std::string& path, const SizeFunction3& size,
+                                      const SweptSolid& s, const std::vector<int>& caps) {
+  PlaneFrame frame;
+  frame.origin = s.origin;
+  frame.e1 = s.e1;
+  frame.e2 = s.e2;
+  SizeFunction size2;
+  if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
+  std::function<double(double, double, double)> h;
+  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
+  return discretise_faces(path, caps, size2, h, frame, 3, {});
+}
+
+/// The file's physical names and groups of surfaces and volumes, onto s.
+void add_physical(SweptSolid& s) {
+  for (const int dim : {2, 3}) {
+    for (const auto& [e, name] : physical_names(dim)) s.names.emplace(std::pair{dim, e}, name);
+    for (const auto& [e, ptag] : physical_groups(dim)) s.groups[{dim, e}] = ptag;
+  }
+}
+
 /// Volumes stacked along one sweep direction, each an extrusion of the same section (layers of a
 /// laminate): the reference's cap is discretised once and every volume takes it, in its own
 /// lifted frame, so that the caps between layers are the same quads. Their extents along the
@@ -485,21 +508,10 @@ std::vector<SweptSolid> stacked_volumes(const std::string& path, const SizeFunct
   for (std::size_t i = 0; i + 1 < spans.size(); ++i)
     if (spans[i].second > spans[i + 1].first + 10 * tol)
       throw InputError(fmt::format("{}: stacked volumes overlap along the sweep", path));
-  PlaneFrame frame;
-  frame.origin = r.origin;
-  frame.e1 = r.e1;
-  frame.e2 = r.e2;
-  SizeFunction size2;
-  if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
-  std::function<double(double, double, double)> h;
-  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
-  const Domain2D cap = discretise_faces(path, {r.source_tag}, size2, h, frame, 3, {})[0];
+  const Domain2D cap = discretise_caps(path, size, r, {r.source_tag})[0];
   for (SweptSolid& s : solids) {
     s.cap = cap;
-    for (const int dim : {2, 3}) {
-      for (const auto& [e, name] : physical_names(dim)) s.names.emplace(std::pair{dim, e}, name);
-      for (const auto& [e, ptag] : physical_groups(dim)) s.groups[{dim, e}] = ptag;
-    }
+    add_physical(s);
   }
   return solids;
 }
@@ -565,24 +577,12 @@ std::vector<SweptSolid> extruded_volumes(const std::string& path, const SizeFunc
           "one planar section extruded once",
           path, s0.volume_tag, s.volume_tag, s0.sweep.x, s0.sweep.y, s0.sweep.z, s.sweep.x,
           s.sweep.y, s.sweep.z));
-  PlaneFrame frame;
-  frame.origin = s0.origin;
-  frame.e1 = s0.e1;
-  frame.e2 = s0.e2;
-  SizeFunction size2;
-  if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
-  std::function<double(double, double, double)> h;
-  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
   std::vector<int> caps;
   for (const SweptSolid& s : solids) caps.push_back(s.source_tag);
-  std::vector<Domain2D> sections = discretise_faces(path, caps, size2, h, frame, 3, {});
+  std::vector<Domain2D> sections = discretise_caps(path, size, s0, caps);
   for (std::size_t i = 0; i < solids.size(); ++i) {
     solids[i].cap = std::move(sections[i]);
-    for (const int dim : {2, 3}) {
-      for (const auto& [e, name] : physical_names(dim))
-        solids[i].names.emplace(std::pair{dim, e}, name);
-      for (const auto& [e, ptag] : physical_groups(dim)) solids[i].groups[{dim, e}] = ptag;
-    }
+    add_physical(solids[i]);
   }
   return solids;
 }
@@ -613,34 +613,12 @@ std::vector<SweptSolid> read_swept_in_session(const std::string& path, const Siz
                       "as a full revolution: {}); ila hex reads such CAD solids, otherwise give "
                       "it the solid's closed quad surface",
                       path, why, ring_why));
-    SweptSolid& r = *ring;
-    for (const int dim : {2, 3})
-      for (const auto& [e, name] : physical_names(dim)) r.names.emplace(std::pair{dim, e}, name);
-    for (const int dim : {2, 3})
-      for (const auto& [e, ptag] : physical_groups(dim)) r.groups[{dim, e}] = ptag;
-    return {std::move(r)};
+    add_physical(*ring);
+    return {std::move(*ring)};
   }
   SweptSolid p = std::move(*found);
-  PlaneFrame frame;
-  frame.origin = p.origin;
-  frame.e1 = p.e1;
-  frame.e2 = p.e2;
-  const std::vector<int> curve_tags = boundary_tags(2, p.source_tag);
-  SizeFunction size2;
-  if (size) size2 = [&size, frame](Vec2 q) { return size(frame.to_space(q)); };
-  if (size) check_size_budget(curve_tags, size2, path, frame);
-  std::function<double(double, double, double)> h;
-  if (size) h = [&size](double x, double y, double z) { return size({x, y, z}); };
-  const std::vector<CurveMesh> curves = mesh_curves(path, curve_tags, h, frame, 3);
-  if (curves.empty()) throw InputError(path + ": the cap has no meshed boundary curve");
-  for (const int dim : {2, 3})
-    for (const auto& [e, name] : physical_names(dim)) p.names.emplace(std::pair{dim, e}, name);
-  for (const int dim : {2, 3})
-    for (const auto& [e, ptag] : physical_groups(dim)) p.groups[{dim, e}] = ptag;
-  PieceLoops loops = chain_loops(curves, size2, path);
-  const CurveSize target = [&](Vec2 q, int) { return size2 ? size2(q) : 0.0; };
-  p.cap = assemble(std::move(loops), target, {}, path);
-  check_and_orient(p.cap.loops, path, "curve", true);
+  p.cap = std::move(discretise_caps(path, size, p, {p.source_tag})[0]);
+  add_physical(p);
   return {std::move(p)};
 }
 
