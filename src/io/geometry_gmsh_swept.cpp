@@ -163,23 +163,30 @@ double angle_about(const Motion& m, Vec3 ref, Vec3 p) {
 std::string curves_moved(const FaceInfo& a, const FaceInfo& b, const Motion& m, double tol,
                          std::map<int, int>* pairs = nullptr) {
   if (a.curves.size() != b.curves.size()) return "the caps have different numbers of curves";
+  // Candidates by their end points, then sample by sample on the true curve.
+  std::vector<std::pair<Vec3, Vec3>> ends(a.curves.size());
+  for (std::size_t i = 0; i < a.curves.size(); ++i) {
+    const std::vector<Vec3> e = sample_curve(a.curves[i], 1);
+    if (e.size() == 2) ends[i] = {e[0], e[1]};
+  }
   std::vector<bool> used(a.curves.size(), false);
   for (const int cb : b.curves) {
-    const auto [blo, bhi] = entity_box(1, cb);
     const std::vector<Vec3> s = sample_curve(cb, 12);
+    if (s.empty()) return fmt::format("curve {} has no parametrisation", cb);
+    const Vec3 p = m.back(s.front()), q = m.back(s.back());
     bool found = false;
     for (std::size_t i = 0; i < a.curves.size() && !found; ++i) {
       if (used[i]) continue;
-      if (!m.rotation) {
-        const auto [alo, ahi] = entity_box(1, a.curves[i]);
-        if (norm(blo - m.d - alo) > 10 * tol || norm(bhi - m.d - ahi) > 10 * tol) continue;
-      }
+      const auto [e0, e1] = ends[i];
+      const bool same = norm(p - e0) <= 10 * tol && norm(q - e1) <= 10 * tol;
+      const bool reversed = norm(p - e1) <= 10 * tol && norm(q - e0) <= 10 * tol;
+      if (!same && !reversed) continue;
+      // The interior samples only: the ends are matched above, and the kernel's projection of
+      // an end of a trimmed circle whose range ends at 2 pi can wrap to the other end (a
+      // fragment's arc was "2.6 away" from its own end point).
       bool on = true;
-      for (const Vec3& p : s)
-        if (distance_to_curve(a.curves[i], m.back(p)) > tol) {
-          on = false;
-          break;
-        }
+      for (std::size_t k = 1; k + 1 < s.size() && on; ++k)
+        on = distance_to_curve(a.curves[i], m.back(s[k])) <= tol;
       if (on) {
         used[i] = found = true;
         if (pairs) (*pairs)[cb] = a.curves[i];
@@ -454,7 +461,10 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
       const Vec3 q = Vec3{cx, cy, cz} - best.axis_point;
       length = best.angle * norm(q - dot(q, best.axis) * best.axis);
     }
-    if (std::fabs(vol - area * length) > 1e-6 * std::fabs(vol))
+    // The kernel integrates a revolved solid's volume numerically (a relative 2.5e-6 off was
+    // seen on a random profile revolved by 300 degrees): 1e-4 there, 1e-6 for extrusions.
+    const double within = best.revolution ? 1e-4 : 1e-6;
+    if (std::fabs(vol - area * length) > within * std::fabs(vol))
       throw InputError(fmt::format(
           "{}: the solid is not {} of its face {}: its volume {:g} is not the face's area {:g} "
           "times {} {:g}",
