@@ -1,6 +1,9 @@
 // Domains made in code for the 2-D mesher tests: polygons split into segments of about h.
 #pragma once
+#include <array>
 #include <cmath>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "ila/domain.hpp"
@@ -80,6 +83,32 @@ inline Domain2D star_with_holes(const std::vector<int>& radii, int holes, double
     d.loops.push_back(circle_loop(c, 1.2, 12, true, 100 + k));
   }
   return d;
+}
+
+/// An OpenCASCADE .geo of a 10 x 6 plate fragmented by 1..max_disks random disks of radius
+/// r0..r0 + 1 (BooleanFragments; the disks may overlap each other and make more faces). Circles
+/// cross or miss each other clearly: a near-tangency (a gap of 0.005) pinches a face to a width
+/// no element of the size can take. Draws from `rng` in a fixed order (count, then each disk).
+inline std::string fragment_plate_geo(std::mt19937& rng, int max_disks, double r0) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const int disks = 1 + int(u(rng) * max_disks);
+  std::string geo = "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {0, 0, 0, 10, 6};\n";
+  std::vector<std::array<double, 3>> placed;
+  while (int(placed.size()) < disks) {
+    const double r = r0 + u(rng), x = 0.3 + r + u(rng) * (9.4 - 2 * r),
+                 y = 0.3 + r + u(rng) * (5.4 - 2 * r);
+    bool clear = true;
+    for (const auto& [px, py, pr] : placed) {
+      const double dist = std::hypot(x - px, y - py);
+      clear &= std::fabs(dist - (r + pr)) > 0.3 && std::fabs(dist - std::fabs(r - pr)) > 0.3;
+    }
+    if (!clear) continue;
+    placed.push_back({x, y, r});
+    geo += "Disk(" + std::to_string(placed.size() + 1) + ") = {" + std::to_string(x) + ", " +
+           std::to_string(y) + ", 0, " + std::to_string(r) + "};\n";
+  }
+  return geo + "BooleanFragments{ Surface{1}; Delete; }{ Surface{2:" + std::to_string(disks + 1) +
+         "}; Delete; }\n";
 }
 
 }  // namespace ila::shapes

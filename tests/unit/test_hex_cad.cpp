@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "domains.hpp"
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
 #include "ila/hex.hpp"
@@ -109,28 +110,11 @@ TEST(CadSweep, RandomRevolvedProfilesAreFoundAndFilled) {
 // ILA_FRAGMENTS3D_TRIALS=N runs N.
 TEST(CadSweep, RandomFragmentsExtrudedJoinConformingly) {
   std::mt19937 rng(20261220);
-  std::uniform_real_distribution<double> u(0, 1);
   const char* more = std::getenv("ILA_FRAGMENTS3D_TRIALS");  // more trials by hand
   const int trials = more ? std::atoi(more) : 4;
   for (int trial = 0; trial < trials; ++trial) {
-    const int disks = 1 + int(u(rng) * 3);
-    std::string geo = "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {0, 0, 0, 10, 6};\n";
-    std::vector<std::array<double, 3>> placed;
-    while (int(placed.size()) < disks) {
-      const double r = 0.6 + u(rng), x = 0.3 + r + u(rng) * (9.4 - 2 * r),
-                   y = 0.3 + r + u(rng) * (5.4 - 2 * r);
-      bool clear = true;
-      for (const auto& [px, py, pr] : placed) {
-        const double dist = std::hypot(x - px, y - py);
-        clear &= std::fabs(dist - (r + pr)) > 0.3 && std::fabs(dist - std::fabs(r - pr)) > 0.3;
-      }
-      if (!clear) continue;
-      placed.push_back({x, y, r});
-      geo += "Disk(" + std::to_string(placed.size() + 1) + ") = {" + std::to_string(x) + ", " +
-             std::to_string(y) + ", 0, " + std::to_string(r) + "};\n";
-    }
-    geo += "BooleanFragments{ Surface{1}; Delete; }{ Surface{2:" + std::to_string(disks + 1) +
-           "}; Delete; }\nExtrude{0, 0, 2} { Surface{:}; }\n";
+    const std::string geo =
+        shapes::fragment_plate_geo(rng, 3, 0.6) + "Extrude{0, 0, 2} { Surface{:}; }\n";
     const auto path = std::filesystem::temp_directory_path() /
                       ("ila_fragments3d_" + std::to_string(trial) + ".geo");
     std::ofstream(path) << geo;

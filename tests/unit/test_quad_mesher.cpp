@@ -126,26 +126,7 @@ TEST(QuadMesher, RandomFragmentsJoinConformingly) {
   std::mt19937 rng(20261219);
   std::uniform_real_distribution<double> u(0, 1);
   for (int trial = 0; trial < 8; ++trial) {
-    const int disks = 1 + int(u(rng) * 4);
-    std::string geo = "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {0, 0, 0, 10, 6};\n";
-    // Circles that cross or miss each other clearly: a near-tangency (a gap of 0.005) pinches a
-    // face to a width no element of the size can take.
-    std::vector<std::array<double, 3>> placed;
-    while (int(placed.size()) < disks) {
-      const double r = 0.5 + u(rng), x = 0.3 + r + u(rng) * (9.4 - 2 * r),
-                   y = 0.3 + r + u(rng) * (5.4 - 2 * r);
-      bool clear = true;
-      for (const auto& [px, py, pr] : placed) {
-        const double dist = std::hypot(x - px, y - py);
-        clear &= std::fabs(dist - (r + pr)) > 0.3 && std::fabs(dist - std::fabs(r - pr)) > 0.3;
-      }
-      if (!clear) continue;
-      placed.push_back({x, y, r});
-      geo += "Disk(" + std::to_string(placed.size() + 1) + ") = {" + std::to_string(x) + ", " +
-             std::to_string(y) + ", 0, " + std::to_string(r) + "};\n";
-    }
-    geo += "BooleanFragments{ Surface{1}; Delete; }{ Surface{2:" + std::to_string(disks + 1) +
-           "}; Delete; }\n";
+    const std::string geo = shapes::fragment_plate_geo(rng, 4, 0.5);
     const double h = 0.3 + 0.3 * u(rng);
     const auto path = std::filesystem::temp_directory_path() /
                       ("ila_fragments_" + std::to_string(trial) + ".geo");
