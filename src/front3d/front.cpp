@@ -15,14 +15,17 @@ namespace {
 /// the angle between the outward normals when g bends towards the inside (convex edge), 180 plus
 /// it when g bends outwards (re-entrant edge).
 double dihedral_angle(const Front& fr, Index f, Index g) {
-  const Vec3 n1 = fr.normal[f], n2 = fr.normal[g];
-  const double c = std::clamp(dot(n1, n2), -1.0, 1.0);
-  const double between = std::acos(c) * 180.0 / M_PI;
-  const bool convex = dot(n1, fr.centroid[g] - fr.centroid[f]) <= 0;
-  return convex ? 180.0 - between : 180.0 + between;
+  return dihedral_between(fr.normal[f], fr.centroid[f], fr.normal[g], fr.centroid[g]);
 }
 
 }  // namespace
+
+double dihedral_between(Vec3 n1, Vec3 c1, Vec3 n2, Vec3 c2) {
+  const double c = std::clamp(dot(n1, n2), -1.0, 1.0);
+  const double between = std::acos(c) * 180.0 / M_PI;
+  const bool convex = dot(n1, c2 - c1) <= 0;
+  return convex ? 180.0 - between : 180.0 + between;
+}
 
 Front build_front(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads) {
   Front fr;

@@ -45,6 +45,11 @@ struct Front {
   Category category(Index f, int i) const { return categorise(dihedral[f][i]); }
 };
 
+/// Interior dihedral angle (degrees) between two front faces across their common edge, from
+/// their unit outward normals and centroids: 180 minus the angle between the normals when the
+/// second bends towards the inside (convex edge), 180 plus it when it bends outwards.
+double dihedral_between(Vec3 n1, Vec3 c1, Vec3 n2, Vec3 c2);
+
 /// Build the front of quads over nodes (adjacency through shared undirected edges).
 Front build_front(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads);
 

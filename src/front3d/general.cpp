@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "front3d/advance3d.hpp"
 #include "front3d/front.hpp"
 #include "front3d/smooth3d.hpp"
 #include "ila/quality.hpp"
@@ -20,7 +21,7 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
   std::vector<Hex> hexes;
   std::vector<int> layer_of;
   std::vector<Vec3> lock;  // per node: the height direction of a first-layer node, else 0
-  std::string last_cube_reason, layer_reason, core_reason;
+  std::string last_cube_reason, layer_reason, core_reason, element_reason;
   int layers = 0;
   for (int l = 0; l <= o.max_layers; ++l) {
     std::string why;
@@ -91,15 +92,57 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
     front = std::move(lr.front);
   }
   if (best.ok) return best;
+  // No logical cube: the element-by-element front (advance3d.hpp) on the front the layers left,
+  // then on the input itself (the layers may have made the front harder to close).
+  if (o.element_front) {
+    std::vector<std::pair<int, std::vector<Quad>>> starts;
+    starts.emplace_back(layers, front);
+    if (layers > 0) starts.emplace_back(0, faces);
+    for (const auto& [l, start] : starts) {
+      GeneralResult r;
+      r.nodes = l == layers ? x : nodes;
+      const std::size_t layer_hexes = l == layers ? hexes.size() : 0;
+      r.hexes.assign(hexes.begin(), hexes.begin() + std::ptrdiff_t(layer_hexes));
+      r.hex_layer.assign(layer_of.begin(), layer_of.begin() + std::ptrdiff_t(layer_hexes));
+      AdvanceResult a = advance_front(r.nodes, start, fields, o.advance);
+      if (!a.ok) {
+        element_reason = fmt::format("; {}", a.reason);
+        continue;
+      }
+      r.hexes.insert(r.hexes.end(), a.hexes.begin(), a.hexes.end());
+      r.hex_layer.insert(r.hex_layer.end(), a.hexes.size(), l);
+      if (o.optimise) {
+        const std::vector<Vec3> none;
+        const std::vector<Vec3>& lk = o.keep_layer_heights && l >= 2 ? lock : none;
+        relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser.laplacian_passes,
+                        o.optimiser.laplacian_floor, lk);
+        r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
+      }
+      r.min_sj = worst_of(r.nodes, r.hexes);
+      r.layers = l;
+      r.core = a.core;
+      r.ok = r.min_sj > 0;
+      r.strategy = fmt::format(
+          "{}element-by-element front ({} hexes{}){}",
+          l == 0 ? std::string() : fmt::format("{} inward ILA layer{} + ", l, l > 1 ? "s" : ""),
+          a.element_hexes, a.undone > 0 ? fmt::format(", {} taken back", a.undone) : "",
+          a.core == std::array<int, 3>{}
+              ? std::string()
+              : fmt::format(" + mapped core {}x{}x{}", a.core[0], a.core[1], a.core[2]));
+      if (r.ok) return r;
+      element_reason =
+          fmt::format("; the element-by-element front folds (scaled Jacobian {:.3g})", r.min_sj);
+    }
+  }
   best = GeneralResult{};
   best.reason =
       last_cube_reason.empty()
-          ? fmt::format("general 3-D front: {}", core_reason.substr(2))
+          ? fmt::format("general 3-D front: {}{}", core_reason.substr(2), element_reason)
           : fmt::format(
                 "general 3-D front: after {} inward layer{} the front ({} faces) is not a "
-                "logical cube ({}){}{}",
+                "logical cube ({}){}{}{}",
                 layers, layers == 1 ? "" : "s", front.size(), last_cube_reason, layer_reason,
-                core_reason);
+                core_reason, element_reason);
   best.nodes = std::move(x);  // what was left, for --dump-on-failure
   best.hexes = std::move(hexes);
   best.hex_layer = std::move(layer_of);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "front3d/advance3d.hpp"
 #include "front3d/layer3d.hpp"
 #include "front3d/mapped.hpp"
 #include "front3d/smooth3d.hpp"
@@ -27,6 +28,10 @@ struct GeneralOptions {
   /// (2b): "priority is given to this information near the boundary"); inner layers relax.
   bool keep_layer_heights = true;
   OptimiseOptions optimiser;  ///< its parameters
+  /// When no number of layers gives a logical cube, run the element-by-element front
+  /// (advance3d.hpp) on what the layers left, then on the input.
+  bool element_front = true;
+  AdvanceOptions advance;  ///< its parameters
 };
 
 /// What the general front made (or why it could not finish).

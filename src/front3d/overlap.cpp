@@ -376,6 +376,36 @@ void FrontGuard::add_hex(const Hex& h) {
   }
 }
 
+void FrontGuard::remove_hex(const Hex& h) {
+  for (int f = 0; f < 6; ++f) {
+    const auto it = by_key_.find(face_key(h, f));
+    if (it != by_key_.end()) {
+      remove_face(it->second);
+      continue;
+    }
+    // A face the hex closed: it was on the front seen from outside the hex.
+    add_face({h[kHexFaces[f][0]], h[kHexFaces[f][1]], h[kHexFaces[f][2]], h[kHexFaces[f][3]]});
+  }
+}
+
+void FrontGuard::node_moved(Index v) {
+  for (std::size_t s = 0; s < slot_.size(); ++s) {
+    if (!alive_[s] || std::find(slot_[s].begin(), slot_[s].end(), v) == slot_[s].end()) continue;
+    Vec3 lo = nodes_[slot_[s][0]], hi = lo;
+    for (Index u : slot_[s]) {
+      lo = min3(lo, nodes_[u]);
+      hi = max3(hi, nodes_[u]);
+    }
+    box_[s] = {lo, hi};
+    face_grid_.remove(std::int32_t(s));
+    face_grid_.insert(std::int32_t(s), lo, hi);
+  }
+  if (uses_.count(v)) {
+    node_grid_.remove(std::int32_t(v));
+    node_grid_.insert(std::int32_t(v), nodes_[v], nodes_[v]);
+  }
+}
+
 std::vector<Quad> FrontGuard::faces() const {
   std::vector<Quad> out;
   for (std::size_t s = 0; s < slot_.size(); ++s)

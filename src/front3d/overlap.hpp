@@ -70,6 +70,13 @@ class FrontGuard {
   /// Make hex h (over `nodes`): its faces on the front leave it, the others join it.
   void add_hex(const Hex& h);
 
+  /// Take back hex h, the last one made among those touching its faces: the faces it closed
+  /// return (with their old orientation), the ones it opened leave.
+  void remove_hex(const Hex& h);
+
+  /// Node v of the front has moved: the boxes of its faces and its cell are brought up to date.
+  void node_moved(Index v);
+
   /// The faces on the front now, by slot (the initial front first, in its order).
   std::vector<Quad> faces() const;
   /// Number of faces on the front now.

@@ -6,7 +6,9 @@
 #   - an inward surface and one with a quad reversed: exit 0 with a one-line warning each, and
 #     the mesh is valid;
 #   - `ila extrude-surface --revolve-axis` with bad arguments: exit 2, one line;
-#   - surfaces no strategy handles (a rhombic dodecahedron, three shells, rings whose meridians
+#   - a rhombic dodecahedron (no sweep, no logical cube): exit 0, filled by the element-by-element
+#     front, refereed by meshcheck --boundary;
+#   - surfaces no strategy handles (Schneiders' pyramid, three shells, rings whose meridians
 #     differ in edge count or are odd) and a prism whose target cap does not match its source cap:
 #     exit 1, one line "ila: meshing failed: ...", no output file,
 #     --dump-on-failure writes the front.
@@ -83,8 +85,8 @@ n1.append((0.5, 0.45, 1)) if n1[b][0] == 1 and n1[b][1] == 0 else n1.append((0.4
 p = len(n1) - 1
 q1 += [[a, b, c, p], [a, p, c, d]]
 write("odd.obj", n1, q1)
-# Unsupported: a rhombic dodecahedron (12 rhombi; no sweep, not a logical cube, and the
-# general front's inward layers keep its topology), and three shells.
+# A rhombic dodecahedron (12 rhombi; no sweep, not a logical cube, no inward layer): the
+# element-by-element front fills it (four rhombohedra).
 ax = [(2, 0, 0), (-2, 0, 0), (0, 2, 0), (0, -2, 0), (0, 0, 2), (0, 0, -2)]
 cu = [(x, y, z) for z in (-1, 1) for y in (-1, 1) for x in (-1, 1)]
 nr, qr = [tuple(map(float, p)) for p in ax + cu], []
@@ -105,6 +107,35 @@ for a in range(6):
             f = [f[0], f[3], f[2], f[1]]
         qr.append(f)
 write("rhombic-dodecahedron.obj", nr, qr)
+# Unsupported: Schneiders' pyramid (the paper's Figure 12: a 2 x 2 base, 3 quads per side; its
+# smallest known fill has 36 hexes) and three shells.
+pn = [(i - 1.0, j - 1.0, 0.0) for i in range(3) for j in range(3)] + [(0.0, 0.0, 1.0)]
+b = lambda i, j: 3 * i + j
+apex = 9
+cs = [(0, 0), (2, 0), (2, 2), (0, 2)]
+corner = [b(*c) for c in cs]
+mid = [b((cs[k][0] + cs[(k + 1) % 4][0]) // 2, (cs[k][1] + cs[(k + 1) % 4][1]) // 2) for k in range(4)]
+slant, cen = [], []
+for k in range(4):
+    pn.append(tuple((pn[corner[k]][i] + pn[apex][i]) / 2 for i in range(3)))
+    slant.append(len(pn) - 1)
+for k in range(4):
+    pn.append(tuple((pn[corner[k]][i] + pn[corner[(k + 1) % 4]][i] + pn[apex][i]) / 3 for i in range(3)))
+    cen.append(len(pn) - 1)
+pq = [[b(i, j), b(i + 1, j), b(i + 1, j + 1), b(i, j + 1)] for i in range(2) for j in range(2)]
+for k in range(4):
+    l = (k + 1) % 4
+    pq += [[corner[k], mid[k], cen[k], slant[k]], [mid[k], corner[l], slant[l], cen[k]],
+           [cen[k], slant[l], apex, slant[k]]]
+for i, f in enumerate(pq):
+    p = [pn[v] for v in f]
+    d1 = [p[2][a] - p[0][a] for a in range(3)]
+    d2 = [p[3][a] - p[1][a] for a in range(3)]
+    nf = [d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]]
+    c = [sum(q[a] for q in p) / 4 for a in range(3)]
+    if nf[0] * c[0] + nf[1] * c[1] + nf[2] * (c[2] - 0.25) < 0:
+        pq[i] = [f[0], f[3], f[2], f[1]]
+write("schneiders-pyramid.obj", pn, pq)
 n3, q3 = [], []
 box((0, 0, 0), (6, 6, 6), 2, nodes=n3, quads=q3)
 box((1, 1, 1), (2, 2, 2), 2, inward=True, nodes=n3, quads=q3)
@@ -168,7 +199,7 @@ CASES=(
   "self-intersecting.obj|2|intersects itself|"
   "good-hex.vtu|2|is a hex mesh|"
   "good.obj|2|unknown hex mesh extension|-o out.obj"
-  "rhombic-dodecahedron.obj|1|is not a logical cube|--dump-on-failure dump-rd"
+  "schneiders-pyramid.obj|1|element-by-element front: no front face can make a valid hex|--dump-on-failure dump-pyr"
   "three-shells.obj|1|handles bodies of one shell only|"
   "cavity-other-topology.obj|1|inner shell has 6 quads, outer shell 24|"
   "mismatched-caps.obj|1|does not match the source cap|--dump-on-failure dump-caps"
@@ -235,6 +266,15 @@ done
   "$PY" "$MESHCHECK" ring.obj >/dev/null 2>&1 && "$PY" "$MESHCHECK" quarter.obj >/dev/null 2>&1 ||
   { echo "FAIL extrude-surface --revolve-axis on a square"; fail=1; }
 
+# The rhombic dodecahedron: filled by the element-by-element front, the input quads kept.
+"$ILA" hex rhombic-dodecahedron.obj -o rd.vtu --report rd.json -q 2>stderr.txt
+rc=$?
+if [ $rc != 0 ] || ! grep -q "element-by-element front" rd.json ||
+  ! "$PY" "$MESHCHECK" rd.vtu --boundary rhombic-dodecahedron.obj >/dev/null 2>&1; then
+  echo "FAIL rhombic-dodecahedron.obj: exit $rc"; cat stderr.txt; fail=1
+else
+  echo "ok   rhombic-dodecahedron.obj -> 0: $(grep -o '"strategy": *"[^"]*"' rd.json)"
+fi
 # Inward surface: flipped with a one-line warning, then meshed.
 "$ILA" hex inward.obj -o inward.vtu -q 2>stderr.txt
 rc=$?

@@ -229,49 +229,51 @@ TEST(HexGeneral, FoldedSweepFallsBackToTheGeneralFront) {
   EXPECT_GT(q.scaled_jacobian.min, 0.25);
   EXPECT_EQ(r.mesh.hexes.size(), 18u);
   EXPECT_EQ(boundary_faces(r.mesh.hexes).size(), s.quads.size());
-  try {
-    mesh_hex(dented(0.5), fields_of(1), {});
-    ADD_FAILURE() << "expected a MeshingError";
-  } catch (const MeshingError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("the sweep (directional sweep"), std::string::npos) << what;
-    EXPECT_NE(what.find("general 3-D front"), std::string::npos) << what;
-  }
+  // Shifted by 0.5 the sweep and the mapped core fold; the element-by-element front, on the
+  // front the layers left or on the input, closes it.
+  const Mesh s5 = dented(0.5);
+  const HexResult r5 = mesh_hex(s5, fields_of(1), o);
+  EXPECT_NE(r5.stats.strategy.find("element-by-element front"), std::string::npos)
+      << r5.stats.strategy;
+  qo.expect_volume = enclosed_volume(s5.nodes, s5.quads);
+  const QualityReport q5 = check_mesh(r5.mesh, qo);
+  EXPECT_TRUE(q5.valid) << (q5.problems.empty() ? "" : q5.problems.front());
+  EXPECT_EQ(r5.mesh.hexes.size(), 18u);
+  EXPECT_GT(q5.scaled_jacobian.min, 0.3);  // measured 0.360
 }
 
-TEST(HexGeneral, RhombicDodecahedronFailsCleanly) {
-  // 12 rhombi, 8 valence-3 and 6 valence-4 nodes: no sweep, not a logical cube.
-  Mesh s;
-  s.kind = MeshKind::Surface;
-  const Vec3 axis[6] = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
-  for (const Vec3& p : axis) s.add_node(p);
-  for (int c = 0; c < 8; ++c)
-    s.add_node({c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0});
-  auto cube_node = [](double x, double y, double z) {
-    return Index(6 + (x > 0 ? 1 : 0) + (y > 0 ? 2 : 0) + (z > 0 ? 4 : 0));
-  };
-  for (int a = 0; a < 6; ++a)
-    for (int b = a + 1; b < 6; ++b) {
-      if (a / 2 == b / 2) continue;  // opposite axis points
-      const Vec3 p = axis[a], q = axis[b];
-      const Vec3 m = 0.5 * (p + q);  // the two cube corners: m +- the third axis
-      const int third = 3 - a / 2 - b / 2;
-      Vec3 d{};
-      (third == 0 ? d.x : third == 1 ? d.y : d.z) = 1;
-      const Vec3 c1 = m + d, c2 = m - d;
-      Quad f = {Index(a), cube_node(c1.x, c1.y, c1.z), Index(b), cube_node(c2.x, c2.y, c2.z)};
-      const Vec3 nf = cross(s.nodes[f[2]] - s.nodes[f[0]], s.nodes[f[3]] - s.nodes[f[1]]);
-      if (dot(nf, m) < 0) std::swap(f[1], f[3]);  // outwards
-      s.quads.push_back(f);
-    }
-  s.normalise_tags();
+TEST(HexGeneral, RhombicDodecahedronMeshesByTheElementFront) {
+  // 12 rhombi, 8 valence-3 and 6 valence-4 nodes: no sweep, no logical cube, and the inward
+  // layer cannot wrap its edges (two wraps disagree at every valence-4 node). The
+  // element-by-element front fills it with four rhombohedra around the centre.
+  const Mesh s = shapes::rhombic_dodecahedron();
   ASSERT_EQ(s.quads.size(), 12u);
+  const HexResult r = mesh_hex(s, fields_of(1), {});
+  EXPECT_EQ(r.mesh.hexes.size(), 4u) << r.stats.strategy;
+  EXPECT_NE(r.stats.strategy.find("element-by-element front"), std::string::npos)
+      << r.stats.strategy;
+  QualityOptions qo;
+  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
+  const QualityReport q = check_mesh(r.mesh, qo);
+  EXPECT_TRUE(q.valid);
+  EXPECT_GT(q.scaled_jacobian.min, 0.6);
+}
+
+TEST(HexGeneral, SchneidersPyramidFailsCleanly) {
+  // The paper's Figure 12 "impossible" case (16 quads; the smallest known fill has 36 hexes):
+  // no sweep, no logical cube, no inward layer, and the element-by-element front runs out of
+  // places within its regeneration budget. One line naming each strategy; nothing hangs.
+  const Mesh s = shapes::schneiders_pyramid();
+  ASSERT_EQ(s.quads.size(), 16u);
   try {
-    mesh_hex(s, fields_of(1), {});
-    FAIL() << "expected MeshingError";
+    mesh_hex(s, fields_of(0.5), {});
+    FAIL() << "expected MeshingError (a fill library would close it: then test the fill)";
   } catch (const MeshingError& e) {
     const std::string w = e.what();
     EXPECT_NE(w.find("not a logical cube"), std::string::npos) << w;
+    EXPECT_NE(w.find("element-by-element front: no front face can make a valid hex"),
+              std::string::npos)
+        << w;
     EXPECT_EQ(w.find('\n'), std::string::npos) << w;
   }
 }
