@@ -94,6 +94,7 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
   if (best.ok) return best;
   // No logical cube: the element-by-element front (advance3d.hpp) on the front the layers left,
   // then on the input itself (the layers may have made the front harder to close).
+  GeneralResult stuck;  // the farthest element-by-element attempt, when none finishes
   if (o.element_front) {
     std::vector<std::pair<int, std::vector<Quad>>> starts;
     starts.emplace_back(layers, front);
@@ -106,7 +107,18 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       r.hex_layer.assign(layer_of.begin(), layer_of.begin() + std::ptrdiff_t(layer_hexes));
       AdvanceResult a = advance_front(r.nodes, start, fields, o.advance);
       if (!a.ok) {
-        element_reason = fmt::format("; {}", a.reason);
+        element_reason +=
+            l == layers ? fmt::format("; {}", a.reason) : fmt::format(" (on the input: {})", a.reason);
+        // The attempt that got farthest is what --dump-on-failure shows.
+        if (r.hexes.size() + a.hexes.size() > stuck.hexes.size() || stuck.nodes.empty()) {
+          stuck.nodes = r.nodes;
+          stuck.hexes = r.hexes;
+          stuck.hexes.insert(stuck.hexes.end(), a.hexes.begin(), a.hexes.end());
+          stuck.hex_layer = r.hex_layer;
+          stuck.hex_layer.insert(stuck.hex_layer.end(), a.hexes.size(), l);
+          stuck.left = std::move(a.left);
+          stuck.layers = l;
+        }
         continue;
       }
       r.hexes.insert(r.hexes.end(), a.hexes.begin(), a.hexes.end());
@@ -143,7 +155,15 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
                 "logical cube ({}){}{}{}",
                 layers, layers == 1 ? "" : "s", front.size(), last_cube_reason, layer_reason,
                 core_reason, element_reason);
-  best.nodes = std::move(x);  // what was left, for --dump-on-failure
+  if (stuck.hexes.size() > hexes.size()) {  // what was left, for --dump-on-failure
+    best.nodes = std::move(stuck.nodes);
+    best.hexes = std::move(stuck.hexes);
+    best.hex_layer = std::move(stuck.hex_layer);
+    best.left = std::move(stuck.left);
+    best.layers = stuck.layers;
+    return best;
+  }
+  best.nodes = std::move(x);
   best.hexes = std::move(hexes);
   best.hex_layer = std::move(layer_of);
   best.left = std::move(front);
