@@ -16,6 +16,7 @@
 #include "front3d/mapped.hpp"
 #include "front3d/overlap.hpp"
 #include "front3d/patterns.hpp"
+#include "front3d/smooth3d.hpp"
 #include "front3d/surface_check.hpp"
 #include "ila/quality.hpp"
 #include "quality/quality_internal.hpp"
@@ -465,6 +466,7 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
   std::unordered_map<Index, std::vector<std::size_t>> hexes_at;           // made hexes at each node
   const Index first_movable = Index(nodes.size());  // nodes before it are never moved
   std::string stuck;
+  std::size_t reshaped_at = std::size_t(-1);  // hexes made when the made nodes were last optimised
   // Candidates refused at a step: barred, manifold, shape, crosses, holds a node, too big.
   std::array<int, 6> why{};
   // Candidates refused for a reason that only a change near them can lift (manifold, shape,
@@ -649,6 +651,24 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
       }
     }
     if (made) continue;
+    // When taking hexes back is spent, regeneration by moving: the made nodes are optimised
+    // for the worst scaled Jacobian of the made hexes (input nodes never move), which
+    // straightens hexes leaning over the pockets left; then every place is tried again. Once
+    // per stuck state.
+    if (res.undone >= max_undo && o.reshape && reshaped_at != res.hexes.size()) {
+      reshaped_at = res.hexes.size();
+      const std::vector<Vec3> before = nodes;
+      OptimiseOptions oo;
+      oo.sweeps = 4;
+      if (optimise_min_jacobian(nodes, res.hexes, first_movable, oo) > 0) {
+        for (std::size_t v = std::size_t(first_movable); v < nodes.size(); ++v)
+          if (nodes[v].x != before[v].x || nodes[v].y != before[v].y || nodes[v].z != before[v].z)
+            guard.node_moved(Index(v));
+        refused.clear();
+        ++res.reshaped;
+        continue;
+      }
+    }
     // Regeneration: take the last hex back and bar it.
     if (res.hexes.empty() || res.undone >= max_undo) {
       stuck = fmt::format(
