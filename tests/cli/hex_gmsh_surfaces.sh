@@ -5,7 +5,10 @@
 # warning):
 #   - the skin of a recombined disk extruded in layers (the issue's example: prismatic);
 #   - the skin of an annulus (bearing ring) extruded in layers, with Blossom quads;
-#   - a transfinite box, every face a structured grid (a logical cube: the mapped core).
+#   - a transfinite box, every face a structured grid (a logical cube: the mapped core);
+#   - not yet meshed, so checked to fail cleanly: a box whose faces are unstructured Blossom
+#     quads (valence-3 and 5 nodes): exit 1 with one line, no output, and --dump-on-failure
+#     writes the element-by-element front's hexes (some) and the front it left.
 # Asserted: exit 0 with the orientation warning where expected (else a silent stderr); meshcheck VALID with every input quad kept; the
 # mesh volume equals the volume the surface encloses (1e-9 relative); min scaled Jacobian >= MIN
 # (0.5 for the prismatic ones, 0.3 otherwise; the issue's bounds).
@@ -52,7 +55,34 @@ Recombine Surface{:};
 Physical Surface("skin") = {1, 2, 3, 4, 5, 6};
 EOF
 
+cat >ubox.geo <<'EOF'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 1, 1, 1};
+Mesh.MeshSizeMin = 0.4; Mesh.MeshSizeMax = 0.4;
+Mesh.RecombineAll = 1;
+Mesh.RecombinationAlgorithm = 3;
+EOF
+
 fail=0
+if gmsh -2 ubox.geo -o ubox-surf.msh -format msh41 >ubox-gmsh.txt 2>&1; then
+  rm -rf ubox-dump
+  timeout 120 "$ILA" hex ubox-surf.msh -o ubox-hex.vtu --dump-on-failure ubox-dump -q \
+    2>ubox-err.txt
+  rc=$?
+  hexes=$("$PY" -c "import meshio, sys; m = meshio.read(sys.argv[1]); \
+print(sum(len(c.data) for c in m.cells if c.type == 'hexahedron'))" ubox-dump/partial.vtu 2>/dev/null)
+  if [ $rc = 0 ]; then
+    echo "FAIL ubox: meshes now (exit 0): make it a meshing case above"; fail=1
+  elif [ $rc != 1 ] || [ "$(grep -vc '^ila: state written' ubox-err.txt)" != 1 ] ||
+    ! grep -q "element-by-element front: no front face can make a valid hex" ubox-err.txt ||
+    [ -e ubox-hex.vtu ] || [ ! -f ubox-dump/front.vtu ] || [ "${hexes:-0}" -lt 50 ]; then
+    echo "FAIL ubox: exit $rc, $hexes hexes dumped"; cat ubox-err.txt; fail=1
+  else
+    echo "ok   ubox (not yet meshed): exit 1 cleanly, $hexes hexes in the dump"
+  fi
+else
+  echo "FAIL ubox: gmsh"; tail -3 ubox-gmsh.txt; fail=1
+fi
 # name | MIN scaled Jacobian | orientation warning expected (OpenCASCADE orients a box's faces
 # outward, the built-in kernel's extrusions do not)
 for entry in "disk|0.5|1" "annulus|0.5|1" "box|0.3|0"; do
