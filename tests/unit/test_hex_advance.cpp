@@ -15,6 +15,7 @@
 #include "hex_shapes.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 using namespace ila;
 using namespace ila::front3d;
@@ -37,28 +38,10 @@ AdvanceResult run(const Mesh& s, AdvanceOptions o, double h = 1) {
   std::vector<Vec3> x = s.nodes;
   AdvanceResult r = advance_front(x, s.quads, fields_of(h), o);
   if (!r.ok) return r;
-  Mesh m;
-  m.kind = MeshKind::Volume;
-  m.nodes = x;
-  m.quads = s.quads;
-  m.hexes = r.hexes;
-  m.hex_tags.assign(r.hexes.size(), 1);
-  m.normalise_tags();
-  QualityOptions qo;
-  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
-  const QualityReport q = check_mesh(m, qo);
+  const QualityReport q = ila::test_support::check_filled(s, x, r.hexes);
   EXPECT_TRUE(q.valid);
-  std::set<std::array<Index, 4>> in, out;
-  for (Quad f : s.quads) {
-    std::sort(f.begin(), f.end());
-    in.insert(f);
-  }
-  for (Quad f : boundary_faces(r.hexes)) {
-    std::sort(f.begin(), f.end());
-    out.insert(f);
-  }
-  EXPECT_EQ(in, out) << "boundary faces of the hexes are not the input quads";
-  EXPECT_NEAR(q.measure, *qo.expect_volume, 1e-9 * *qo.expect_volume);
+  const double v = enclosed_volume(s.nodes, s.quads);
+  EXPECT_NEAR(q.measure, v, 1e-9 * v);
   return r;
 }
 

@@ -20,6 +20,7 @@
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 using namespace ila;
 using namespace ila::front3d;
@@ -37,30 +38,10 @@ Fields fields_of(double h) {
   return Fields::constant(h, Box{{-10, -10, -10}, {10, 10, 10}}, 3);
 }
 
-/// The volume mesh of a general-front result on surface s, checked: valid, boundary = input,
-/// volume = enclosed volume.
+/// The volume mesh of a general-front result on surface s, checked: boundary = input (EXPECT);
+/// the report says whether it is valid and fills the enclosed volume.
 QualityReport check_result(const Mesh& s, const GeneralResult& r) {
-  Mesh m;
-  m.kind = MeshKind::Volume;
-  m.nodes = r.nodes;
-  m.quads = s.quads;
-  m.hexes = r.hexes;
-  m.hex_tags.assign(r.hexes.size(), 1);
-  m.normalise_tags();
-  QualityOptions qo;
-  qo.expect_volume = enclosed_volume(s.nodes, s.quads);
-  const QualityReport q = check_mesh(m, qo);
-  std::set<std::array<Index, 4>> in, out;
-  for (Quad f : s.quads) {
-    std::sort(f.begin(), f.end());
-    in.insert(f);
-  }
-  for (Quad f : boundary_faces(r.hexes)) {
-    std::sort(f.begin(), f.end());
-    out.insert(f);
-  }
-  EXPECT_EQ(in, out) << "boundary faces of the hexes are not the input quads";
-  return q;
+  return ila::test_support::check_filled(s, r.nodes, r.hexes);
 }
 
 }  // namespace
