@@ -16,7 +16,6 @@
 #include "front3d/mapped.hpp"
 #include "front3d/overlap.hpp"
 #include "front3d/patterns.hpp"
-#include "front3d/smooth3d.hpp"
 #include "front3d/surface_check.hpp"
 #include "ila/quality.hpp"
 #include "quality/quality_internal.hpp"
@@ -333,6 +332,26 @@ bool boxes_meet(const std::array<Vec3, 2>& a, const std::array<Vec3, 2>& b) {
          a[0].z <= b[1].z && b[0].z <= a[1].z;
 }
 
+/// The faces of hex h, split as the front splits them (the face reversed, then triangles
+/// (0, 1, 2), (0, 2, 3)), meet each other beyond
+/// their common nodes: a hex so warped that its own faces cross (the scaled Jacobian, taken at
+/// the corners, does not see it; the front would then intersect itself).
+bool hex_faces_cross(const std::vector<Vec3>& nodes, const Hex& h) {
+  std::array<std::array<Index, 3>, 12> tri;
+  for (int f = 0; f < 6; ++f) {  // each face as it joins the front: reversed, (0 1 2) (0 2 3)
+    const auto& F = kHexFaces[f];
+    tri[2 * f] = {h[F[3]], h[F[2]], h[F[1]]};
+    tri[2 * f + 1] = {h[F[3]], h[F[1]], h[F[0]]};
+  }
+  auto pts = [&](const std::array<Index, 3>& t) {
+    return std::array<Vec3, 3>{nodes[t[0]], nodes[t[1]], nodes[t[2]]};
+  };
+  for (int a = 0; a < 12; ++a)
+    for (int b = a + 1; b < 12; ++b)
+      if (b != (a ^ 1) && triangles_conflict(pts(tri[a]), tri[a], pts(tri[b]), tri[b])) return true;
+  return false;
+}
+
 /// Smallest interior dihedral angle the hex h leaves at the edges of its new front faces: a
 /// thin wedge left between a new face and its neighbour is a place no hex fills well later.
 double smallest_new_dihedral(const std::vector<Vec3>& nodes, const StepFront& s, const Hex& h,
@@ -439,7 +458,7 @@ bool relieve(std::vector<Vec3>& nodes, const Hex& h, Index first_movable,
         }
       }
     }
-  if (hex_sj(nodes, h) >= min_sj) {
+  if (hex_sj(nodes, h) >= min_sj && !hex_faces_cross(nodes, h)) {
     for (Index v : movable) moved.push_back(v);
     return true;
   }
@@ -453,7 +472,7 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
                             const Fields& fields, const AdvanceOptions& o) {
   AdvanceResult res;
   const std::size_t max_hexes = o.max_hexes > 0 ? o.max_hexes : 8 * faces.size() + 64;
-  const std::size_t max_undo = o.max_undo > 0 ? o.max_undo : 32;
+  const std::size_t max_undo = o.max_undo;
   FrontGuard guard(nodes, faces);
   std::vector<std::size_t> made_nodes;  // per hex: nodes it appended
   std::set<std::array<Index, 8>> barred;
@@ -466,7 +485,6 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
   std::unordered_map<Index, std::vector<std::size_t>> hexes_at;           // made hexes at each node
   const Index first_movable = Index(nodes.size());  // nodes before it are never moved
   std::string stuck;
-  std::size_t reshaped_at = std::size_t(-1);  // hexes made when the made nodes were last optimised
   // Candidates refused at a step: barred, manifold, shape, crosses, holds a node, too big.
   std::array<int, 6> why{};
   // Candidates refused for a reason that only a change near them can lift (manifold, shape,
@@ -584,7 +602,7 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
           if (norm(fm.n) > 0 && norm(fm.t1) > 0)
             place_on_planes(nodes, id, fm, own, fields, std::size_t(first_new), o.search);
         }
-        bool sj_ok = hex_sj(nodes, h) >= o.min_sj;
+        bool sj_ok = hex_sj(nodes, h) >= o.min_sj && !hex_faces_cross(nodes, h);
         std::vector<Index> moved;
         std::vector<std::pair<Index, Vec3>> moved_from;
         const bool relief = tier == 2 && o.relieve;
@@ -598,10 +616,17 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
             if (v >= first_movable && v < first_new) moved_from.emplace_back(v, nodes[v]);
         if (!sj_ok && relief &&
             relieve(nodes, h, first_movable, res.hexes, hexes_at, o.min_sj, moved)) {
-          sj_ok = true;
-          for (Index v : moved) guard.node_moved(v);
+          // The moved nodes' front faces are not checked one by one: the move is kept only
+          // when the front stays free of self-intersections.
+          if (find_self_intersection(nodes, s.faces)) {
+            for (const auto& [v, x] : moved_from) nodes[v] = x;
+            moved.clear();
+          } else {
+            sj_ok = true;
+            for (Index v : moved) guard.node_moved(v);
+          }
         }
-        const auto conflict = sj_ok ? guard.hex_conflicts(h) : std::nullopt;
+        const auto conflict = sj_ok ? guard.hex_conflicts(h, true) : std::nullopt;
         bool too_big = false;
         if (sj_ok && !conflict && std::count(on.begin(), on.end(), true) < 6) {
           HexCorners k;
@@ -651,24 +676,6 @@ AdvanceResult advance_front(std::vector<Vec3>& nodes, const std::vector<Quad>& f
       }
     }
     if (made) continue;
-    // When taking hexes back is spent, regeneration by moving: the made nodes are optimised
-    // for the worst scaled Jacobian of the made hexes (input nodes never move), which
-    // straightens hexes leaning over the pockets left; then every place is tried again. Once
-    // per stuck state.
-    if (res.undone >= max_undo && o.reshape && reshaped_at != res.hexes.size()) {
-      reshaped_at = res.hexes.size();
-      const std::vector<Vec3> before = nodes;
-      OptimiseOptions oo;
-      oo.sweeps = 4;
-      if (optimise_min_jacobian(nodes, res.hexes, first_movable, oo) > 0) {
-        for (std::size_t v = std::size_t(first_movable); v < nodes.size(); ++v)
-          if (nodes[v].x != before[v].x || nodes[v].y != before[v].y || nodes[v].z != before[v].z)
-            guard.node_moved(Index(v));
-        refused.clear();
-        ++res.reshaped;
-        continue;
-      }
-    }
     // Regeneration: take the last hex back and bar it.
     if (res.hexes.empty() || res.undone >= max_undo) {
       stuck = fmt::format(

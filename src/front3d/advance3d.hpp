@@ -41,14 +41,12 @@ struct AdvanceOptions {
   /// other hex can be.
   double sliver = 30;
   std::size_t max_hexes = 0;  ///< element budget (0: 8 x the front's faces + 64)
-  std::size_t max_undo = 0;   ///< hexes taken back at most (0: 32)
+  std::size_t max_undo = 32;  ///< hexes taken back one by one at most (regeneration)
   /// Candidates tried per step, best first (a stuck step would otherwise try every face).
   std::size_t max_tries = 100000;
   bool mapped_core = true;  ///< close a front that is a logical cube with the mapped core
   /// A hex too poor only in shape may move the made nodes it holds (never input nodes).
   bool relieve = true;
-  /// A stuck step first optimises all made nodes (never input nodes) and tries again.
-  bool reshape = true;
   PlaneSearch search;  ///< fuzzy placement of new nodes
 };
 
@@ -61,7 +59,6 @@ struct AdvanceResult {
   std::size_t element_hexes = 0;  ///< hexes made one by one (the rest: the mapped core)
   std::array<int, 3> core{};      ///< the mapped core's n1 x n2 x n3 (zeros: none)
   std::size_t undone = 0;         ///< hexes taken back (regeneration)
-  std::size_t reshaped = 0;       ///< stuck steps that optimised the made nodes and went on
   std::vector<Quad> left;         ///< on failure: the front that was left
 };
 

@@ -90,6 +90,16 @@ std::array<std::array<int, 3>, 12> hex_triangles() {
   return t;
 }
 
+/// The hex's faces split along their other diagonal (1-3): the split a face gets when it joins
+/// the front reversed (add_hex), which differs from the tested one on a warped face.
+std::array<std::array<int, 3>, 12> hex_triangles_other_split() {
+  std::array<std::array<int, 3>, 12> t{};
+  for (int f = 0; f < 6; ++f)
+    for (int k = 0; k < 2; ++k)
+      for (int c = 0; c < 3; ++c) t[2 * f + k][c] = kHexFaces[f][(kQuadTriangles[k][c] + 1) % 4];
+  return t;
+}
+
 }  // namespace
 
 bool triangles_meet_exact(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b) {
@@ -313,15 +323,23 @@ void FrontGuard::remove_face(std::int32_t s) {
   }
 }
 
-std::optional<HexConflict> FrontGuard::hex_conflicts(const Hex& h) const {
+std::optional<HexConflict> FrontGuard::hex_conflicts(const Hex& h, bool both_splits) const {
   std::array<Vec3, 8> x;
   for (int i = 0; i < 8; ++i) x[i] = nodes_[h[i]];
-  return hex_conflicts(x, h);
+  if (auto c = hex_conflicts(x, h)) return c;
+  if (both_splits) return hex_conflicts(x, h, true);
+  return std::nullopt;
 }
 
 std::optional<HexConflict> FrontGuard::hex_conflicts(const std::array<Vec3, 8>& x,
                                                      const Hex& ids) const {
-  static const auto tris = hex_triangles();
+  return hex_conflicts(x, ids, false);
+}
+
+std::optional<HexConflict> FrontGuard::hex_conflicts(const std::array<Vec3, 8>& x, const Hex& ids,
+                                                     bool other_split) const {
+  static const auto first = hex_triangles(), second = hex_triangles_other_split();
+  const auto& tris = other_split ? second : first;
   Vec3 lo = x[0], hi = x[0];
   for (const Vec3& p : x) {
     lo = min3(lo, p);

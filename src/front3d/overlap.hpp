@@ -64,8 +64,11 @@ class FrontGuard {
   /// there only. Deterministic: the conflict reported is the one with the lowest face slot /
   /// node id.
   std::optional<HexConflict> hex_conflicts(const std::array<Vec3, 8>& x, const Hex& ids) const;
-  /// The same for a hex over `nodes`.
-  std::optional<HexConflict> hex_conflicts(const Hex& h) const;
+  /// The same for a hex over `nodes`; with `both_splits` its faces are also tested split along
+  /// their other diagonal, the split they get on the front after add_hex (a warped face split
+  /// one way may cross what the other split does not: the element-by-element front, whose
+  /// hexes are less regular than a layer's, asks for both).
+  std::optional<HexConflict> hex_conflicts(const Hex& h, bool both_splits = false) const;
 
   /// Make hex h (over `nodes`): its faces on the front leave it, the others join it.
   void add_hex(const Hex& h);
@@ -109,6 +112,9 @@ class FrontGuard {
     std::vector<std::vector<std::int32_t>> cells_;  ///< ids per cell (x fastest)
     std::vector<Span> span_;                        ///< where each id is stored
   };
+  /// hex_conflicts with the hex's faces split along diagonal 0-2 (false) or 1-3 (true).
+  std::optional<HexConflict> hex_conflicts(const std::array<Vec3, 8>& x, const Hex& ids,
+                                           bool other_split) const;
   /// Put quad q on the front.
   void add_face(const Quad& q);
   /// Take the face in slot s off the front.

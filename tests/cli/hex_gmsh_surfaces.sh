@@ -8,7 +8,8 @@
 #   - a transfinite box, every face a structured grid (a logical cube: the mapped core);
 #   - not yet meshed, so checked to fail cleanly: a box whose faces are unstructured Blossom
 #     quads (valence-3 and 5 nodes): exit 1 with one line, no output, and --dump-on-failure
-#     writes the element-by-element front's hexes (some) and the front it left.
+#     writes the element-by-element front's hexes (some) and the front it left, which must not
+#     intersect itself.
 # Asserted: exit 0 with the orientation warning where expected (else a silent stderr); meshcheck VALID with every input quad kept; the
 # mesh volume equals the volume the surface encloses (1e-9 relative); min scaled Jacobian >= MIN
 # (0.5 for the prismatic ones, 0.3 otherwise; the issue's bounds).
@@ -77,8 +78,13 @@ print(sum(len(c.data) for c in m.cells if c.type == 'hexahedron'))" ubox-dump/pa
     ! grep -q "element-by-element front: no front face can make a valid hex" ubox-err.txt ||
     [ -e ubox-hex.vtu ] || [ ! -f ubox-dump/front.vtu ] || [ "${hexes:-0}" -lt 50 ]; then
     echo "FAIL ubox: exit $rc, $hexes hexes dumped"; cat ubox-err.txt; fail=1
+  elif "$ILA" hex ubox-dump/front.vtu -o ubox-left.vtu -q 2>ubox-left.txt;
+    [ $? = 2 ] && grep -q "intersects itself" ubox-left.txt; then
+    # The front left must be a valid surface: the element front never lets it cross itself.
+    echo "FAIL ubox: the front left intersects itself: $(cat ubox-left.txt)"; fail=1
   else
-    echo "ok   ubox (not yet meshed): exit 1 cleanly, $hexes hexes in the dump"
+    echo "ok   ubox (not yet meshed): exit 1 cleanly, $hexes hexes in the dump, the front left" \
+      "does not intersect itself"
   fi
 else
   echo "FAIL ubox: gmsh"; tail -3 ubox-gmsh.txt; fail=1

@@ -153,19 +153,31 @@ TEST(HexAdvance, SmallFrontsCloseHexByHex) {
 
 TEST(HexAdvance, RhombicDodecahedronIsFourRhombohedra) {
   // 12 rhombi, nodes of 3 and 4 faces: no sweep, no logical cube. Slabs across it (U-troughs of
-  // surface nodes) lead nowhere and are taken back (regeneration); the corners of three faces
-  // at every other valence-3 node, all meeting at the centre, fill it.
+  // surface nodes, first by priority) cross the front where their faces are split along the
+  // other diagonal, so they are refused; the corner of three faces at a valence-3 node makes
+  // the centre node and the other three rhombohedra close onto it.
   const Mesh s = shapes::rhombic_dodecahedron();
-  const AdvanceResult r = run(s, AdvanceOptions{});
+  const AdvanceResult r = run(s, element_only());
   ASSERT_TRUE(r.ok) << r.reason;
   EXPECT_EQ(r.hexes.size(), 4u) << names(r);
-  EXPECT_GT(r.undone, 0u);
   EXPECT_EQ(names(r), "5 2a 2 0");
-  // Without regeneration the first slab is a dead end.
-  AdvanceOptions no_undo;
-  no_undo.max_undo = 1;
+}
+
+TEST(HexAdvance, RegenerationTakesTheLastHexBack) {
+  // A 3 x 3 x 2 box whose top interior node is dented to z = 1 and shifted by (0.5, 0.5): one
+  // hex made leads to a place no hex can fill; taken back and barred, the next choice closes.
+  const Mesh s = lattice_box(3, 3, 2, [](int i, int j, int k) {
+    if (k == 2 && i == 1 && j == 1) return Vec3{1.5, 1.5, 1};
+    return Vec3{double(i), double(j), double(k)};
+  });
+  const AdvanceResult r = run(s, element_only());
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(r.hexes.size(), 18u);
+  EXPECT_GE(r.undone, 1u);
+  AdvanceOptions none = element_only();
+  none.max_undo = 0;
   std::vector<Vec3> x = s.nodes;
-  const AdvanceResult stuck = advance_front(x, s.quads, fields_of(1), no_undo);
+  const AdvanceResult stuck = advance_front(x, s.quads, fields_of(1), none);
   EXPECT_FALSE(stuck.ok);
   EXPECT_NE(stuck.reason.find("no front face can make a valid hex"), std::string::npos)
       << stuck.reason;
@@ -192,4 +204,7 @@ TEST(HexAdvance, AFrontItCannotCloseStopsCleanly) {
   for (const Quad& q : r.left) ++count[quad_key(q)];
   for (const Quad& q : s.quads) ++count[quad_key(q)];
   for (const auto& [k, n] : count) EXPECT_EQ(n % 2, 0);
+  // ... and the front left does not intersect itself (hexes are tested with their faces split
+  // both ways, as they join the front split the other way).
+  EXPECT_FALSE(find_self_intersection(x, r.left).has_value());
 }
