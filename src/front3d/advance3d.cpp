@@ -150,13 +150,10 @@ std::array<bool, 6> faces_on(const StepFront& s, const Hex& h) {
   return on;
 }
 
-/// After hex h the front is still a closed 2-manifold: every edge of h on 0 or 2 front faces,
-/// and the front faces at each node of h one fan (or none).
-bool keeps_manifold(const StepFront& s, const Hex& h, const std::array<bool, 6>& on) {
-  std::array<Index, 8> key = h;
-  std::sort(key.begin(), key.end());
-  if (std::adjacent_find(key.begin(), key.end()) != key.end()) return false;
-  // The front after h near its nodes: old faces at them minus those h closes, plus h's others.
+/// The front after hex h near its nodes: the old faces at them that h does not close, then h's
+/// other faces as they join the front (reversed). Read by the manifold and wedge tests.
+std::vector<Quad> front_after_near(const StepFront& s, const Hex& h,
+                                   const std::array<bool, 6>& on) {
   std::vector<Quad> near;
   std::set<Index> seen;
   for (Index v : h) {
@@ -175,6 +172,16 @@ bool keeps_manifold(const StepFront& s, const Hex& h, const std::array<bool, 6>&
     if (!on[i])
       after.push_back(
           {h[kHexFaces[i][3]], h[kHexFaces[i][2]], h[kHexFaces[i][1]], h[kHexFaces[i][0]]});
+  return after;
+}
+
+/// After hex h the front is still a closed 2-manifold: every edge of h on 0 or 2 front faces,
+/// and the front faces at each node of h one fan (or none).
+bool keeps_manifold(const StepFront& s, const Hex& h, const std::array<bool, 6>& on) {
+  std::array<Index, 8> key = h;
+  std::sort(key.begin(), key.end());
+  if (std::adjacent_find(key.begin(), key.end()) != key.end()) return false;
+  const std::vector<Quad> after = front_after_near(s, h, on);
   // Edges of h: each on 0 or 2 faces of the front after.
   for (const auto& e : kHexEdges) {
     const Index a = h[e[0]], b = h[e[1]];
@@ -354,6 +361,7 @@ bool hex_faces_cross(const std::vector<Vec3>& nodes, const Hex& h) {
 
 /// Smallest interior dihedral angle the hex h leaves at the edges of its new front faces: a
 /// thin wedge left between a new face and its neighbour is a place no hex fills well later.
+/// Called only when keeps_manifold holds, so each such edge has one partner face.
 double smallest_new_dihedral(const std::vector<Vec3>& nodes, const StepFront& s, const Hex& h,
                              const std::array<bool, 6>& on) {
   auto geometry = [&](const Quad& q, Vec3& n, Vec3& c) {
@@ -361,35 +369,19 @@ double smallest_new_dihedral(const std::vector<Vec3>& nodes, const StepFront& s,
     n = unit_or_zero(d);
     c = 0.25 * (nodes[q[0]] + nodes[q[1]] + nodes[q[2]] + nodes[q[3]]);
   };
-  std::array<Quad, 6> face;
-  for (int i = 0; i < 6; ++i)
-    face[i] = {h[kHexFaces[i][3]], h[kHexFaces[i][2]], h[kHexFaces[i][1]], h[kHexFaces[i][0]]};
+  const std::vector<Quad> after = front_after_near(s, h, on);
+  const std::size_t first_own = after.size() - std::size_t(std::count(on.begin(), on.end(), false));
   double smallest = 360;
-  for (int i = 0; i < 6; ++i) {
-    if (on[i]) continue;
+  for (std::size_t i = first_own; i < after.size(); ++i) {
+    const Quad& face = after[i];
     Vec3 n1, c1;
-    geometry(face[i], n1, c1);
+    geometry(face, n1, c1);
     for (int e = 0; e < 4; ++e) {
-      const Index a = face[i][e], b = face[i][(e + 1) % 4];
-      auto holds = [&](const Quad& q) {
-        for (int k = 0; k < 4; ++k)
-          if (q[k] == b && q[(k + 1) % 4] == a) return true;
-        return false;
-      };
-      std::optional<Quad> partner;
-      for (int j = 0; j < 6 && !partner; ++j)
-        if (j != i && !on[j] && holds(face[j])) partner = face[j];
-      const auto it = s.at.find(a);
-      if (!partner && it != s.at.end())
-        for (Index f : it->second) {
-          const Quad& q = s.faces[f];
-          bool closed = false;
-          for (int j = 0; j < 6 && !closed; ++j) closed = on[j] && quad_key(q) == face_key(h, j);
-          if (!closed && holds(q)) {
-            partner = q;
-            break;
-          }
-        }
+      const Index a = face[e], b = face[(e + 1) % 4];
+      const Quad* partner = nullptr;
+      for (std::size_t j = 0; j < after.size() && !partner; ++j)
+        for (int k = 0; k < 4 && j != i && !partner; ++k)
+          if (after[j][k] == b && after[j][(k + 1) % 4] == a) partner = &after[j];
       if (!partner) continue;
       Vec3 n2, c2;
       geometry(*partner, n2, c2);

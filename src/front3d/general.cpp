@@ -23,6 +23,22 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
   std::vector<Vec3> lock;  // per node: the height direction of a first-layer node, else 0
   std::string last_cube_reason, layer_reason, core_reason, element_reason;
   int layers = 0;
+  // Finish a candidate result after l layers: relax and optimise its new nodes (Laplacian
+  // passes given), measure it, and name the layers in its strategy.
+  auto finish = [&](GeneralResult& r, int l, int passes) {
+    if (o.optimise) {
+      const std::vector<Vec3> none;
+      // The first layer keeps its heights when a second one separates it from the core.
+      const std::vector<Vec3>& lk = o.keep_layer_heights && l >= 2 ? lock : none;
+      relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), passes, o.optimiser.laplacian_floor,
+                      lk);
+      r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
+    }
+    r.min_sj = worst_of(r.nodes, r.hexes);
+    r.layers = l;
+    r.ok = r.min_sj > 0;
+    return l == 0 ? std::string() : fmt::format("{} inward ILA layer{} + ", l, l > 1 ? "s" : "");
+  };
   for (int l = 0; l <= o.max_layers; ++l) {
     std::string why;
     if (auto cube = find_logical_cube(front, &why)) {
@@ -33,25 +49,14 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       const std::vector<Hex> core = mapped_fill(r.nodes, *cube, o.mapped);
       r.hexes.insert(r.hexes.end(), core.begin(), core.end());
       r.hex_layer.insert(r.hex_layer.end(), core.size(), l);
-      if (o.optimise) {
-        const std::vector<Vec3> none;
-        // The first layer keeps its heights when a second one separates it from the core.
-        const std::vector<Vec3>& lk = o.keep_layer_heights && l >= 2 ? lock : none;
-        // Jacobi relaxation spreads about one cell per pass: at least 3 passes per core cell.
-        const int passes = std::max(o.optimiser.laplacian_passes,
-                                    3 * std::max({cube->n[0], cube->n[1], cube->n[2]}));
-        relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), passes, o.optimiser.laplacian_floor,
-                        lk);
-        r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
-      }
-      r.min_sj = worst_of(r.nodes, r.hexes);
-      r.layers = l;
+      // Jacobi relaxation spreads about one cell per pass: at least 3 passes per core cell.
+      const std::string prefix =
+          finish(r, l,
+                 std::max(o.optimiser.laplacian_passes,
+                          3 * std::max({cube->n[0], cube->n[1], cube->n[2]})));
       r.core = cube->n;
-      r.ok = r.min_sj > 0;
-      r.strategy = fmt::format(
-          "{}mapped core {}x{}x{}",
-          l == 0 ? std::string() : fmt::format("{} inward ILA layer{} + ", l, l > 1 ? "s" : ""),
-          cube->n[0], cube->n[1], cube->n[2]);
+      r.strategy =
+          fmt::format("{}mapped core {}x{}x{}", prefix, cube->n[0], cube->n[1], cube->n[2]);
       if (!r.ok)
         core_reason = fmt::format(
             "; the mapped core {}x{}x{} after {} layers folds (scaled "
@@ -107,8 +112,8 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       r.hex_layer.assign(layer_of.begin(), layer_of.begin() + std::ptrdiff_t(layer_hexes));
       AdvanceResult a = advance_front(r.nodes, start, fields, o.advance);
       if (!a.ok) {
-        element_reason +=
-            l == layers ? fmt::format("; {}", a.reason) : fmt::format(" (on the input: {})", a.reason);
+        element_reason += l == layers ? fmt::format("; {}", a.reason)
+                                      : fmt::format(" (on the input: {})", a.reason);
         // The attempt that got farthest is what --dump-on-failure shows.
         if (r.hexes.size() + a.hexes.size() > stuck.hexes.size() || stuck.nodes.empty()) {
           stuck.nodes = r.nodes;
@@ -123,21 +128,11 @@ GeneralResult general_front(const std::vector<Vec3>& nodes, const std::vector<Qu
       }
       r.hexes.insert(r.hexes.end(), a.hexes.begin(), a.hexes.end());
       r.hex_layer.insert(r.hex_layer.end(), a.hexes.size(), l);
-      if (o.optimise) {
-        const std::vector<Vec3> none;
-        const std::vector<Vec3>& lk = o.keep_layer_heights && l >= 2 ? lock : none;
-        relax_laplacian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser.laplacian_passes,
-                        o.optimiser.laplacian_floor, lk);
-        r.optimised = optimise_min_jacobian(r.nodes, r.hexes, Index(nodes.size()), o.optimiser, lk);
-      }
-      r.min_sj = worst_of(r.nodes, r.hexes);
-      r.layers = l;
+      const std::string prefix = finish(r, l, o.optimiser.laplacian_passes);
       r.core = a.core;
-      r.ok = r.min_sj > 0;
       r.strategy = fmt::format(
-          "{}element-by-element front ({} hexes{}){}",
-          l == 0 ? std::string() : fmt::format("{} inward ILA layer{} + ", l, l > 1 ? "s" : ""),
-          a.element_hexes, a.undone > 0 ? fmt::format(", {} taken back", a.undone) : "",
+          "{}element-by-element front ({} hexes{}){}", prefix, a.element_hexes,
+          a.undone > 0 ? fmt::format(", {} taken back", a.undone) : "",
           a.core == std::array<int, 3>{}
               ? std::string()
               : fmt::format(" + mapped core {}x{}x{}", a.core[0], a.core[1], a.core[2]));

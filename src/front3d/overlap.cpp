@@ -383,26 +383,25 @@ std::optional<HexConflict> FrontGuard::hex_conflicts(const std::array<Vec3, 8>& 
 }
 
 void FrontGuard::add_hex(const Hex& h) {
-  for (int f = 0; f < 6; ++f) {
-    const auto it = by_key_.find(face_key(h, f));
-    if (it != by_key_.end()) {
-      remove_face(it->second);
-      continue;
-    }
-    // The new front face, counter-clockwise seen from outside the unmeshed region (the hex).
-    add_face({h[kHexFaces[f][3]], h[kHexFaces[f][2]], h[kHexFaces[f][1]], h[kHexFaces[f][0]]});
-  }
+  toggle_hex(h, false);
 }
 
 void FrontGuard::remove_hex(const Hex& h) {
+  toggle_hex(h, true);
+}
+
+void FrontGuard::toggle_hex(const Hex& h, bool taking_back) {
   for (int f = 0; f < 6; ++f) {
     const auto it = by_key_.find(face_key(h, f));
     if (it != by_key_.end()) {
       remove_face(it->second);
       continue;
     }
-    // A face the hex closed: it was on the front seen from outside the hex.
-    add_face({h[kHexFaces[f][0]], h[kHexFaces[f][1]], h[kHexFaces[f][2]], h[kHexFaces[f][3]]});
+    const auto& F = kHexFaces[f];
+    if (taking_back)  // a face the hex closed: it was on the front seen from outside the hex
+      add_face({h[F[0]], h[F[1]], h[F[2]], h[F[3]]});
+    else  // the new front face, counter-clockwise seen from outside the unmeshed region (the hex)
+      add_face({h[F[3]], h[F[2]], h[F[1]], h[F[0]]});
   }
 }
 

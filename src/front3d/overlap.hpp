@@ -115,6 +115,9 @@ class FrontGuard {
   /// hex_conflicts with the hex's faces split along diagonal 0-2 (false) or 1-3 (true).
   std::optional<HexConflict> hex_conflicts(const std::array<Vec3, 8>& x, const Hex& ids,
                                            bool other_split) const;
+  /// add_hex (false) or remove_hex (true): the hex's faces on the front leave it, the others
+  /// join it, facing away from the hex when it is made and towards it when it is taken back.
+  void toggle_hex(const Hex& h, bool taking_back);
   /// Put quad q on the front.
   void add_face(const Quad& q);
   /// Take the face in slot s off the front.
