@@ -26,6 +26,10 @@ find_package(fmt REQUIRED)
 # libgmsh-dev ships no CMake package: locate it by hand. Only src/io uses it.
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+# TetGen (libtet1.5-dev, no CMake package either): the constrained tetrahedraliser of the
+# boundary-changing last resort of `ila hex`. Only src/geometry/tetrahedralise.cpp uses it.
+find_library(TET_LIBRARY NAMES tet REQUIRED)
+find_path(TET_INCLUDE_DIR tetgen.h REQUIRED)
 
 # Warnings and sanitizers travel on an interface target so every project target gets the same flags.
 add_library(ila_flags INTERFACE)
@@ -62,7 +66,8 @@ target_include_directories(ila
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(ila PRIVATE $<BUILD_INTERFACE:ila_flags> Eigen3::Eigen TBB::tbb muparser::muparser
-                      nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
+                      nlohmann_json::nlohmann_json fmt::fmt ${TET_LIBRARY} ${CMAKE_DL_LIBS})
+target_include_directories(ila SYSTEM PRIVATE ${TET_INCLUDE_DIR})
 target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
 
 # The plugin: the adapter with its own copy of the few library functions it calls (hidden, only

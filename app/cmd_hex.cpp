@@ -382,7 +382,8 @@ Command add_hex(CLI::App& root, const Common& common) {
   c.sub->add_flag("--validate", a->validate,
                   "Replay every hex against the front: no crossing, no node inside (slow)");
   c.sub->add_flag("--allow-boundary-change", a->allow_change,
-                  "Allow changing input quads (accepted; this version never changes them)");
+                  "Last resort when no strategy keeps the input quads: tetrahedralise and split "
+                  "each tet into 4 hexes; each input quad becomes 6 (stated in the report)");
   c.run = [a, &common]() -> int {
     const auto t0 = std::chrono::steady_clock::now();
     check_volume_output(a->out);
@@ -416,6 +417,9 @@ Command add_hex(CLI::App& root, const Common& common) {
     opt.smooth_iterations = a->smooth;
     opt.inward_layers = a->inward_layers;
     opt.validate = a->validate;
+    opt.warn = [&a](const std::string& w) {
+      std::fprintf(stderr, "ila: warning: %s: %s\n", a->surface.c_str(), w.c_str());
+    };
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {
@@ -451,8 +455,17 @@ Command add_hex(CLI::App& root, const Common& common) {
                            (surfaces.size() > 1
                                 ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
                                 : std::string()) +
-                           e.what());
+                           e.what() +
+                           (a->allow_change ? ""
+                                            : "; --allow-boundary-change would finish it by "
+                                              "changing the quads"));
       }
+      if (cad && parts.back().stats.changed_quads > 0 && surfaces.size() > 1)
+        // The volumes are joined along their shared quads, which the last resort replaced.
+        throw MeshingError(
+            fmt::format("{}: volume {}: the last resort changed its quads, so it "
+                        "cannot be joined to the other volumes",
+                        a->surface, cad->solids[i].volume_tag));
       if (cad) {
         // The hexes belong to the CAD volume: its tag and physical name.
         const SweptSolid& solid = cad->solids[i];
@@ -479,6 +492,7 @@ Command add_hex(CLI::App& root, const Common& common) {
         result.stats.source_faces += p.source_faces;
         result.stats.flipped_faces += p.flipped_faces;
         result.stats.smoothed_nodes += p.smoothed_nodes;
+        result.stats.changed_quads += p.changed_quads;
         result.stats.layers = std::max(result.stats.layers, p.layers);
       }
       result.mesh = join_meshes(meshes);
@@ -510,6 +524,7 @@ Command add_hex(CLI::App& root, const Common& common) {
                           {"source_faces", st.source_faces},
                           {"flipped_faces", st.flipped_faces},
                           {"smoothed_moves", st.smoothed_nodes},
+                          {"boundary_changed_quads", st.changed_quads},
                           {"patterns", patterns},
                           {"quality",
                            {{"valid", q.valid},
@@ -566,6 +581,9 @@ Command add_hex(CLI::App& root, const Common& common) {
             cad->solids[0].source_tag, cad->solids[0].target_tag, cad->solids[0].faces,
             cad->cap_quads, cad->cap_min_sj, cad->layers);
       std::printf("  %s\n", st.strategy.c_str());
+      if (st.changed_quads > 0)
+        std::printf("  boundary CHANGED: %zu input quads replaced (--allow-boundary-change)\n",
+                    st.changed_quads);
       std::printf("  nodes %zu, hexes %zu, boundary quads %zu, %.3f s\n", result.mesh.nodes.size(),
                   result.mesh.hexes.size(), result.mesh.quads.size(), secs);
       std::string pat;

@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build pkg-config clang
       libgmsh-dev gmsh libeigen3-dev libtbb-dev libmuparser-dev nlohmann-json3-dev libcli11-dev
-      libfmt-dev libgtest-dev librapidcheck-dev libbenchmark-dev zlib1g-dev
+      libfmt-dev libtet1.5-dev libgtest-dev librapidcheck-dev libbenchmark-dev zlib1g-dev
       python3 python3-numpy python3-meshio python3-matplotlib)
 missing=()
 for p in "${PKGS[@]}"; do

@@ -3,8 +3,9 @@
 // "as water fills a vase", section 3.5 (2)) and two-shell surfaces (a cavity whose surface has
 // the quad topology of the outer one) by layers between the shells; one-shell surfaces no sweep
 // fits by the general front: inward ILA layers (boundary-inward priority) closed by a mapped
-// core once the front is a logical cube (docs/algorithm.md). The input quads are kept unchanged
-// as the boundary faces of the hex mesh.
+// core once the front is a logical cube, or the element-by-element front (docs/algorithm.md).
+// The input quads are kept unchanged as the boundary faces of the hex mesh, unless the caller
+// allows the boundary-changing last resort (HexOptions::allow_boundary_change).
 #pragma once
 #include <array>
 #include <cstddef>
@@ -34,7 +35,10 @@ struct HexTraceStep {
 struct HexOptions {
   int neighbourhood = 2;  ///< rings of front faces collected around a face (section 3.2)
   int threads = 0;        ///< worker threads (0 = all); the output does not depend on it
-  bool allow_boundary_change = false;  ///< may change input quads (not used yet: never changed)
+  /// Last resort (`--allow-boundary-change`, paper section 4): a body no strategy can mesh
+  /// keeping its quads is tetrahedralised and its tets split into hexes, each of its quads
+  /// becoming six on the same surface (HexStats::changed_quads says how many were replaced).
+  bool allow_boundary_change = false;
   int smooth_iterations = 0;  ///< quality-guarded smoothing passes over the new nodes (0 = off)
   int inward_layers = 2;      ///< general front: inward ILA layers tried before the mapped core
   bool relax_general = true;  ///< general front: relax + min-SJ ascent of its new nodes
@@ -62,10 +66,12 @@ struct HexStats {
   std::size_t flipped_faces = 0;         ///< input quads re-oriented to face outwards
   std::array<std::size_t, 9> pattern{};  ///< hexes per pattern 0,1,2,2a,3,4,5,6,7 (that order)
   std::size_t smoothed_nodes = 0;        ///< node moves accepted by smoothing
+  std::size_t changed_quads = 0;  ///< input quads the last resort replaced (0: the input kept)
 };
 
 /// Result of a run: the volume mesh (hexes tagged 1, boundary quads = the input quads with their
-/// tags, or tag 1 when the input had none) and statistics.
+/// tags, or tag 1 when the input had none; a quad the last resort replaced gives its six quads
+/// its tag) and statistics.
 struct HexResult {
   Mesh mesh;       ///< the all-hex mesh (MeshKind::Volume)
   HexStats stats;  ///< what was done

@@ -21,6 +21,7 @@
 #include "front3d/similarity.hpp"
 #include "front3d/surface_check.hpp"
 #include "front3d/sweep.hpp"
+#include "front3d/tet_split.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
@@ -374,6 +375,43 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   Mesh& acc = res.mesh;  // nodes and hexes of the bodies done so far
   std::vector<std::string> strategies;
   std::size_t step_offset = 0;
+  // Per input quad: the quads the last resort put in its place (empty: kept).
+  std::vector<std::vector<Quad>> replaced(surf.quads.size());
+  // A body no strategy can mesh keeping its quads (faces `ids`, quads `quads`): the error with
+  // its dump (`left`, `partial`) - or, with --allow-boundary-change, the last resort in its place
+  // (front3d/tet_split.hpp: tets split into hexes; each of its quads becomes six).
+  auto give_up = [&](const std::vector<Index>& ids, const std::vector<Quad>& quads,
+                     const Front& left, const Mesh& partial, const std::string& why) {
+    if (!o.allow_boundary_change) fail(o, left, partial, why);
+    front3d::TetSplitResult ts = front3d::tet_split(acc.nodes, quads, {});
+    if (!ts.error.empty())
+      fail(o, left, partial,
+           fmt::format("{}; the boundary-changing last resort failed too: {}", why, ts.error));
+    for (std::size_t k = 0; k < ts.quads.size(); ++k)
+      replaced[std::size_t(ids[std::size_t(ts.parent[k])])].push_back(ts.quads[k]);
+    for (std::size_t i = 0; i < ts.hexes.size() && o.trace; ++i) {
+      HexTraceStep t;
+      t.step = step_offset + i;
+      t.pattern = "none";
+      t.hex = ts.hexes[i];
+      t.front_size = ts.hexes.size() - i - 1;  // not a front: the hexes still to come
+      o.trace(t);
+    }
+    step_offset += ts.hexes.size();
+    acc.nodes = std::move(ts.nodes);
+    acc.hexes.insert(acc.hexes.end(), ts.hexes.begin(), ts.hexes.end());
+    res.stats.changed_quads += quads.size();
+    res.stats.smoothed_nodes += ts.optimised;
+    strategies.push_back(fmt::format(
+        "boundary changed (--allow-boundary-change): {} tets split into {} hexes, each of the {} "
+        "input quads into 6, because {}",
+        ts.tets, ts.hexes.size(), quads.size(), why));
+    if (o.warn)
+      o.warn(
+          fmt::format("the input quads were changed: {} of them replaced by {} (tets split "
+                      "into hexes: no strategy could keep them)",
+                      quads.size(), ts.quads.size()));
+  };
   for (int body = 0; body < bodies; ++body) {
     std::vector<Index> ids;  // global face ids of the body
     for (std::size_t f = 0; f < fr.faces.size(); ++f)
@@ -478,10 +516,13 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
         if (o.smooth_iterations > 0)
           res.stats.smoothed_nodes += smooth_hexes(attempt.mesh, first_new, o.smooth_iterations);
         const QualityReport q = check_mesh(attempt.mesh);
-        if (!q.valid)
-          fail(o, fr, acc,
-               fmt::format("{}the general front ({}) gives an invalid mesh: {}", where, g.strategy,
-                           q.problems.empty() ? std::string("?") : q.problems.front()));
+        if (!q.valid) {
+          give_up(
+              ids, quads, fr, acc,
+              fmt::format("{}the general front ({}) gives an invalid mesh: {}", where, g.strategy,
+                          q.problems.empty() ? std::string("?") : q.problems.front()));
+          continue;
+        }
         const auto steps = front3d::label_patterns(quads, g.hexes);
         // Trace: the input face a hex stands on (first one, kNone off the surface) and the
         // nodes it is the first hex of.
@@ -527,25 +568,39 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       partial.hex_tags.assign(partial.hexes.size(), 1);
       const std::string sweeps =
           plans_tried ? why : fmt::format("no sweep direction found ({})", search.reason);
-      fail(o, front3d::build_front(g.nodes, g.left), partial,
-           fmt::format("{}{}; {}", where, sweeps, g.reason));
+      give_up(ids, quads, front3d::build_front(g.nodes, g.left), partial,
+              fmt::format("{}{}; {}", where, sweeps, g.reason));
+      continue;
     }
     if (!search.plan && !ring) {
-      if (search.mismatch)
-        fail(o, fr, acc,
-             fmt::format("{}sweep found but it cannot be closed: {}", where, search.reason));
-      fail(o, fr, acc,
-           fmt::format("{}no sweep direction found ({}); the general 3-D front (inward layers "
-                       "+ mapped core) handles bodies of one shell only",
-                       where, search.reason));
+      give_up(ids, quads, fr, acc,
+              search.mismatch
+                  ? fmt::format("{}sweep found but it cannot be closed: {}", where, search.reason)
+                  : fmt::format("{}no sweep direction found ({}); the general 3-D front (inward "
+                                "layers + mapped core) handles bodies of one shell only",
+                                where, search.reason));
+      continue;
     }
-    if (!done) fail(o, fr, acc, where + why);
+    if (!done) give_up(ids, quads, fr, acc, where + why);
   }
   acc.hex_tags.assign(acc.hexes.size(), 1);
+  if (res.stats.changed_quads > 0) {  // the boundary: each replaced quad's quads in its place
+    std::vector<Quad> q;
+    std::vector<int> tags;
+    for (std::size_t f = 0; f < replaced.size(); ++f) {
+      const std::size_t n = replaced[f].empty() ? 1 : replaced[f].size();
+      for (std::size_t k = 0; k < n; ++k) {
+        q.push_back(replaced[f].empty() ? acc.quads[f] : replaced[f][k]);
+        tags.push_back(acc.quad_tags[f]);
+      }
+    }
+    acc.quads = std::move(q);
+    acc.quad_tags = std::move(tags);
+  }
   if (o.validate) {
     // Debug replay (front3d/overlap.hpp): the input surface as the front, every hex in the order
     // it was made checked against the front as it stands, then made; the front must end empty.
-    front3d::FrontGuard guard(acc.nodes, surf.quads);
+    front3d::FrontGuard guard(acc.nodes, acc.quads);
     for (std::size_t h = 0; h < acc.hexes.size(); ++h) {
       if (const auto c = guard.hex_conflicts(acc.hexes[h]))
         fail(o, front3d::build_front(acc.nodes, guard.faces()), acc,

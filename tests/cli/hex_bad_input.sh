@@ -266,6 +266,53 @@ done
   "$PY" "$MESHCHECK" ring.obj >/dev/null 2>&1 && "$PY" "$MESHCHECK" quarter.obj >/dev/null 2>&1 ||
   { echo "FAIL extrude-surface --revolve-axis on a square"; fail=1; }
 
+# --allow-boundary-change: every surface above that no strategy can fill keeping its quads
+# finishes (exit 0) by the last resort, tets split into hexes. The referee must find the mesh
+# valid, of the volume the input encloses (to 0.5 %: a warped quad is replaced on its two
+# triangles, the coarse rings' by 0.1 %; planar quads give it exactly, HexLastResort unit
+# tests), with six boundary quads per input quad - and must
+# refuse it as keeping the input quads (`--boundary`): the change is real, and said on stderr
+# (one warning line) and in the report. `ila check` agrees with the referee.
+for file in schneiders-pyramid.obj three-shells.obj cavity-other-topology.obj mismatched-caps.obj \
+  ring-mixed-meridians.obj ring-odd-meridians.obj; do
+  rm -f bc.vtu bc.json
+  timeout 120 "$ILA" hex "$file" -o bc.vtu --allow-boundary-change --report bc.json -q \
+    2>stderr.txt
+  rc=$?
+  problems=()
+  [ $rc = 0 ] || problems+=("exit $rc, wanted 0")
+  [ "$(wc -l <stderr.txt)" = 1 ] && grep -q "^ila: warning: $file: the input quads were changed" \
+    stderr.txt || problems+=("no one-line warning of the change")
+  if [ $rc = 0 ]; then
+    vol=$("$PY" "$MESHCHECK" "$file" | sed -n 's/^enclosed_volume: //p')
+    quads=$(grep -c '^f ' "$file")
+    "$PY" "$MESHCHECK" bc.vtu --json bc-check.json >bc-check.txt 2>&1 ||
+      problems+=("meshcheck: $(grep -v '^ ' bc-check.txt | tail -1)")
+    "$PY" - "$quads" bc.json bc-check.json "$vol" <<'PYX2' ||
+import json, sys
+n, vol = int(sys.argv[1]), float(sys.argv[4])
+rep, chk = json.load(open(sys.argv[2])), json.load(open(sys.argv[3]))
+ok = (rep["boundary_changed_quads"] == n and rep["boundary_quads"] == 6 * n and
+      abs(chk["volume"] - vol) <= 5e-3 * vol and
+      chk["boundary_quads"] == 6 * n and "boundary changed" in rep["strategy"] and
+      rep["quality"]["valid"] and chk["scaled_jacobian"]["min"] > 0)
+sys.exit(0 if ok else 1)
+PYX2
+      problems+=("report, volume or boundary count wrong")
+    "$PY" "$MESHCHECK" bc.vtu --boundary "$file" >/dev/null 2>&1 &&
+      problems+=("meshcheck --boundary accepts it: the quads were not changed")
+    "$ILA" check bc.vtu >/dev/null 2>&1 || problems+=("ila check disagrees")
+  fi
+  if ((${#problems[@]})); then
+    echo "FAIL $file --allow-boundary-change"
+    for p in "${problems[@]}"; do echo "     $p"; done
+    sed 's/^/     stderr: /' stderr.txt
+    fail=1
+  else
+    echo "ok   $file --allow-boundary-change -> 0: $(grep -o '"min": [0-9.]*' bc-check.json | head -1)"
+  fi
+done
+
 # The rhombic dodecahedron: filled by the element-by-element front, the input quads kept.
 "$ILA" hex rhombic-dodecahedron.obj -o rd.vtu --report rd.json -q 2>stderr.txt
 rc=$?
