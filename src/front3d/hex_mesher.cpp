@@ -432,7 +432,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       // Rings are tried after the prismatic plans (a ring with flat caps is both).
       ring = front3d::find_ring_sweep(bf);
       if (!search.plan && !search.mismatch && ring->genus_one && ring->plans.empty())
-        search.reason = ring->reason;
+        search.reason = fmt::format("prismatic: {}; ring: {}", search.reason, ring->reason);
       if (ring->plans.empty()) ring.reset();
     } else if (bf.shells == 2) {
       int inner = -1;

@@ -115,6 +115,12 @@ void finish_plan(const Front& fr, SweepPlan& plan) {
   plan.mean_distance = n ? dist / double(n) : 0;
 }
 
+/// Largest bend (degrees from flat) a side column follows: a C2 edge (155-200 degrees) is one,
+/// and so is the edge between two slices of a revolution in slices of up to 30 degrees (150 on
+/// its convex walls, 210 on the walls facing the axis). Beyond it the column has reached the
+/// target cap, which meets the sides at about 90 degrees in a sweep.
+constexpr double kMaxColumnBend = 40;
+
 /// Try the faces of patch `patch` as the source cap of a prismatic sweep.
 SweepSearch try_source(const Front& fr, const std::vector<int>& patch_of, int patch) {
   SweepSearch out;
@@ -156,7 +162,7 @@ SweepSearch try_source(const Front& fr, const std::vector<int>& patch_of, int pa
           out.reason = "open side column";
           return out;
         }
-        if (fr.category(g, up) != Category::C2) break;  // reached the target cap
+        if (std::abs(fr.dihedral[g][up] - 180) > kMaxColumnBend) break;  // the target cap
         e = fr.neighbour_edge[g][up];
         g = next;
       }

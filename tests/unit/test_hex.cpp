@@ -13,6 +13,7 @@
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 using namespace ila;
 
@@ -590,9 +591,9 @@ TEST(PrismSweep, RevolutionLevelsFollowTheArc) {
 // turned with it (similarity fitted to the side columns), so the hexes keep the cap's quad
 // shape up to the half-layer lean. The straight blend between the caps that this replaced gave
 // 0.649 against the cap's 0.806 on examples/plate-with-hole.
-TEST(HexMesh, RevolvedCapKeepsItsShapeInEveryLayer) {
-  // A window-frame cap (an off-centre inner quad and 4 trapezoids): no strip of it runs across,
-  // so the only sweep is from cap to cap, carrying the inner quad's nodes.
+/// A window-frame cap (an off-centre inner quad and 4 trapezoids): no strip of it runs across,
+/// so the only sweep of its revolution is from cap to cap, carrying the inner quad's nodes.
+Mesh window_frame_cap() {
   Mesh cap;
   cap.kind = MeshKind::Planar;
   for (const Vec3 x :
@@ -601,6 +602,11 @@ TEST(HexMesh, RevolvedCapKeepsItsShapeInEveryLayer) {
     cap.add_node(x);
   cap.quads = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
   cap.normalise_tags();
+  return cap;
+}
+
+TEST(HexMesh, RevolvedCapKeepsItsShapeInEveryLayer) {
+  const Mesh cap = window_frame_cap();
   const double cap_min = check_mesh(cap, {}).scaled_jacobian.min;
   const int slices = 12;
   const Mesh surf = revolve_surface(cap, 0, 90, slices);
@@ -619,6 +625,25 @@ TEST(HexMesh, RevolvedCapKeepsItsShapeInEveryLayer) {
     for (const Vec3& c : cap.nodes)
       found = found || (std::fabs(c.x - radius) < 1e-9 && std::fabs(c.y - x.z) < 1e-9);
     EXPECT_TRUE(found) << x.x << " " << x.y << " " << x.z;
+  }
+}
+
+// Coarse revolutions of a quad surface (slices of 30 and 36 degrees, as another tool may write
+// them): the side columns follow bends of up to 40 degrees from flat (150 degrees on the convex
+// walls, 210 on the walls facing the axis), so the cap-to-cap sweep is found. Before, columns
+// stopped at every bend outside C2 (155-200 degrees) and no sweep was found for slices over
+// ~20 degrees.
+TEST(HexMesh, CoarseRevolutionsAreSweptCapToCap) {
+  const Mesh cap = window_frame_cap();
+  const double cap_min = check_mesh(cap, {}).scaled_jacobian.min;
+  for (const auto& [angle, slices] : {std::pair{90.0, 3}, std::pair{180.0, 5}}) {
+    const Mesh surf = revolve_surface(cap, 0, angle, slices);
+    const HexResult r = mesh_hex(surf, unit_fields(1), {});
+    const QualityReport q = test_support::check_filled(surf, r.mesh.nodes, r.mesh.hexes);
+    EXPECT_TRUE(q.valid) << angle << ": " << (q.problems.empty() ? "" : q.problems.front());
+    EXPECT_EQ(r.mesh.hexes.size(), 5u * std::size_t(slices)) << r.stats.strategy;
+    const double half = 0.5 * angle / slices * M_PI / 180;
+    EXPECT_GE(q.scaled_jacobian.min, cap_min * std::cos(half) - 1e-9) << angle;
   }
 }
 
