@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 
@@ -218,4 +220,65 @@ TEST(HexLastResort, AMeshableSurfaceKeepsItsQuadsWithTheFlag) {
   EXPECT_EQ(with.mesh.quads, s.quads);
   EXPECT_EQ(with.mesh.hexes, without.mesh.hexes);
   EXPECT_EQ(with.mesh.nodes, without.mesh.nodes);
+}
+
+TEST(HexLastResort, RandomCavityBoxesAndPyramidsAlwaysFinish) {
+  // Random bodies no strategy fills, turned in space: boxes of 4-6 units with 2 or 3 cavities
+  // (boxes of 0.5-1.5 units at random places, apart), and Schneiders' pyramids of random height.
+  // With the flag each one finishes valid, of its exact volume (planar quads), with six quads in
+  // place of each. More trials by hand: ILA_LAST_RESORT_TRIALS=50.
+  std::mt19937 rng(20261220);
+  std::uniform_real_distribution<double> u(0, 1);
+  const char* more = std::getenv("ILA_LAST_RESORT_TRIALS");
+  const int trials = more ? std::atoi(more) : 6;
+  for (int trial = 0; trial < trials; ++trial) {
+    Mesh s;
+    if (trial % 3 == 2) {
+      s = shapes::schneiders_pyramid(0.4 + 1.6 * u(rng));
+    } else {
+      const int n = 4 + int(u(rng) * 3);
+      s = lattice_box(n, n, n, [](int i, int j, int k) {
+        return Vec3{double(i), double(j), double(k)};
+      });
+      const int cavities = 2 + trial % 2;
+      std::vector<std::array<double, 4>> placed;  // corner and edge of each cavity
+      for (int tries = 0; int(placed.size()) < cavities && tries < 200; ++tries) {
+        const double e = 0.5 + u(rng);
+        const std::array<double, 4> c{0.3 + (n - e - 0.6) * u(rng), 0.3 + (n - e - 0.6) * u(rng),
+                                      0.3 + (n - e - 0.6) * u(rng), e};
+        bool apart = true;
+        for (const auto& p : placed)
+          apart = apart && (std::abs(c[0] - p[0]) > 0.5 * (c[3] + p[3]) + 0.6 ||
+                            std::abs(c[1] - p[1]) > 0.5 * (c[3] + p[3]) + 0.6 ||
+                            std::abs(c[2] - p[2]) > 0.5 * (c[3] + p[3]) + 0.6);
+        if (!apart) continue;
+        placed.push_back(c);
+        Mesh cav = lattice_box(1, 1, 1, [c](int i, int j, int k) {
+          return Vec3{c[0] + c[3] * i, c[1] + c[3] * j, c[2] + c[3] * k};
+        });
+        for (Quad& q : cav.quads) std::swap(q[1], q[3]);
+        s = merge(s, cav);
+      }
+    }
+    // A rotation about a random axis through a random point.
+    const Vec3 a0{u(rng) - 0.5, u(rng) - 0.5, u(rng) + 0.1};
+    const Vec3 axis = (1.0 / norm(a0)) * a0;
+    const double t = 3 * u(rng);
+    for (Vec3& x : s.nodes) {
+      const Vec3 p = x - Vec3{1, 2, 3};
+      x = Vec3{1, 2, 3} + std::cos(t) * p + std::sin(t) * cross(axis, p) +
+          (1 - std::cos(t)) * dot(axis, p) * axis;
+    }
+    HexOptions o;
+    o.allow_boundary_change = true;
+    const HexResult r = mesh_hex(s, fields_of(1), o);
+    EXPECT_EQ(r.stats.changed_quads, s.quads.size()) << "trial " << trial;
+    EXPECT_EQ(r.mesh.quads.size(), 6 * s.quads.size()) << "trial " << trial;
+    QualityOptions qo;
+    qo.expect_volume = enclosed_volume(s.nodes, s.quads);
+    const QualityReport q = check_mesh(r.mesh, qo);
+    EXPECT_TRUE(q.valid) << "trial " << trial << ": "
+                         << (q.problems.empty() ? "" : q.problems.front());
+    EXPECT_GT(q.scaled_jacobian.min, 0.05) << "trial " << trial;
+  }
 }
