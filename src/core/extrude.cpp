@@ -209,9 +209,9 @@ std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<do
     if (!(h > 0) || !std::isfinite(h)) h = default_size;
     cum.push_back(cum.back() + length / kSamples / h);
   }
-  // A revolution turns by at most 15 degrees per layer: the side walls then bend by less than
-  // the 20 degrees that keep neighbouring side quads in category C2 (the sweep's column walks
-  // follow C2 edges up to the target cap), and the hexes stay close to prisms.
+  // A revolution turns by at most 15 degrees per layer, so that the hexes stay close to prisms
+  // (a layer's hexes lean by half its angle; the sweep's column walks would follow bends up to
+  // 40 degrees, front3d/sweep.cpp).
   const int fewest =
       prism.revolution ? int(std::ceil(prism.angle / (std::acos(-1.0) / 12) - 1e-9)) : 1;
   const int layers = std::max(fewest, int(std::lround(cum.back())));

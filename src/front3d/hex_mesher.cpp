@@ -457,6 +457,14 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     } else {
       search.reason = fmt::format("a body with {} cavities", bf.shells - 1);
     }
+    if (bf.shells >= 2 && !search.plan) {
+      // A ring with ring-shaped cavities (a holed profile turned a full turn).
+      ring = front3d::find_ring_sweep(bf);
+      if (ring->plans.empty()) {
+        if (ring->genus_one) search.reason += "; ring: " + ring->reason;
+        ring.reset();
+      }
+    }
     std::string why;
     bool done = false;
     // The first plan whose hexes are all valid wins; the others are tried when one folds.

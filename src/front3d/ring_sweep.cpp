@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "front3d/patterns.hpp"
 #include "front3d/similarity.hpp"
 #include "front3d/surface_check.hpp"
 #include "ila/domain.hpp"
@@ -92,9 +93,8 @@ double mean_loop_edge(const std::vector<Vec3>& p) {
   return s / double(p.size());
 }
 
-}  // namespace
-
-RingSearch find_ring_sweep(const Front& fr) {
+/// The ring search on a front of one shell (find_ring_sweep's first step).
+RingSearch find_one_ring(const Front& fr) {
   RingSearch out;
   const std::size_t nf = fr.faces.size();
   if (nf == 0 || fr.shells != 1) {
@@ -198,6 +198,87 @@ RingSearch find_ring_sweep(const Front& fr) {
   return out;
 }
 
+/// Largest distance of a cavity's meridian from the plane of the outer meridian it is paired
+/// with, over the outer meridian's mean edge, for the pairing to hold (exact revolutions: 0).
+constexpr double kHolePlaneTolerance = 0.25;
+
+}  // namespace
+
+RingSearch find_ring_sweep(const Front& fr) {
+  if (fr.shells <= 1) return find_one_ring(fr);
+  // Several shells: each must be a ring; the outer one's meridians give the slices, and each
+  // cavity's meridian loops are paired with them by their planes (offset and direction around
+  // the ring chosen to put every cavity meridian nearest its outer meridian's plane).
+  RingSearch out;
+  std::vector<RingSearch> per(std::size_t(fr.shells));
+  int outer = -1;
+  for (int sh = 0; sh < fr.shells; ++sh) {
+    std::vector<Quad> q;
+    for (Index f : shell_faces(fr, sh)) q.push_back(fr.faces[f]);
+    per[std::size_t(sh)] = find_one_ring(build_front(fr.nodes, q));
+    if (per[std::size_t(sh)].plans.empty()) {
+      out.reason =
+          fmt::format("shell {} of {}: {}", sh + 1, fr.shells, per[std::size_t(sh)].reason);
+      return out;
+    }
+    if (enclosed_volume(fr.nodes, q) > 0) {
+      if (outer >= 0) {
+        out.reason = "two outer shells";
+        return out;
+      }
+      outer = sh;
+    }
+  }
+  if (outer < 0) {
+    out.reason = "no outer shell";
+    return out;
+  }
+  out.genus_one = true;
+  out.structured = true;
+  for (const RingPlan& base : per[std::size_t(outer)].plans) {
+    const std::size_t n = base.meridian.size();
+    std::vector<Plane> plane(n);
+    std::vector<double> edge(n);
+    for (std::size_t s = 0; s < n; ++s) {
+      std::vector<Vec3> x;
+      for (Index v : base.meridian[s]) x.push_back(fr.nodes[v]);
+      plane[s] = best_fit_plane(x);
+      edge[s] = mean_loop_edge(x);
+    }
+    RingPlan p = base;
+    for (int sh = 0; sh < fr.shells && p.holes.size() + 1 < std::size_t(fr.shells); ++sh) {
+      if (sh == outer) continue;
+      double best = kHolePlaneTolerance;
+      std::vector<std::vector<Index>> pick;
+      for (const RingPlan& c : per[std::size_t(sh)].plans) {
+        if (c.meridian.size() != n) continue;
+        for (int dir : {1, -1})
+          for (std::size_t off = 0; off < n; ++off) {
+            double worst = 0;
+            for (std::size_t s = 0; s < n && worst < best; ++s) {
+              const Vec3 normal = cross(plane[s].e1, plane[s].e2);
+              for (Index v : c.meridian[dir > 0 ? (off + s) % n : (off + n - s % n) % n])
+                worst =
+                    std::max(worst, std::abs(dot(fr.nodes[v] - plane[s].origin, normal)) / edge[s]);
+            }
+            if (worst < best) {
+              best = worst;
+              pick.clear();
+              for (std::size_t s = 0; s < n; ++s)
+                pick.push_back(c.meridian[dir > 0 ? (off + s) % n : (off + n - s % n) % n]);
+            }
+          }
+      }
+      if (pick.empty()) break;
+      p.holes.push_back(std::move(pick));
+    }
+    if (p.holes.size() + 1 == std::size_t(fr.shells)) out.plans.push_back(std::move(p));
+  }
+  if (out.plans.empty())
+    out.reason = "the cavities' meridians do not lie in the planes of the outer shell's";
+  return out;
+}
+
 namespace {
 
 /// The ring sweep with the cross-section at meridian `start` (the ring renumbered from there),
@@ -205,35 +286,51 @@ namespace {
 RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double size_factor,
                      const RingSweepOptions& o, Index first_new) {
   RingHexes out;
-  const int n = int(given.meridian.size()), m = int(given.meridian[0].size());
-  auto loop_at = [&](int s) {
-    std::vector<Vec3> x;
-    for (Index v : given.meridian[s]) x.push_back(fr.nodes[v]);
-    return x;
-  };
+  const int n = int(given.meridian.size());
   RingPlan plan = given;
   std::rotate(plan.meridian.begin(), plan.meridian.begin() + start, plan.meridian.end());
   std::rotate(plan.face.begin(), plan.face.begin() + start, plan.face.end());
-  const std::vector<Vec3> loop0 = loop_at(start);
-  const Plane pl = best_fit_plane(loop0);
-  std::vector<Vec2> p2(static_cast<std::size_t>(m));
-  for (int j = 0; j < m; ++j) p2[j] = pl.to2d(loop0[j]);
-  // The 2-D domain: counter-clockwise, so the loop order j is reversed when it runs clockwise.
-  const bool reversed = signed_area(p2) < 0;
+  for (auto& h : plan.holes) std::rotate(h.begin(), h.begin() + start, h.end());
+  // The loops of the cross-section: the outer meridian (loop 0), then the cavities' meridians.
+  // A loop node is numbered flat: off[k] + j.
+  std::vector<const std::vector<std::vector<Index>>*> loops{&plan.meridian};
+  for (const auto& h : plan.holes) loops.push_back(&h);
+  const std::size_t nl = loops.size();
+  std::vector<int> off(nl + 1, 0);
+  for (std::size_t k = 0; k < nl; ++k) off[k + 1] = off[k] + int((*loops[k])[0].size());
+  const int total = off[nl];
+  auto loop_node = [&](int s, int f) {
+    const std::size_t k =
+        std::size_t(std::upper_bound(off.begin(), off.end(), f) - off.begin()) - 1;
+    return (*loops[k])[std::size_t(s)][std::size_t(f - off[k])];
+  };
+  std::vector<Vec3> all0(static_cast<std::size_t>(total));
+  for (int f = 0; f < total; ++f) all0[std::size_t(f)] = fr.nodes[loop_node(0, f)];
+  const Plane pl = best_fit_plane(all0);
+  std::vector<Vec2> p2(static_cast<std::size_t>(total));
+  for (int f = 0; f < total; ++f) p2[std::size_t(f)] = pl.to2d(all0[std::size_t(f)]);
+  // The 2-D domain: the outer loop counter-clockwise, the holes clockwise, so a loop's order j
+  // is reversed where it runs the other way.
   Domain2D dom;
   dom.source = "ring cross-section";
-  dom.loops.resize(1);
-  std::vector<int> j_of(static_cast<std::size_t>(m));  // domain point -> j
-  for (int i = 0; i < m; ++i) {
-    j_of[i] = reversed ? m - 1 - i : i;
-    dom.loops[0].points.push_back(p2[j_of[i]]);
-    dom.loops[0].curve_tags.push_back(1);
+  dom.loops.resize(nl);
+  bool reversed = false;  // the outer loop's
+  for (std::size_t k = 0; k < nl; ++k) {
+    const std::vector<Vec2> lp(p2.begin() + off[k], p2.begin() + off[k + 1]);
+    const int m = int(lp.size());
+    const bool rev = k == 0 ? signed_area(lp) < 0 : signed_area(lp) > 0;
+    if (k == 0) reversed = rev;
+    for (int i = 0; i < m; ++i) {
+      dom.loops[k].points.push_back(lp[std::size_t(rev ? m - 1 - i : i)]);
+      dom.loops[k].curve_tags.push_back(1);
+    }
   }
   Box box{{INFINITY, INFINITY, 0}, {-INFINITY, -INFINITY, 0}};
   for (const Vec2& q : p2) {
     box.lo = {std::min(box.lo.x, q.x), std::min(box.lo.y, q.y), 0};
     box.hi = {std::max(box.hi.x, q.x), std::max(box.hi.y, q.y), 0};
   }
+  const std::vector<Vec3> loop0(all0.begin(), all0.begin() + off[1]);
   Mesh disk;
   try {
     disk =
@@ -244,27 +341,35 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
   }
   // Disk nodes: loop nodes (by their exact coordinates; the 2-D mesher never moves them) and
   // interior nodes numbered 0..ni-1.
-  std::map<std::pair<double, double>, int> j_at;
-  for (int j = 0; j < m; ++j) j_at[{p2[j].x, p2[j].y}] = j;
+  std::map<std::pair<double, double>, int> f_at;
+  for (int f = 0; f < total; ++f) f_at[{p2[std::size_t(f)].x, p2[std::size_t(f)].y}] = f;
   std::vector<int> dj(disk.nodes.size(), -1), di(disk.nodes.size(), -1);
   std::vector<Vec2> inner;
-  std::vector<char> hit(std::size_t(m), 0);
+  std::vector<char> hit(std::size_t(total), 0);
   std::vector<char> in_use(disk.nodes.size(), 0);
   for (const Quad& q : disk.quads)
     for (Index v : q) in_use[v] = 1;
   for (std::size_t v = 0; v < disk.nodes.size(); ++v) {
     if (!in_use[v]) continue;
-    const auto it = j_at.find({disk.nodes[v].x, disk.nodes[v].y});
-    if (it != j_at.end() && !hit[it->second]) {
+    const auto it = f_at.find({disk.nodes[v].x, disk.nodes[v].y});
+    if (it != f_at.end() && !hit[std::size_t(it->second)]) {
       dj[v] = it->second;
-      hit[it->second] = 1;
+      hit[std::size_t(it->second)] = 1;
     } else {
       di[v] = int(inner.size());
       inner.push_back(xy(disk.nodes[v]));
     }
   }
-  // ... and its boundary is exactly the loop's m edges (a 2-D closure that split a boundary
+  // ... and its boundary is exactly the loops' edges (a 2-D closure that split a boundary
   // segment would leave a node of the side faces that is no input node).
+  auto consecutive = [&](int a, int b) {  // flat loop nodes a, b joined by a loop edge
+    if (a < 0 || b < 0) return false;
+    const std::size_t k =
+        std::size_t(std::upper_bound(off.begin(), off.end(), a) - off.begin()) - 1;
+    if (b < off[k] || b >= off[k + 1]) return false;
+    const int m = off[k + 1] - off[k], ja = a - off[k], jb = b - off[k];
+    return (ja + 1) % m == jb || (jb + 1) % m == ja;
+  };
   std::map<std::pair<Index, Index>, int> edge_use;
   for (const Quad& q : disk.quads)
     for (int i = 0; i < 4; ++i) ++edge_use[std::minmax(q[i], q[(i + 1) % 4])];
@@ -273,50 +378,52 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
   for (const auto& [e, k] : edge_use)
     if (k == 1) {
       ++boundary_edges;
-      const int a = dj[e.first], b = dj[e.second];
-      on_loop = on_loop && a >= 0 && b >= 0 && ((a + 1) % m == b || (b + 1) % m == a);
+      on_loop = on_loop && consecutive(dj[e.first], dj[e.second]);
     }
-  if (std::count(hit.begin(), hit.end(), 1) != m || boundary_edges != m || !on_loop) {
+  if (std::count(hit.begin(), hit.end(), 1) != total || boundary_edges != total || !on_loop) {
     out.why = "the cross-section mesh does not keep the meridian's nodes as its boundary";
     return out;
   }
-  // Interior node u at meridian s: T_s(X_u) + sum_j w_uj r_sj, T_s the similarity fitted from
-  // the projected loop 0 to loop s and r_sj its residuals (inverse-distance weights, power 2).
+  // Interior node u at meridian s: T_s(X_u) + sum_f w_uf r_sf, T_s the similarity fitted from
+  // the projected loops of slice 0 to those of slice s and r_sf its residuals
+  // (inverse-distance weights, power 2).
   const std::size_t ni = inner.size();
-  std::vector<Vec3> ref(static_cast<std::size_t>(m));
-  for (int j = 0; j < m; ++j) ref[j] = pl.to3d(p2[j]);
-  std::vector<double> w(ni * std::size_t(m));
+  const std::size_t nt = std::size_t(total);
+  std::vector<Vec3> ref(nt);
+  for (std::size_t f = 0; f < nt; ++f) ref[f] = pl.to3d(p2[f]);
+  std::vector<double> w(ni * nt);
   for (std::size_t u = 0; u < ni; ++u) {
     double sum = 0;
-    for (int j = 0; j < m; ++j) {
-      const Vec2 d = inner[u] - p2[j];
-      sum += w[u * m + j] = 1.0 / std::max(dot(d, d), 1e-300);
+    for (std::size_t f = 0; f < nt; ++f) {
+      const Vec2 d = inner[u] - p2[f];
+      sum += w[u * nt + f] = 1.0 / std::max(dot(d, d), 1e-300);
     }
-    for (int j = 0; j < m; ++j) w[u * m + j] /= sum;
+    for (std::size_t f = 0; f < nt; ++f) w[u * nt + f] /= sum;
   }
   const Index base = first_new;
   out.nodes.resize(std::size_t(n) * ni);
   for (int s = 0; s < n; ++s) {
-    std::vector<Vec3> q(static_cast<std::size_t>(m));
-    for (int j = 0; j < m; ++j) q[j] = fr.nodes[plan.meridian[s][j]];
+    std::vector<Vec3> q(nt);
+    for (std::size_t f = 0; f < nt; ++f) q[f] = fr.nodes[loop_node(s, int(f))];
     const Similarity t = fit_similarity(ref, q);
-    std::vector<Vec3> res(static_cast<std::size_t>(m));
-    for (int j = 0; j < m; ++j) res[j] = q[j] - t(ref[j]);
+    std::vector<Vec3> res(nt);
+    for (std::size_t f = 0; f < nt; ++f) res[f] = q[f] - t(ref[f]);
     for (std::size_t u = 0; u < ni; ++u) {
       Vec3 x = t(pl.to3d(inner[u]));
-      for (int j = 0; j < m; ++j) x = x + w[u * m + j] * res[j];
+      for (std::size_t f = 0; f < nt; ++f) x = x + w[u * nt + f] * res[f];
       out.nodes[std::size_t(s) * ni + u] = x;
     }
   }
   auto id = [&](int s, Index v) {
-    return dj[v] >= 0 ? plan.meridian[s][dj[v]] : base + Index(std::size_t(s) * ni + di[v]);
+    return dj[v] >= 0 ? loop_node(s, dj[v]) : base + Index(std::size_t(s) * ni + di[v]);
   };
   auto at = [&](int s, Index v) {
     const Index i = id(s, v);
     return i < base ? fr.nodes[i] : out.nodes[std::size_t(i - base)];
   };
-  // Orientation: a disk quad's boundary edges must run with increasing j when the faces list
-  // the loops forward (then the hex side (0 1 5 4) is the input face as given), else against.
+  // Orientation: a disk quad's boundary edges must run with increasing j on the outer loop when
+  // the faces list the loops forward (then the hex side (0 1 5 4) is the input face as given),
+  // else against; the holes follow (their faces face into the cavities).
   std::vector<Quad> quads = disk.quads;
   if (reversed == plan.forward)
     for (Quad& q : quads) std::swap(q[1], q[3]);
@@ -333,6 +440,9 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
       return out;
     }
   }
+  std::map<std::array<Index, 4>, Index> face_of;  // front face by its sorted nodes
+  for (std::size_t f = 0; f < fr.faces.size(); ++f)
+    face_of.emplace(quad_key(fr.faces[f]), Index(f));
   for (int s = 0; s < n; ++s) {
     const int t = (s + 1) % n;
     for (const Quad& q : quads) {
@@ -341,12 +451,12 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
       for (int i = 0; i < 4; ++i) {
         rh.hex[i] = id(s, q[i]);
         rh.hex[i + 4] = id(t, q[i]);
+      }
+      for (int i = 0; i < 4 && rh.face == kNone; ++i) {
         const Index a = q[i], b = q[(i + 1) % 4];
-        if (rh.face == kNone && dj[a] >= 0 && dj[b] >= 0) {
-          const int ja = dj[a], jb = dj[b];
-          if ((ja + 1) % m == jb) rh.face = plan.face[s][ja];
-          if ((jb + 1) % m == ja) rh.face = plan.face[s][jb];
-        }
+        if (!consecutive(dj[a], dj[b])) continue;
+        const auto it = face_of.find(quad_key({id(s, a), id(s, b), id(t, b), id(t, a)}));
+        if (it != face_of.end()) rh.face = it->second;
       }
       out.hexes.push_back(rh);
     }

@@ -3,7 +3,8 @@
 // (a torus made by revolving a cross-section's boundary, or any ring with the same structure:
 // a periodic n x m grid of quads, every node of valence 4) is cut open along one meridian, the
 // cross-section disk bounded by it is meshed with the 2-D ILA mesher, and the disk is carried
-// slice by slice around the ring; the last slice closes on the first. Every input quad is kept.
+// slice by slice around the ring; the last slice closes on the first. Ring-shaped cavities (a
+// holed profile turned a full turn) are holes of the disk. Every input quad is kept.
 #pragma once
 #include <optional>
 #include <string>
@@ -27,6 +28,10 @@ struct RingPlan {
   /// True when that face lists (meridian[s][j], meridian[s][j+1], ...) counter-clockwise from
   /// outside, i.e. the loop order j runs with the outward orientation of slice s.
   bool forward = true;
+  /// Ring-shaped cavities (a holed profile turned a full turn): holes[k][s] is cavity shell k's
+  /// meridian loop in the plane of meridian[s] (same slices, same direction around the ring);
+  /// the cross-section is the disk of meridian[s] with these loops as its holes.
+  std::vector<std::vector<std::vector<Index>>> holes;
 };
 
 /// Outcome of a search: the candidate plans (both edge families of the grid, the likelier
@@ -38,7 +43,9 @@ struct RingSearch {
   bool genus_one = false;       ///< Euler characteristic 0: a ring solid, structured or not
 };
 
-/// Look for a ring of slices on a one-shell front (see the file comment).
+/// Look for a ring of slices on a front (see the file comment): one shell, or an outer ring
+/// shell with ring-shaped cavities whose meridians lie in the outer meridians' planes (every
+/// shell a ring of the same number of slices).
 RingSearch find_ring_sweep(const Front& front);
 
 /// Parameters of a ring sweep (no global state).

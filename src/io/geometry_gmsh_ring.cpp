@@ -236,12 +236,8 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
   const CurveSize target = [&](Vec2 q, int) { return size2 ? size2(q) : 0.0; };
   p.cap = assemble(std::move(loops), target, {}, path);
   check_and_orient(p.cap.loops, path, "curve", true);
-  if (p.cap.loops.size() > 1) {
-    why =
-        "its profile has a hole (a ring with a ring-shaped cavity), which the ring sweep "
-        "cannot fill yet";
-    return std::nullopt;
-  }
+  // A profile with holes is a ring with ring-shaped cavities: the ring sweep carries the
+  // cross-section with its holes round (front3d/ring_sweep.hpp).
   // The rotation runs along e1 x e2 (into the solid from the profile): about -u.
   p.revolution = true;
   p.axis_point = a;

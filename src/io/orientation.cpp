@@ -2,6 +2,7 @@
 // segments with the domain on their left, hexes with positive volume, boundary quads of volumes
 // facing away from their hex, quad surfaces consistently oriented with outward normals.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -43,7 +44,8 @@ int edge_sense(const Quad& q, Index a, Index b) {
 }
 
 /// Surface quads: one orientation per connected component (flood fill across edges used by exactly
-/// two quads), then every closed component turned so that it encloses a positive volume.
+/// two quads), then every closed component turned so that it faces away from the solid: a
+/// positive volume, or a negative one for a cavity (inside an odd number of others).
 void orient_surface(Mesh& m) {
   std::map<std::pair<Index, Index>, std::vector<Index>> edges;
   for (std::size_t e = 0; e < m.quads.size(); ++e)
@@ -84,8 +86,46 @@ void orient_surface(Mesh& m) {
     const Vec3 &p0 = m.nodes[q[0]], &p1 = m.nodes[q[1]], &p2 = m.nodes[q[2]], &p3 = m.nodes[q[3]];
     volume[component[e]] += (dot(p0, cross(p1, p2)) + dot(p0, cross(p2, p3))) / 6.0;
   }
-  for (std::size_t e = 0; e < m.quads.size(); ++e)
-    if (closed[component[e]] && volume[component[e]] < 0) flip(m.quads[e]);
+  // A closed component inside an odd number of others bounds a cavity: its normals point into
+  // the cavity, away from the solid, so it encloses a negative volume (a revolved holed profile,
+  // a box with a cavity). The others enclose a positive one.
+  const std::size_t nc = closed.size();
+  std::vector<int> depth(nc, 0);
+  if (nc > 1) {
+    std::vector<Index> first(nc, kNone);
+    for (std::size_t e = 0; e < m.quads.size(); ++e)
+      if (first[component[e]] == kNone) first[component[e]] = Index(e);
+    // Crossings of a ray from p (a fixed direction no mesh is aligned with) with the triangles
+    // (0, 1, 2), (0, 2, 3) of each closed component's quads.
+    const Vec3 dir{0.5773502691896258, 0.3312470021876393, 0.7463946741346581};
+    std::vector<std::vector<int>> hits(nc, std::vector<int>(nc, 0));
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (!closed[c]) continue;
+      const Vec3 p = m.nodes[m.quads[std::size_t(first[c])][0]];
+      for (std::size_t e = 0; e < m.quads.size(); ++e) {
+        const std::size_t b = std::size_t(component[e]);
+        if (b == c || !closed[b]) continue;
+        const Quad& q = m.quads[e];
+        for (const auto& t : {std::array<Index, 3>{q[0], q[1], q[2]}, {q[0], q[2], q[3]}}) {
+          const Vec3 a = m.nodes[t[0]], e1 = m.nodes[t[1]] - a, e2 = m.nodes[t[2]] - a;
+          const Vec3 h = cross(dir, e2);
+          const double det = dot(e1, h);
+          if (std::fabs(det) < 1e-300) continue;
+          const Vec3 sv = p - a;
+          const double u = dot(sv, h) / det;
+          const Vec3 qv = cross(sv, e1);
+          const double v = dot(dir, qv) / det;
+          if (u < 0 || v < 0 || u + v > 1 || dot(e2, qv) / det <= 0) continue;
+          ++hits[c][b];
+        }
+      }
+      for (std::size_t b = 0; b < nc; ++b) depth[c] += hits[c][b] % 2;
+    }
+  }
+  for (std::size_t e = 0; e < m.quads.size(); ++e) {
+    const std::size_t c = std::size_t(component[e]);
+    if (closed[c] && (volume[c] < 0) == (depth[c] % 2 == 0)) flip(m.quads[e]);
+  }
 }
 
 /// Boundary segments run with the quad they bound on their left (the quad's own direction).

@@ -87,6 +87,15 @@ cat >torus.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Torus(1) = {0, 0, 0, 3, 1};
 GEO
+# A holed profile turned a full turn (a ring with a ring-shaped cavity: two genus-1 shells,
+# refused before 2026-12-20): the ring sweep carries the cross-section with its hole round.
+cat >holed-ring.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {2, 0, 0, 2, 1};
+Disk(2) = {3, 0.5, 0, 0.25};
+BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
+Extrude{ {0, 1, 0}, {0, 0, 0}, 2*Pi } { Surface{1}; }
+GEO
 # (tests/data/cad/flange-revolved.step is that flange, without its sizes, written by Gmsh's
 # OpenCASCADE as STEP.)
 # Several volumes extruded from one section: examples/composite-plate.geo's four faces (matrix in
@@ -137,6 +146,7 @@ CASES=(
   "sector|sector.geo||28.841887|0.01|0.5|10"
   "flange|$src/examples/flange.geo||-|0.002|0.9|110"
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
+  "holed-ring|holed-ring.geo|--size 0.15|-|0.01|0.8|-"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "composite-block|composite-block.geo||120|1e-9|0.7|5"
   "laminate|laminate.geo|--size 0.2|19.564248|0.005|0.75|10"

@@ -62,19 +62,16 @@ TEST(CadSweep, RandomRevolvedProfilesAreFoundAndFilled) {
     SCOPED_TRACE(geo);
     const double h = 0.2;
     SweptSolid s;
-    const bool cavity = full && trial % 3 == 1;  // a full turn of a holed profile
+    // (A full turn of a holed profile, trial 7, is a ring with a ring-shaped cavity: refused
+    // before 2026-12-20, now swept with the hole in its cross-section.)
     try {
       s = read_swept_solid(path.string(), [h](Vec3) { return h; });
       if (!std::getenv("ILA_KEEP_REVOLVED")) std::filesystem::remove(path);
     } catch (const InputError& e) {
       if (!std::getenv("ILA_KEEP_REVOLVED")) std::filesystem::remove(path);
-      if (cavity)
-        EXPECT_NE(std::string(e.what()).find("ring-shaped cavity"), std::string::npos) << e.what();
-      else
-        ADD_FAILURE() << e.what();
+      ADD_FAILURE() << e.what();
       continue;
     }
-    EXPECT_FALSE(cavity) << "a ring with a ring-shaped cavity was not refused";
     EXPECT_TRUE(s.revolution);
     EXPECT_NEAR(s.angle * 180 / M_PI, degrees, 1e-3);
     EXPECT_GT(s.cad_volume, 0);

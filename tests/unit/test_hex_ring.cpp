@@ -251,6 +251,49 @@ TEST(HexRing, OddMeridiansAreRefusedCleanly) {
   EXPECT_NE(e.find("5 edges"), std::string::npos) << e;
 }
 
+TEST(HexRing, HoledProfilesTurnedAFullTurnAreSweptAroundTheirCavities) {
+  // A square profile with one or two round holes turned a full turn: a ring with ring-shaped
+  // cavities, two or three genus-1 shells. Each cavity's meridians lie in the outer meridians'
+  // planes; the cross-section (the profile with its holes) is meshed once and carried round.
+  // Before, a body of two shells was only tried as a two-shell sweep (same topology), and one
+  // of three not at all.
+  for (int holes : {1, 2}) {
+    SCOPED_TRACE(holes);
+    Domain2D d;
+    d.loops.resize(1);
+    const double w = holes == 1 ? 2.0 : 4.0;  // the square [3, 3 + w] x [-1, 1]
+    const Vec2 corner[4] = {{3, -1}, {3 + w, -1}, {3 + w, 1}, {3, 1}};
+    for (int k = 0; k < 4; ++k) {  // segments of 0.25
+      const Vec2 a = corner[k], b = corner[(k + 1) % 4];
+      const int n = int(std::lround(norm(b - a) / 0.25));
+      for (int i = 0; i < n; ++i) {
+        d.loops[0].points.push_back(a + (double(i) / n) * (b - a));
+        d.loops[0].curve_tags.push_back(1);
+      }
+    }
+    for (int h = 0; h < holes; ++h) {
+      BoundaryLoop l;
+      for (int k = 0; k < 12; ++k) {  // clockwise
+        const double t = -2 * M_PI * k / 12;
+        l.points.push_back({4 + 2 * h + 0.45 * std::cos(t), 0.45 * std::sin(t)});
+        l.curve_tags.push_back(2);
+      }
+      d.loops.push_back(l);
+    }
+    const Mesh disk = mesh_quad(d, Fields::constant(0.25, Box{{2, -2, 0}, {8, 2, 0}}, 2), {}).mesh;
+    const Mesh s = revolve_surface(disk, 0, 360, 24);
+    const HexResult r = mesh_hex(s, unit_fields(1), {});
+    EXPECT_NE(r.stats.strategy.find("rotational sweep, 24 slices"), std::string::npos)
+        << r.stats.strategy;
+    EXPECT_TRUE(keeps_boundary(s, r.mesh));
+    const QualityReport q = check_mesh(r.mesh);
+    EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
+    EXPECT_GE(q.scaled_jacobian.min, 0.6);
+    EXPECT_NEAR(q.measure, enclosed_volume(s.nodes, s.quads), 1e-9 * q.measure);
+    EXPECT_EQ(r.stats.flipped_faces, 0u);  // revolve_surface faces the cavities into them
+  }
+}
+
 TEST(HexRevolve, PartialRevolutionHasCapsAndIsPrismatic) {
   // 90 degrees of a 2 x 2 grid: caps tagged 1 and 2, 8 x 6 side quads; swept by the prismatic
   // sweep (the caps are flat) into 2 x 2 x 6 hexes.

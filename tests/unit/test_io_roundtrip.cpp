@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "ila/quality.hpp"
 #include "test_io_util.hpp"
 
 using namespace ila;
@@ -136,6 +137,40 @@ TEST(IoOrientation, SurfaceGetsConsistentOutwardNormals) {
   Mesh open_bad = open;
   std::swap(open_bad.quads[2][1], open_bad.quads[2][3]);
   EXPECT_EQ(through(open_bad, dir, "open.off").quads, open.quads);
+}
+
+TEST(IoOrientation, ACavityShellFacesIntoTheCavity) {
+  // A cube with a cube cavity: the outer shell encloses a positive volume, the cavity's shell
+  // (normals into the cavity, away from the solid) a negative one. The writer keeps that, and
+  // turns a cavity given the other way round. Before, every closed shell was turned positive,
+  // so `ila extrude-surface --revolve-axis` of a holed profile wrote its cavity inside out.
+  ScratchDir dir;
+  const Mesh outer = cube_surface();
+  Mesh m = outer;
+  const Index off = Index(m.nodes.size());
+  for (const Vec3& x : outer.nodes) m.nodes.push_back(Vec3{0.25, 0.25, 0.25} + 0.5 * x);
+  for (Quad q : outer.quads) {
+    for (Index& v : q) v += off;
+    std::swap(q[1], q[3]);  // into the cavity
+    m.quads.push_back(q);
+    m.quad_tags.push_back(2);
+  }
+  auto volumes = [](const Mesh& s) {
+    const std::size_t half = s.quads.size() / 2;
+    const std::vector<Quad> a(s.quads.begin(), s.quads.begin() + long(half)),
+        b(s.quads.begin() + long(half), s.quads.end());
+    return std::pair{enclosed_volume(s.nodes, a), enclosed_volume(s.nodes, b)};
+  };
+  ASSERT_GT(volumes(m).first, 0);
+  ASSERT_LT(volumes(m).second, 0);
+  for (const char* name : {"cavity.obj", "cavity.vtu", "cavity.msh"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(through(m, dir, name).quads, m.quads);
+    Mesh wrong = m;  // the cavity's shell facing into the solid
+    for (std::size_t f = outer.quads.size(); f < wrong.quads.size(); ++f)
+      std::swap(wrong.quads[f][1], wrong.quads[f][3]);
+    EXPECT_EQ(through(wrong, dir, name).quads, m.quads);
+  }
 }
 
 TEST(IoOrientation, InvertedHexesAndInwardFacesAreFlipped) {
