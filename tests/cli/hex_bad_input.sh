@@ -302,6 +302,7 @@ PYX2
     "$PY" "$MESHCHECK" bc.vtu --boundary "$file" >/dev/null 2>&1 &&
       problems+=("meshcheck --boundary accepts it: the quads were not changed")
     "$ILA" check bc.vtu >/dev/null 2>&1 || problems+=("ila check disagrees")
+    cp bc.vtu "${file%.obj}-bc.vtu"  # kept for scripts/hex_pictures.sh
   fi
   if ((${#problems[@]})); then
     echo "FAIL $file --allow-boundary-change"
