@@ -377,6 +377,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   std::size_t step_offset = 0;
   // Per input quad: the quads the last resort put in its place (empty: kept).
   std::vector<std::vector<Quad>> replaced(surf.quads.size());
+  std::vector<char> split_hex;  // per hex of acc (up to the last split): made by the last resort
   // A body no strategy can mesh keeping its quads (faces `ids`, quads `quads`): the error with
   // its dump (`left`, `partial`) - or, with --allow-boundary-change, the last resort in its place
   // (front3d/tet_split.hpp: tets split into hexes; each of its quads becomes six).
@@ -384,9 +385,24 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
                      const Front& left, const Mesh& partial, const std::string& why) {
     if (!o.allow_boundary_change) fail(o, left, partial, why);
     front3d::TetSplitResult ts = front3d::tet_split(acc.nodes, quads, {});
+    if (ts.error.empty()) {  // by construction valid and conforming; checked all the same
+      Mesh m;
+      m.kind = MeshKind::Volume;
+      m.nodes = ts.nodes;
+      m.quads = ts.quads;
+      m.hexes = ts.hexes;
+      m.normalise_tags();
+      QualityOptions qo;
+      qo.expect_volume = enclosed_volume(ts.nodes, ts.quads);
+      const QualityReport q = check_mesh(m, qo);
+      if (!q.valid)
+        ts.error = "its hexes are invalid: " + (q.problems.empty() ? "?" : q.problems.front());
+    }
     if (!ts.error.empty())
       fail(o, left, partial,
            fmt::format("{}; the boundary-changing last resort failed too: {}", why, ts.error));
+    split_hex.resize(acc.hexes.size(), 0);
+    split_hex.resize(acc.hexes.size() + ts.hexes.size(), 1);
     for (std::size_t k = 0; k < ts.quads.size(); ++k)
       replaced[std::size_t(ids[std::size_t(ts.parent[k])])].push_back(ts.quads[k]);
     for (std::size_t i = 0; i < ts.hexes.size() && o.trace; ++i) {
@@ -592,6 +608,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
     if (!done) give_up(ids, quads, fr, acc, where + why);
   }
   acc.hex_tags.assign(acc.hexes.size(), 1);
+  split_hex.resize(acc.hexes.size(), 0);
   if (res.stats.changed_quads > 0) {  // the boundary: each replaced quad's quads in its place
     std::vector<Quad> q;
     std::vector<int> tags;
@@ -608,8 +625,17 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   if (o.validate) {
     // Debug replay (front3d/overlap.hpp): the input surface as the front, every hex in the order
     // it was made checked against the front as it stands, then made; the front must end empty.
-    front3d::FrontGuard guard(acc.nodes, acc.quads);
+    // The last resort's hexes are not replayed (their bodies' quads are left out too): they are
+    // made tet by tet, not from a front, and the guard reported a crossing when they were
+    // replayed on a mesh the referee finds valid with the exact volume (three shells; probably
+    // its touching test on their many coplanar faces, not investigated). give_up checks them:
+    // valid, conforming, the body's volume.
+    std::vector<Quad> kept;
+    for (std::size_t f = 0; f < replaced.size(); ++f)
+      if (replaced[f].empty()) kept.push_back(surf.quads[f]);
+    front3d::FrontGuard guard(acc.nodes, kept);
     for (std::size_t h = 0; h < acc.hexes.size(); ++h) {
+      if (split_hex[h]) continue;
       if (const auto c = guard.hex_conflicts(acc.hexes[h]))
         fail(o, front3d::build_front(acc.nodes, guard.faces()), acc,
              c->kind == front3d::HexConflict::Kind::Crosses

@@ -189,6 +189,7 @@ TEST(HexLastResort, ABodyWithTwoCavitiesFinishesAndOnlyItsQuadsChange) {
   EXPECT_THROW(mesh_hex(s, fields_of(1), {}), MeshingError);
   HexOptions o;
   o.allow_boundary_change = true;
+  o.validate = true;  // the cube's hexes are replayed against its kept quads
   const HexResult r = mesh_hex(s, fields_of(1), o);
   EXPECT_EQ(r.stats.changed_quads, holed.quads.size());
   EXPECT_EQ(r.mesh.quads.size(), 6 * holed.quads.size() + 6);
