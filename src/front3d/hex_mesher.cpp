@@ -384,7 +384,9 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   auto give_up = [&](const std::vector<Index>& ids, const std::vector<Quad>& quads,
                      const Front& left, const Mesh& partial, const std::string& why) {
     if (!o.allow_boundary_change) fail(o, left, partial, why);
-    front3d::TetSplitResult ts = front3d::tet_split(acc.nodes, quads, {});
+    front3d::TetSplitOptions so;
+    so.size = [&fields](Vec3 x) { return fields.size(x); };
+    front3d::TetSplitResult ts = front3d::tet_split(acc.nodes, quads, so);
     if (ts.error.empty()) {  // by construction valid and conforming; checked all the same
       Mesh m;
       m.kind = MeshKind::Volume;

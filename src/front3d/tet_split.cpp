@@ -92,7 +92,25 @@ TetSplitResult tet_split(const std::vector<Vec3>& nodes, const std::vector<Quad>
   }
   std::vector<std::array<int, 3>> ltris;
   for (const auto& t : tris) ltris.push_back({local[t[0]], local[t[1]], local[t[2]]});
-  const geom::Tetrahedralisation tg = geom::tetrahedralise(pts, ltris, o.radius_edge);
+  // Tet edges wanted at the input points: twice the hex size, but never longer than the
+  // point's surface edges (the surface is fixed: a coarser interior only grades badly from it).
+  std::vector<double> edge;
+  if (o.size) {
+    std::vector<double> longest(pts.size(), 0);
+    for (const auto& t : ltris)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+        const double l = norm(pts[std::size_t(a)] - pts[std::size_t(b)]);
+        longest[std::size_t(a)] = std::max(longest[std::size_t(a)], l);
+        longest[std::size_t(b)] = std::max(longest[std::size_t(b)], l);
+      }
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const double h = o.size(pts[i]);
+      edge.push_back(h > 0 && std::isfinite(h) ? std::min(2 * h, longest[i]) : 0.0);
+    }
+    if (std::find(edge.begin(), edge.end(), 0.0) != edge.end()) edge.clear();  // no valid field
+  }
+  const geom::Tetrahedralisation tg = geom::tetrahedralise(pts, ltris, o.radius_edge, edge);
   if (!tg.error.empty()) {
     r.error = tg.error;
     return r;

@@ -7,6 +7,7 @@
 // finishes; the price is the boundary: each input quad becomes six quads on its two triangles
 // (the same surface, refined), which is why it needs the flag and the report says so.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,10 @@ namespace ila::front3d {
 
 /// Parameters of the split.
 struct TetSplitOptions {
-  double radius_edge = 1.5;     ///< TetGen's radius-edge bound for the tets (0 = none)
+  double radius_edge = 1.5;  ///< TetGen's radius-edge bound for the tets (0 = none)
+  /// Hex edge wanted at a point (the size field; empty: the boundary's sizes, as TetGen grades
+  /// them). The tets are asked for twice it: splitting halves their edges.
+  std::function<double(Vec3)> size;
   bool optimise = true;         ///< relax + min-SJ ascent of the interior nodes afterwards
   OptimiseOptions optimiser{};  ///< its settings
 };

@@ -57,7 +57,8 @@ struct RawTets {
 
 /// Run TetGen in this process (the child of run_isolated). Throws TetGen's int on an error.
 RawTets run_tetgen(const std::vector<Vec3>& points,
-                   const std::vector<std::array<int, 3>>& triangles, double radius_edge) {
+                   const std::vector<std::array<int, 3>>& triangles, double radius_edge,
+                   const std::vector<double>& edge) {
   tetgenio in, out;
   in.firstnumber = 0;
   in.numberofpoints = int(points.size());
@@ -66,6 +67,11 @@ RawTets run_tetgen(const std::vector<Vec3>& points,
     in.pointlist[3 * i] = points[i].x;
     in.pointlist[3 * i + 1] = points[i].y;
     in.pointlist[3 * i + 2] = points[i].z;
+  }
+  if (!edge.empty()) {
+    in.numberofpointmtrs = 1;
+    in.pointmtrlist = new REAL[points.size()];
+    for (std::size_t i = 0; i < points.size(); ++i) in.pointmtrlist[i] = edge[i];
   }
   in.numberoffacets = int(triangles.size());
   in.facetlist = new tetgenio::facet[triangles.size()];
@@ -79,8 +85,11 @@ RawTets run_tetgen(const std::vector<Vec3>& points,
     f.polygonlist[0].vertexlist = new int[3]{triangles[t][0], triangles[t][1], triangles[t][2]};
   }
   // p: a piecewise linear complex; Y: no Steiner point on the surface (its triangles are kept);
-  // n: tet neighbours (the regions below); Q: quiet; q: radius-edge bound (Steiner points inside).
-  const std::string sw = radius_edge > 0 ? fmt::format("pYnQq{:g}", radius_edge) : "pYnQ";
+  // n: tet neighbours (the regions below); Q: quiet; q: radius-edge bound (Steiner points inside);
+  // m: the sizes at the points.
+  const std::string sw =
+      fmt::format("pYnQ{}{}", radius_edge > 0 ? fmt::format("q{:g}", radius_edge) : "",
+                  edge.empty() ? "" : "m");
   std::vector<char> switches(sw.begin(), sw.end());
   switches.push_back('\0');
   tetrahedralize(switches.data(), &in, &out);
@@ -135,7 +144,7 @@ bool get(const std::vector<char>& buf, std::size_t& at, std::vector<T>& v) {
 /// empty with `out` filled.
 std::string run_isolated(const std::vector<Vec3>& points,
                          const std::vector<std::array<int, 3>>& triangles, double radius_edge,
-                         RawTets& out) {
+                         const std::vector<double>& edge, RawTets& out) {
   int fds[2];
   if (::pipe(fds) != 0) return "TetGen could not be started (no pipe)";
   const pid_t pid = ::fork();
@@ -149,7 +158,7 @@ std::string run_isolated(const std::vector<Vec3>& points,
     int status = 0;
     std::vector<char> buf;
     try {
-      const RawTets r = run_tetgen(points, triangles, radius_edge);
+      const RawTets r = run_tetgen(points, triangles, radius_edge, edge);
       buf.assign(sizeof status, 0);
       put(buf, r.xyz);
       put(buf, r.tets);
@@ -198,10 +207,10 @@ std::string run_isolated(const std::vector<Vec3>& points,
 
 Tetrahedralisation tetrahedralise(const std::vector<Vec3>& points,
                                   const std::vector<std::array<int, 3>>& triangles,
-                                  double radius_edge) {
+                                  double radius_edge, const std::vector<double>& edge) {
   Tetrahedralisation r;
   RawTets raw;
-  r.error = run_isolated(points, triangles, radius_edge, raw);
+  r.error = run_isolated(points, triangles, radius_edge, edge, raw);
   if (!r.error.empty()) return r;
   if (raw.tets.empty()) {
     r.error = "TetGen made no tets";

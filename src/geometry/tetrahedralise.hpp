@@ -23,10 +23,12 @@ struct Tetrahedralisation {
 /// Tetrahedralise the inside of `triangles` over `points` (several shells: the outer ones
 /// filled, the cavities left empty: a tet is kept when it is inside an odd number of shells).
 /// `radius_edge`: TetGen's quality bound (radius-edge ratio, -q; 0 = no quality refinement);
-/// Steiner points are added inside the volume only. Deterministic (TetGen seeds its own
-/// generator). Never throws: a failure is reported in `error`.
+/// `edge` (empty, or one per point): the tet edge length wanted at each input point, which
+/// TetGen interpolates inside (-m) and refines to. Steiner points are added inside the volume
+/// only. Deterministic (TetGen seeds its own generator). Never throws: a failure is reported in
+/// `error`.
 Tetrahedralisation tetrahedralise(const std::vector<Vec3>& points,
                                   const std::vector<std::array<int, 3>>& triangles,
-                                  double radius_edge);
+                                  double radius_edge, const std::vector<double>& edge = {});
 
 }  // namespace ila::geom

@@ -146,6 +146,39 @@ TEST(TetSplit, EveryTetBecomesFourValidHexesAndEveryQuadSixOnItself) {
   EXPECT_GT(q.scaled_jacobian.min, 0.2);
 }
 
+TEST(TetSplit, HonoursTheSizeFieldInside) {
+  // A 4 x 4 x 4 cube of unit quads: left alone the hexes follow the surface (edges near 0.5
+  // inside); asked for 0.2 they are refined to it, and never coarsened past the surface.
+  const Mesh s = lattice_box(4, 4, 4, [](int i, int j, int k) {
+    return Vec3{double(i), double(j), double(k)};
+  });
+  auto interior_edge = [](const front3d::TetSplitResult& r) {
+    double sum = 0;
+    int n = 0;
+    for (const Hex& h : r.hexes) {
+      if (*std::min_element(h.begin(), h.end()) < r.first_interior) continue;
+      for (int i = 0; i < 4; ++i) {  // the bottom ring and the verticals
+        sum += norm(r.nodes[h[std::size_t(i)]] - r.nodes[h[std::size_t((i + 1) % 4)]]) +
+               norm(r.nodes[h[std::size_t(i)]] - r.nodes[h[std::size_t(i + 4)]]);
+        n += 2;
+      }
+    }
+    return n ? sum / n : 0.0;
+  };
+  const front3d::TetSplitResult plain = front3d::tet_split(s.nodes, s.quads, {});
+  front3d::TetSplitOptions o;
+  o.size = [](Vec3) { return 0.2; };
+  const front3d::TetSplitResult fine = front3d::tet_split(s.nodes, s.quads, o);
+  o.size = [](Vec3) { return 5.0; };
+  const front3d::TetSplitResult coarse = front3d::tet_split(s.nodes, s.quads, o);
+  ASSERT_TRUE(plain.error.empty() && fine.error.empty() && coarse.error.empty());
+  EXPECT_GT(interior_edge(plain), 0.3);
+  EXPECT_NEAR(interior_edge(fine), 0.2, 0.06);
+  EXPECT_GT(fine.hexes.size(), 3 * plain.hexes.size());
+  EXPECT_LE(coarse.hexes.size(), plain.hexes.size() + plain.hexes.size() / 10);
+  EXPECT_EQ(fine.quads.size(), plain.quads.size());  // the surface is the same
+}
+
 TEST(HexLastResort, SchneidersPyramidFinishesWhenTheBoundaryMayChange) {
   // The paper's Figure 12 stops every strategy that keeps the quads (HexGeneral.
   // SchneidersPyramidFailsCleanly); allowed to change them, the run finishes: each quad six
