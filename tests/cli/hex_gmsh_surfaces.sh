@@ -9,7 +9,8 @@
 #   - not yet meshed, so checked to fail cleanly: a box whose faces are unstructured Blossom
 #     quads (valence-3 and 5 nodes): exit 1 with one line, no output, and --dump-on-failure
 #     writes the element-by-element front's hexes (some) and the front it left, which must not
-#     intersect itself.
+#     intersect itself; with --allow-boundary-change the same box finishes (tets split into
+#     hexes: valid, volume 1, six quads per input quad).
 # Asserted: exit 0 with the orientation warning where expected (else a silent stderr); meshcheck VALID with every input quad kept; the
 # mesh volume equals the volume the surface encloses (1e-9 relative); min scaled Jacobian >= MIN
 # (0.5 for the prismatic ones, 0.3 otherwise; the issue's bounds).
@@ -85,6 +86,22 @@ print(sum(len(c.data) for c in m.cells if c.type == 'hexahedron'))" ubox-dump/pa
   else
     echo "ok   ubox (not yet meshed): exit 1 cleanly, $hexes hexes in the dump, the front left" \
       "does not intersect itself"
+  fi
+  # ... and with --allow-boundary-change it finishes: tets split into hexes, each quad six, the
+  # unit cube's volume, valid for the referee (its own quads, as written, kept).
+  quads=$("$PY" -c "import meshio, sys; m = meshio.read(sys.argv[1]); \
+print(sum(len(c.data) for c in m.cells if c.type == 'quad'))" ubox-surf.msh | tail -1)
+  rm -f ubox-bc.vtu
+  if ! timeout 120 "$ILA" hex ubox-surf.msh -o ubox-bc.vtu --allow-boundary-change -q \
+    --report ubox-bc.json 2>ubox-bc-err.txt ||
+    ! "$PY" "$MESHCHECK" ubox-bc.vtu --expect-volume 1 --json ubox-bc-m.json >/dev/null 2>&1 ||
+    ! "$PY" -c "import json, sys; r = json.load(open(sys.argv[1])); \
+sys.exit(0 if r['boundary_changed_quads'] == int(sys.argv[2]) and \
+r['boundary_quads'] == 6 * int(sys.argv[2]) else 1)" ubox-bc.json "$quads"; then
+    echo "FAIL ubox --allow-boundary-change"; cat ubox-bc-err.txt; fail=1
+  else
+    echo "ok   ubox --allow-boundary-change: $quads quads -> $(grep -o '"hexes": [0-9]*' \
+      ubox-bc.json), $(grep -o '"min": [0-9.]*' ubox-bc-m.json | head -1)"
   fi
 else
   echo "FAIL ubox: gmsh"; tail -3 ubox-gmsh.txt; fail=1
