@@ -3,42 +3,16 @@
 #include <algorithm>
 #include <map>
 
+#include "geometry/centres.hpp"
+
 namespace ila {
-namespace {
-
-/// New nodes at the centres of node sets (edges, faces, cells), one per distinct set.
-class Centres {
- public:
-  explicit Centres(Mesh& m) : m_(m) {}
-  /// The node at the centre of these nodes (created once per set).
-  template <std::size_t N>
-  Index at(std::array<Index, N> ids) {
-    std::array<Index, N> key = ids;
-    std::sort(key.begin(), key.end());
-    auto& table = tables_[N];
-    std::vector<Index> k(key.begin(), key.end());
-    auto it = table.find(k);
-    if (it != table.end()) return it->second;
-    Vec3 c{0, 0, 0};
-    for (Index i : ids) c = c + (1.0 / double(N)) * m_.nodes[std::size_t(i)];
-    const Index id = m_.add_node(c);
-    table.emplace(std::move(k), id);
-    return id;
-  }
-
- private:
-  Mesh& m_;                                                            ///< mesh receiving the nodes
-  std::map<std::size_t, std::map<std::vector<Index>, Index>> tables_;  ///< per set size
-};
-
-}  // namespace
 
 Mesh refine(const Mesh& in) {
   Mesh out;
   out.kind = in.kind;
   out.nodes = in.nodes;
   out.names = in.names;
-  Centres c(out);
+  geom::Centres c(out.nodes);
   Mesh src = in;
   src.normalise_tags();
   for (std::size_t s = 0; s < src.segs.size(); ++s) {

@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
-#include <utility>
 
+#include "geometry/centres.hpp"
 #include "geometry/tetrahedralise.hpp"
 
 namespace ila::front3d {
@@ -29,35 +28,6 @@ bool planar_convex(const std::vector<Vec3>& x, const Quad& q) {
   }
   return true;
 }
-
-/// Builds the split mesh: shared edge midpoints and face centres, made once per key.
-struct Splitter {
-  std::vector<Vec3>& x;                            ///< nodes (new ones appended)
-  std::map<std::pair<Index, Index>, Index> edges;  ///< sorted edge -> midpoint node
-  std::map<std::array<Index, 3>, Index> faces;     ///< sorted triangle -> centre node
-
-  Index add(Vec3 p) {
-    x.push_back(p);
-    return Index(x.size() - 1);
-  }
-  Index mid(Index a, Index b) {
-    const auto key = std::minmax(a, b);
-    const auto it = edges.find(key);
-    if (it != edges.end()) return it->second;
-    const Index m = add(0.5 * (x[a] + x[b]));
-    edges.emplace(key, m);
-    return m;
-  }
-  Index centre(Index a, Index b, Index c) {
-    std::array<Index, 3> key{a, b, c};
-    std::sort(key.begin(), key.end());
-    const auto it = faces.find(key);
-    if (it != faces.end()) return it->second;
-    const Index m = add((1.0 / 3.0) * (x[a] + x[b] + x[c]));
-    faces.emplace(key, m);
-    return m;
-  }
-};
 
 }  // namespace
 
@@ -117,7 +87,9 @@ TetSplitResult tet_split(const std::vector<Vec3>& nodes, const std::vector<Quad>
   }
   r.tets = tg.tets.size();
 
-  Splitter sp{r.nodes, {}, {}};
+  geom::Centres sp(r.nodes);  // edge midpoints and triangle centres, shared by the tets
+  auto mid = [&sp](Index a, Index b) { return sp.at(std::array<Index, 2>{a, b}); };
+  auto centre = [&sp](Index a, Index b, Index c) { return sp.at(std::array<Index, 3>{a, b, c}); };
   // The new boundary first (its nodes stay on the input quads' triangles and never move): the
   // triangle (p, q, s) gives the quads (corner, next midpoint, centre, previous midpoint).
   for (std::size_t t = 0; t < tris.size(); ++t) {
@@ -125,25 +97,27 @@ TetSplitResult tet_split(const std::vector<Vec3>& nodes, const std::vector<Quad>
     for (int k = 0; k < 3; ++k) {
       const Index p = v[std::size_t(k)], nx = v[std::size_t((k + 1) % 3)],
                   pv = v[std::size_t((k + 2) % 3)];
-      r.quads.push_back({p, sp.mid(p, nx), sp.centre(v[0], v[1], v[2]), sp.mid(pv, p)});
+      r.quads.push_back({p, mid(p, nx), centre(v[0], v[1], v[2]), mid(pv, p)});
       r.parent.push_back(tri_parent[t]);
     }
   }
   r.first_interior = Index(r.nodes.size());
   // TetGen's Steiner points are inside the volume (switch Y).
-  for (std::size_t i = pts.size(); i < tg.points.size(); ++i)
-    global.push_back(sp.add(tg.points[i]));
+  for (std::size_t i = pts.size(); i < tg.points.size(); ++i) {
+    global.push_back(Index(r.nodes.size()));
+    r.nodes.push_back(tg.points[i]);
+  }
   for (const auto& lt : tg.tets) {
     const std::array<Index, 4> t{global[std::size_t(lt[0])], global[std::size_t(lt[1])],
                                  global[std::size_t(lt[2])], global[std::size_t(lt[3])]};
-    const Index c = sp.add(0.25 * (r.nodes[t[0]] + r.nodes[t[1]] + r.nodes[t[2]] + r.nodes[t[3]]));
+    const Index c = Index(r.nodes.size());  // the tet's centre: no other tet shares it
+    r.nodes.push_back(0.25 * (r.nodes[t[0]] + r.nodes[t[1]] + r.nodes[t[2]] + r.nodes[t[3]]));
     for (int i = 0; i < 4; ++i) {
       const Index a = t[std::size_t(i)], b = t[std::size_t((i + 1) % 4)],
                   d = t[std::size_t((i + 2) % 4)], e = t[std::size_t((i + 3) % 4)];
       // Bottom: the corner's quad in face (a, b, d); top: the same one step towards e.
-      Hex h{
-          a, sp.mid(a, b),      sp.centre(a, b, d), sp.mid(a, d), sp.mid(a, e), sp.centre(a, b, e),
-          c, sp.centre(a, d, e)};
+      Hex h{a, mid(a, b),      centre(a, b, d), mid(a, d), mid(a, e), centre(a, b, e),
+            c, centre(a, d, e)};
       const auto& x = r.nodes;
       if (dot(cross(x[h[1]] - x[h[0]], x[h[3]] - x[h[0]]), x[h[4]] - x[h[0]]) < 0)
         h = {h[0], h[3], h[2], h[1], h[4], h[7], h[6], h[5]};
