@@ -22,6 +22,7 @@
 #include "front3d/surface_check.hpp"
 #include "front3d/sweep.hpp"
 #include "front3d/tet_split.hpp"
+#include "geometry/point_inside.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
@@ -360,7 +361,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
   std::vector<std::vector<int>> containers(std::size_t(fr.shells));
   for (int a = 0; a < fr.shells; ++a)
     for (int b = 0; b < fr.shells; ++b)
-      if (a != b && front3d::point_inside(fr.nodes[shell_quads[a][0][0]], fr.nodes, shell_quads[b]))
+      if (a != b && geom::point_inside(fr.nodes[shell_quads[a][0][0]], fr.nodes, shell_quads[b]))
         containers[a].push_back(b);
   std::vector<int> body_of(std::size_t(fr.shells), -1);
   int bodies = 0;

@@ -15,6 +15,7 @@
 #include "front3d/patterns.hpp"
 #include "front3d/similarity.hpp"
 #include "front3d/surface_check.hpp"
+#include "geometry/point_inside.hpp"
 #include "ila/domain.hpp"
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
@@ -434,7 +435,7 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
   for (std::size_t k = 0; k < tests; ++k) {
     const Quad& q = quads[k * quads.size() / tests];
     const Vec3 c = 0.25 * (at(0, q[0]) + at(0, q[1]) + at(0, q[2]) + at(0, q[3]));
-    if (!point_inside(c, fr.nodes, fr.faces)) {
+    if (!geom::point_inside(c, fr.nodes, fr.faces)) {
       out.why = "the loops are not meridians (their disk leaves the solid)";
       out.not_meridians = true;
       return out;

@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "front3d/front.hpp"
+#include "geometry/point_inside.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
@@ -182,28 +183,6 @@ std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<
   return std::nullopt;
 }
 
-bool point_inside(Vec3 p, const std::vector<Vec3>& nodes, const std::vector<Quad>& quads) {
-  // A fixed, "irrational" direction makes hits on edges and vertices unlikely.
-  const Vec3 d{0.5773502691896258, 0.6123724356957945, 0.5400617248673217};
-  int crossings = 0;
-  for (const Quad& q : quads)
-    for (const auto& t : quad_triangles(nodes, q)) {
-      // Moeller-Trumbore.
-      const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-      const Vec3 h = cross(d, e2);
-      const double det = dot(e1, h);
-      if (std::fabs(det) < 1e-300) continue;
-      const Vec3 s = p - t[0];
-      const double u = dot(s, h) / det;
-      if (u < 0 || u > 1) continue;
-      const Vec3 qv = cross(s, e1);
-      const double v = dot(d, qv) / det;
-      if (v < 0 || u + v > 1) continue;
-      if (dot(e2, qv) / det > 0) ++crossings;
-    }
-  return crossings % 2 == 1;
-}
-
 Index find_degenerate_quad(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads,
                            double scale) {
   for (std::size_t f = 0; f < quads.size(); ++f) {
@@ -331,13 +310,10 @@ std::size_t prepare_hex_surface(Mesh& s, const std::function<void(const std::str
   std::vector<std::vector<Quad>> shells(std::size_t(fr.shells));
   for (std::size_t f = 0; f < s.quads.size(); ++f) shells[fr.shell[f]].push_back(s.quads[f]);
   std::size_t outward = 0;
+  const std::vector<int> depth = geom::nesting_depths(s.nodes, shells);
   for (int a = 0; a < fr.shells; ++a) {
-    int depth = 0;
-    const Vec3 probe = s.nodes[shells[a][0][0]];
-    for (int b = 0; b < fr.shells; ++b)
-      if (b != a && point_inside(probe, s.nodes, shells[b])) ++depth;
     const double vol = enclosed_volume(s.nodes, shells[a]);
-    if ((vol > 0) == (depth % 2 == 0)) continue;
+    if ((vol > 0) == (depth[a] % 2 == 0)) continue;
     for (std::size_t f = 0; f < s.quads.size(); ++f)
       if (fr.shell[f] == a) {
         std::swap(s.quads[f][1], s.quads[f][3]);

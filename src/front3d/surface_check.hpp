@@ -28,9 +28,6 @@ std::optional<std::pair<Index, Index>> find_self_intersection(const std::vector<
 /// a sheet is not orientable. The surface must be closed and edge-manifold.
 std::size_t make_coherent(std::vector<Quad>& quads);
 
-/// True when point p is inside the closed surface made of quads (ray casting, parity).
-bool point_inside(Vec3 p, const std::vector<Vec3>& nodes, const std::vector<Quad>& quads);
-
 /// First quad that is degenerate (a repeated node, a zero-length edge or a zero area relative
 /// to the model size `scale`), or kNone.
 Index find_degenerate_quad(const std::vector<Vec3>& nodes, const std::vector<Quad>& quads,

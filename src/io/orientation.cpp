@@ -2,11 +2,11 @@
 // segments with the domain on their left, hexes with positive volume, boundary quads of volumes
 // facing away from their hex, quad surfaces consistently oriented with outward normals.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <utility>
 
+#include "geometry/point_inside.hpp"
 #include "io/format_detail.hpp"
 
 namespace ila::io {
@@ -89,42 +89,20 @@ void orient_surface(Mesh& m) {
   // A closed component inside an odd number of others bounds a cavity: its normals point into
   // the cavity, away from the solid, so it encloses a negative volume (a revolved holed profile,
   // a box with a cavity). The others enclose a positive one.
-  const std::size_t nc = closed.size();
-  std::vector<int> depth(nc, 0);
-  if (nc > 1) {
-    std::vector<Index> first(nc, kNone);
-    for (std::size_t e = 0; e < m.quads.size(); ++e)
-      if (first[component[e]] == kNone) first[component[e]] = Index(e);
-    // Crossings of a ray from p (a fixed direction no mesh is aligned with) with the triangles
-    // (0, 1, 2), (0, 2, 3) of each closed component's quads.
-    const Vec3 dir{0.5773502691896258, 0.3312470021876393, 0.7463946741346581};
-    std::vector<std::vector<int>> hits(nc, std::vector<int>(nc, 0));
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (!closed[c]) continue;
-      const Vec3 p = m.nodes[m.quads[std::size_t(first[c])][0]];
-      for (std::size_t e = 0; e < m.quads.size(); ++e) {
-        const std::size_t b = std::size_t(component[e]);
-        if (b == c || !closed[b]) continue;
-        const Quad& q = m.quads[e];
-        for (const auto& t : {std::array<Index, 3>{q[0], q[1], q[2]}, {q[0], q[2], q[3]}}) {
-          const Vec3 a = m.nodes[t[0]], e1 = m.nodes[t[1]] - a, e2 = m.nodes[t[2]] - a;
-          const Vec3 h = cross(dir, e2);
-          const double det = dot(e1, h);
-          if (std::fabs(det) < 1e-300) continue;
-          const Vec3 sv = p - a;
-          const double u = dot(sv, h) / det;
-          const Vec3 qv = cross(sv, e1);
-          const double v = dot(dir, qv) / det;
-          if (u < 0 || v < 0 || u + v > 1 || dot(e2, qv) / det <= 0) continue;
-          ++hits[c][b];
-        }
-      }
-      for (std::size_t b = 0; b < nc; ++b) depth[c] += hits[c][b] % 2;
+  std::vector<std::vector<Quad>> shells;  // the closed components' quads
+  std::vector<int> shell_of(closed.size(), -1);
+  for (std::size_t c = 0; c < closed.size(); ++c)
+    if (closed[c]) {
+      shell_of[c] = int(shells.size());
+      shells.emplace_back();
     }
-  }
+  for (std::size_t e = 0; e < m.quads.size(); ++e)
+    if (closed[component[e]]) shells[std::size_t(shell_of[component[e]])].push_back(m.quads[e]);
+  const std::vector<int> depth = geom::nesting_depths(m.nodes, shells);
   for (std::size_t e = 0; e < m.quads.size(); ++e) {
     const std::size_t c = std::size_t(component[e]);
-    if (closed[c] && (volume[c] < 0) == (depth[c] % 2 == 0)) flip(m.quads[e]);
+    if (closed[c] && (volume[c] < 0) == (depth[std::size_t(shell_of[c])] % 2 == 0))
+      flip(m.quads[e]);
   }
 }
 
