@@ -167,12 +167,10 @@ RingSearch find_one_ring(const Front& fr) {
     RingPlan p;
     p.forward = family == 0;
     p.meridian.assign(std::size_t(n), std::vector<Index>(std::size_t(m)));
-    p.face.assign(std::size_t(n), std::vector<Index>(std::size_t(m)));
     for (int s = 0; s < n; ++s)
       for (int j = 0; j < m; ++j) {
         const int a = family == 0 ? j : s, b = family == 0 ? s : j;
         p.meridian[s][j] = node(a, b);
-        p.face[s][j] = cell(a, b).face;
       }
     if (n < 3 || m < 4 || m % 2 != 0) {
       if (out.reason.empty() || m % 2 == 0)
@@ -239,13 +237,19 @@ RingSearch find_ring_sweep(const Front& fr) {
   for (const RingPlan& base : per[std::size_t(outer)].plans) {
     const std::size_t n = base.meridian.size();
     std::vector<Plane> plane(n);
+    std::vector<Vec3> normal(n);
     std::vector<double> edge(n);
     for (std::size_t s = 0; s < n; ++s) {
       std::vector<Vec3> x;
       for (Index v : base.meridian[s]) x.push_back(fr.nodes[v]);
       plane[s] = best_fit_plane(x);
+      normal[s] = cross(plane[s].e1, plane[s].e2);
       edge[s] = mean_loop_edge(x);
     }
+    // The cavity meridian paired with outer meridian s, for an offset and a direction.
+    auto paired = [n](std::size_t off, int dir, std::size_t s) {
+      return dir > 0 ? (off + s) % n : (off + n - s % n) % n;
+    };
     RingPlan p = base;
     for (int sh = 0; sh < fr.shells && p.holes.size() + 1 < std::size_t(fr.shells); ++sh) {
       if (sh == outer) continue;
@@ -256,17 +260,14 @@ RingSearch find_ring_sweep(const Front& fr) {
         for (int dir : {1, -1})
           for (std::size_t off = 0; off < n; ++off) {
             double worst = 0;
-            for (std::size_t s = 0; s < n && worst < best; ++s) {
-              const Vec3 normal = cross(plane[s].e1, plane[s].e2);
-              for (Index v : c.meridian[dir > 0 ? (off + s) % n : (off + n - s % n) % n])
-                worst =
-                    std::max(worst, std::abs(dot(fr.nodes[v] - plane[s].origin, normal)) / edge[s]);
-            }
+            for (std::size_t s = 0; s < n && worst < best; ++s)
+              for (Index v : c.meridian[paired(off, dir, s)])
+                worst = std::max(worst,
+                                 std::abs(dot(fr.nodes[v] - plane[s].origin, normal[s])) / edge[s]);
             if (worst < best) {
               best = worst;
               pick.clear();
-              for (std::size_t s = 0; s < n; ++s)
-                pick.push_back(c.meridian[dir > 0 ? (off + s) % n : (off + n - s % n) % n]);
+              for (std::size_t s = 0; s < n; ++s) pick.push_back(c.meridian[paired(off, dir, s)]);
             }
           }
       }
@@ -282,15 +283,17 @@ RingSearch find_ring_sweep(const Front& fr) {
 
 namespace {
 
+/// Front faces by their sorted nodes: the input face a boundary hex of the sweep lies on.
+using FaceIndex = std::map<std::array<Index, 4>, Index>;
+
 /// The ring sweep with the cross-section at meridian `start` (the ring renumbered from there),
 /// meshed at size_factor x the meridian's mean edge.
 RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double size_factor,
-                     const RingSweepOptions& o, Index first_new) {
+                     const RingSweepOptions& o, Index first_new, const FaceIndex& face_of) {
   RingHexes out;
   const int n = int(given.meridian.size());
   RingPlan plan = given;
   std::rotate(plan.meridian.begin(), plan.meridian.begin() + start, plan.meridian.end());
-  std::rotate(plan.face.begin(), plan.face.begin() + start, plan.face.end());
   for (auto& h : plan.holes) std::rotate(h.begin(), h.begin() + start, h.end());
   // The loops of the cross-section: the outer meridian (loop 0), then the cavities' meridians.
   // A loop node is numbered flat: off[k] + j.
@@ -300,9 +303,11 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
   std::vector<int> off(nl + 1, 0);
   for (std::size_t k = 0; k < nl; ++k) off[k + 1] = off[k] + int((*loops[k])[0].size());
   const int total = off[nl];
+  auto loop_of = [&](int f) {  // the loop of flat loop node f
+    return std::size_t(std::upper_bound(off.begin(), off.end(), f) - off.begin()) - 1;
+  };
   auto loop_node = [&](int s, int f) {
-    const std::size_t k =
-        std::size_t(std::upper_bound(off.begin(), off.end(), f) - off.begin()) - 1;
+    const std::size_t k = loop_of(f);
     return (*loops[k])[std::size_t(s)][std::size_t(f - off[k])];
   };
   std::vector<Vec3> all0(static_cast<std::size_t>(total));
@@ -365,8 +370,7 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
   // segment would leave a node of the side faces that is no input node).
   auto consecutive = [&](int a, int b) {  // flat loop nodes a, b joined by a loop edge
     if (a < 0 || b < 0) return false;
-    const std::size_t k =
-        std::size_t(std::upper_bound(off.begin(), off.end(), a) - off.begin()) - 1;
+    const std::size_t k = loop_of(a);
     if (b < off[k] || b >= off[k + 1]) return false;
     const int m = off[k + 1] - off[k], ja = a - off[k], jb = b - off[k];
     return (ja + 1) % m == jb || (jb + 1) % m == ja;
@@ -441,9 +445,6 @@ RingHexes sweep_from(const Front& fr, const RingPlan& given, int start, double s
       return out;
     }
   }
-  std::map<std::array<Index, 4>, Index> face_of;  // front face by its sorted nodes
-  for (std::size_t f = 0; f < fr.faces.size(); ++f)
-    face_of.emplace(quad_key(fr.faces[f]), Index(f));
   for (int s = 0; s < n; ++s) {
     const int t = (s + 1) % n;
     for (const Quad& q : quads) {
@@ -507,12 +508,15 @@ RingHexes ring_sweep_hexes(const Front& fr, const RingPlan& plan, const RingSwee
     const int s = (starts[0] + (k + 1) * n / (more + 1)) % n;
     if (std::find(starts.begin(), starts.end(), s) == starts.end()) starts.push_back(s);
   }
+  FaceIndex face_of;
+  for (std::size_t f = 0; f < fr.faces.size(); ++f)
+    face_of.emplace(quad_key(fr.faces[f]), Index(f));
   std::vector<RingHexes> tried;
   std::vector<std::pair<double, double>> quality;  // worst, mean scaled Jacobian
   std::string why;
   for (int s : starts)
     for (double factor : o.size_factors) {
-      RingHexes r = sweep_from(fr, plan, s, factor, o, first_new);
+      RingHexes r = sweep_from(fr, plan, s, factor, o, first_new, face_of);
       if (r.not_meridians) return r;
       if (!r.why.empty()) {
         if (why.empty()) why = r.why;

@@ -23,10 +23,9 @@ struct RingPlan {
   /// meridians s and s+1 (mod n) at j is (meridian[s][j], meridian[s][j+1], meridian[s+1][j+1],
   /// meridian[s+1][j]) up to orientation.
   std::vector<std::vector<Index>> meridian;
-  /// face[s][j]: front face between meridians s and s + 1 (mod n) and longitudes j and j + 1.
-  std::vector<std::vector<Index>> face;
-  /// True when that face lists (meridian[s][j], meridian[s][j+1], ...) counter-clockwise from
-  /// outside, i.e. the loop order j runs with the outward orientation of slice s.
+  /// True when the input face between meridians s and s + 1 at j lists (meridian[s][j],
+  /// meridian[s][j+1], ...) counter-clockwise from outside, i.e. the loop order j runs with the
+  /// outward orientation of slice s.
   bool forward = true;
   /// Ring-shaped cavities (a holed profile turned a full turn): holes[k][s] is cavity shell k's
   /// meridian loop in the plane of meridian[s] (same slices, same direction around the ring);
