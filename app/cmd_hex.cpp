@@ -400,12 +400,13 @@ Command add_hex(CLI::App& root, const Common& common) {
     } else {
       surfaces.push_back(read_mesh(a->surface));
     }
+    // Warnings name the file: one line each.
+    const auto warn = [&a](const std::string& w) {
+      std::fprintf(stderr, "ila: warning: %s: %s\n", a->surface.c_str(), w.c_str());
+    };
     // The surface is checked here once so that its problems name the file.
     try {
-      for (Mesh& surface : surfaces)
-        prepare_hex_surface(surface, [&](const std::string& w) {
-          std::fprintf(stderr, "ila: warning: %s: %s\n", a->surface.c_str(), w.c_str());
-        });
+      for (Mesh& surface : surfaces) prepare_hex_surface(surface, warn);
     } catch (const InputError& e) {
       throw InputError(a->surface + ": " + e.what());
     }
@@ -417,9 +418,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     opt.smooth_iterations = a->smooth;
     opt.inward_layers = a->inward_layers;
     opt.validate = a->validate;
-    opt.warn = [&a](const std::string& w) {
-      std::fprintf(stderr, "ila: warning: %s: %s\n", a->surface.c_str(), w.c_str());
-    };
+    opt.warn = warn;
     std::string trace_text;
     if (!a->trace.empty())
       opt.trace = [&trace_text](const HexTraceStep& s) {

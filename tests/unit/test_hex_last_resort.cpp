@@ -19,6 +19,7 @@
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quality.hpp"
+#include "mesh_checks.hpp"
 
 using namespace ila;
 using ila::shapes::lattice_box;
@@ -122,27 +123,14 @@ TEST(TetSplit, EveryTetBecomesFourValidHexesAndEveryQuadSixOnItself) {
   }
   for (std::size_t f = 0; f < s.quads.size(); ++f)
     EXPECT_NEAR(area[f], quad_area(s.nodes, s.quads[f]), 1e-12) << "quad " << f;
-  // Conforming with exactly that boundary (every other face in two hexes), valid, volume kept.
-  std::set<std::array<Index, 4>> want, got;
-  for (Quad q : r.quads) {
-    std::sort(q.begin(), q.end());
-    want.insert(q);
-  }
-  for (Quad q : boundary_faces(r.hexes)) {
-    std::sort(q.begin(), q.end());
-    got.insert(q);
-  }
-  EXPECT_EQ(want, got);
-  Mesh m;
-  m.kind = MeshKind::Volume;
-  m.nodes = r.nodes;
-  m.quads = r.quads;
-  m.hexes = r.hexes;
-  m.normalise_tags();
-  QualityOptions qo;
-  qo.expect_volume = 1.5 * 2 * 0.8;
-  const QualityReport q = check_mesh(m, qo);
+  // Conforming with exactly that boundary (every other face in two hexes: check_filled), valid,
+  // volume kept.
+  Mesh boundary;
+  boundary.nodes = r.nodes;
+  boundary.quads = r.quads;
+  const QualityReport q = test_support::check_filled(boundary, r.nodes, r.hexes);
   EXPECT_TRUE(q.valid) << (q.problems.empty() ? "" : q.problems.front());
+  EXPECT_NEAR(q.measure, 1.5 * 2 * 0.8, 1e-12);
   EXPECT_GT(q.scaled_jacobian.min, 0.2);
 }
 
