@@ -52,6 +52,7 @@ struct CadInput {
   std::size_t cap_segments = 0;    ///< boundary segments of the cap
   int layers = 0;                  ///< quads along the sweep on the sides
   double largest_step = 0;  ///< largest gap between successive levels (fraction of the sweep)
+  double axis_core = 0;     ///< a solid of revolution: radius of its core about the axis (0: none)
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -219,6 +220,42 @@ Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared = false) {
   return out;
 }
 
+/// A solid of revolution whose profile runs along the axis (a shaft, a sphere, a cone): the core
+/// about the axis and the ring around it (core/axis_core.cpp), two closed surfaces sharing the
+/// cylinder of the cut, each what mesh_hex fills by a sweep; joined after.
+std::vector<Mesh> axis_surfaces(const HexArgs& a, const SweptSolid& solid, const Fields& f2,
+                                bool sized, const FieldsConfig& cfg2, const QuadOptions& qo,
+                                const SizeFunction3& size3, CadInput& cad) {
+  AxisSweep sw;
+  try {
+    sw = axis_sweep_surfaces(
+        solid, size3,
+        [&](const Domain2D& d, bool disk) {
+          return sized && !disk ? f2 : Fields::from_boundary(d, cfg2);
+        },
+        qo);
+  } catch (const MeshingError& e) {
+    throw MeshingError(fmt::format("{}: solid of revolution: {}", a.surface, e.what()));
+  }
+  if (a.smooth > 0) smooth_quads(sw.ring_profile, a.smooth);
+  QualityOptions q2;
+  q2.file = a.surface;
+  cad.cap_min_sj = std::min(check_mesh(sw.ring_profile, q2).scaled_jacobian.min,
+                            check_mesh(sw.disk, q2).scaled_jacobian.min);
+  cad.cap_quads = sw.ring_profile.quads.size();
+  cad.cap_segments = sw.cut.outer.segment_count();
+  cad.layers = int(sw.levels.size()) - 1;
+  cad.largest_step = 0;
+  for (std::size_t k = 0; k + 1 < sw.levels.size(); ++k)
+    cad.largest_step = std::max(cad.largest_step, sw.levels[k + 1] - sw.levels[k]);
+  cad.axis_core = sw.cut.r0;
+  std::vector<Mesh> surfaces = {axis_core_surface(sw.disk, sw.cut, solid, sw.levels),
+                                swept_surface(sw.ring_profile, solid, sw.levels)};
+  const SweptSolid both = solid;  // `solid` is cad.solids[0]
+  cad.solids.assign(2, both);
+  return surfaces;
+}
+
 /// The CAD route of `ila hex`: solids that are extrusions or revolutions of a planar face (or
 /// several volumes extruded from one planar section). The source caps are meshed with 2-D ILA in
 /// their plane (sizes from --size / --size-expr / --fields sampled in space through the plane
@@ -288,6 +325,15 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   // The file's own sizes: small holes of the cap may be graded (QuadOptions::boundary_fields).
   if (!f3)
     qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
+  if (solid.axis_curve != 0) {
+    std::vector<Mesh> surfaces = axis_surfaces(a, solid, f2, bool(f3), cfg2, qo, size3, cad);
+    if (!a.write_surface.empty()) {
+      Mesh grouped = join_meshes(surfaces, true);
+      apply_physical_groups(grouped, solid.groups);
+      write_mesh(grouped, a.write_surface);
+    }
+    return surfaces;
+  }
   QuadResult cap;
   try {
     if (cad.solids.size() == 1 || stacked) {
@@ -450,14 +496,16 @@ Command add_hex(CLI::App& root, const Common& common) {
       try {
         parts.push_back(mesh_hex(surfaces[i], fields, opt));
       } catch (const MeshingError& e) {
-        throw MeshingError(a->surface + ": " +
-                           (surfaces.size() > 1
-                                ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
-                                : std::string()) +
-                           e.what() +
-                           (a->allow_change ? ""
-                                            : "; --allow-boundary-change would finish it by "
-                                              "changing the quads"));
+        throw MeshingError(
+            a->surface + ": " +
+            (cad && cad->axis_core > 0
+                 ? std::string(i ? "the ring around the core: " : "the core about the axis: ")
+             : surfaces.size() > 1 ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
+                                   : std::string()) +
+            e.what() +
+            (a->allow_change ? ""
+                             : "; --allow-boundary-change would finish it by "
+                               "changing the quads"));
       }
       if (cad && parts.back().stats.changed_quads > 0 && surfaces.size() > 1)
         // The volumes are joined along their shared quads, which the last resort replaced.
@@ -484,8 +532,15 @@ Command add_hex(CLI::App& root, const Common& common) {
       for (std::size_t i = 0; i < parts.size(); ++i) {
         meshes.push_back(i == 0 ? result.mesh : parts[i].mesh);
         const HexStats& p = i == 0 ? result.stats : parts[i].stats;
-        strategy +=
-            fmt::format("{}volume {}: {}", i ? "; " : "", cad->solids[i].volume_tag, p.strategy);
+        if (cad->axis_core > 0)
+          strategy +=
+              fmt::format("{}{}: {}", i ? "; " : "",
+                          i ? "ring around it"
+                            : fmt::format("core about the axis (radius {:.4g})", cad->axis_core),
+                          p.strategy);
+        else
+          strategy +=
+              fmt::format("{}volume {}: {}", i ? "; " : "", cad->solids[i].volume_tag, p.strategy);
         if (i == 0) continue;
         for (int k = 0; k < 9; ++k) result.stats.pattern[k] += p.pattern[k];
         result.stats.source_faces += p.source_faces;
@@ -494,7 +549,8 @@ Command add_hex(CLI::App& root, const Common& common) {
         result.stats.changed_quads += p.changed_quads;
         result.stats.layers = std::max(result.stats.layers, p.layers);
       }
-      result.mesh = join_meshes(meshes);
+      // A solid of revolution's core and ring share the cut's quads: inside the solid.
+      result.mesh = join_meshes(meshes, cad->axis_core > 0);
       result.mesh.kind = MeshKind::Volume;
       result.stats.strategy = strategy;
     }
@@ -534,7 +590,7 @@ Command add_hex(CLI::App& root, const Common& common) {
         const SweptSolid& p = cad->solids[0];
         j["cad"] = {
             {"kind", p.revolution ? "revolution" : "extrusion"},
-            {"volumes", cad->solids.size()},
+            {"volumes", cad->axis_core > 0 ? std::size_t(1) : cad->solids.size()},
             {"volume_tag", p.volume_tag},
             {"source_face", p.source_tag ? nlohmann::json(p.source_tag) : nlohmann::json()},
             {"target_face", p.target_tag ? nlohmann::json(p.target_tag) : nlohmann::json()},
@@ -544,7 +600,9 @@ Command add_hex(CLI::App& root, const Common& common) {
             {"cap_quads", cad->cap_quads},
             {"cap_min_scaled_jacobian", cad->cap_min_sj},
             {"layers", cad->layers},
-            {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
+            {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()},
+            {"axis_core_radius",
+             cad->axis_core > 0 ? nlohmann::json(cad->axis_core) : nlohmann::json()}};
         if (p.revolution) {
           j["cad"]["axis_point"] = {p.axis_point.x, p.axis_point.y, p.axis_point.z};
           j["cad"]["axis"] = {p.axis.x, p.axis.y, p.axis.z};
@@ -559,7 +617,13 @@ Command add_hex(CLI::App& root, const Common& common) {
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
-      if (cad && cad->solids.size() > 1)
+      if (cad && cad->axis_core > 0)
+        std::printf(
+            "  CAD solid: revolution of its profile about an axis it runs along (%zu faces): a "
+            "core of radius %.4g about the axis and the ring around it; ring profile %zu quads, "
+            "min scaled Jacobian %.3f; %d slices\n",
+            cad->solids[0].faces, cad->axis_core, cad->cap_quads, cad->cap_min_sj, cad->layers);
+      else if (cad && cad->solids.size() > 1)
         std::printf(
             "  CAD solids: %zu volumes extruded from one section (caps %zu quads, min scaled "
             "Jacobian %.3f); %d layers\n",

@@ -16,6 +16,7 @@
 #include "ila/fields.hpp"
 #include "ila/io.hpp"
 #include "ila/mesh.hpp"
+#include "ila/quad.hpp"
 
 namespace ila {
 
@@ -117,6 +118,55 @@ Mesh swept_surface(const Mesh& planar, const SweptSolid& prism, const std::vecto
 /// invalid: default_size everywhere.
 std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<double(Vec3)>& size,
                                  double default_size);
+
+/// A solid of revolution (SweptSolid::axis_curve != 0) cut at radius r0 about its axis into a
+/// core (r <= r0: a stack of disks along the axis, a prismatic body) and the ring around it (the
+/// rest of the profile turned a full turn), so that no hex has an edge on the axis
+/// (core/axis_core.cpp). The profile's parts, in its meridian half-plane (x = radius).
+struct AxisCut {
+  Domain2D outer;    ///< the ring's profile (x >= r0), its segments on the cut tagged cut_tag
+  double r0 = 0;     ///< radius of the cut
+  int layers = 0;    ///< segments on the cut: the core's layers
+  int cut_tag = -1;  ///< curve tag of the cut's segments (no CAD curve, so no face)
+  std::vector<Vec2> bottom;  ///< the core's lower boundary from the axis to the cut (x increasing)
+  std::vector<Vec2> top;     ///< its upper boundary, likewise
+  std::vector<int> bottom_tags;  ///< curve tag of each segment of `bottom`
+  std::vector<int> top_tags;     ///< curve tag of each segment of `top`
+};
+/// Largest core radius the profile allows: below it the profile is one band between a lower and
+/// an upper boundary that are functions of the radius (a shaft's first step, a sphere's equator,
+/// the nearest hole). Throws MeshingError when the profile does not run along the axis in one
+/// segment.
+double axis_core_limit(const Domain2D& profile);
+/// Cut the profile at radius r0 (0 < r0 < axis_core_limit), the cut in segments of about h
+/// (one more or less so that the ring's profile stays even).
+AxisCut cut_about_axis(const Domain2D& profile, double r0, double h);
+/// The core's disk: radius r0 about the origin, one boundary point per slice of the full-turn
+/// levels (at angle 2 pi levels[j]); levels.size() - 1 must be even.
+Domain2D axis_core_disk(double r0, const std::vector<double>& levels);
+/// The closed quad surface of the core from a quad mesh of its disk: the disk lifted onto the
+/// lower and upper boundaries (tagged with their CAD faces) and its rim swept through the cut's
+/// layers (tag 0: shared with the ring, inside the solid); node positions turned as
+/// swept_surface turns the ring's, so the rims meet node for node. Faces outward.
+Mesh axis_core_surface(const Mesh& disk, const AxisCut& cut, const SweptSolid& solid,
+                       const std::vector<double>& levels);
+
+/// The parts of a solid of revolution made ready for mesh_hex: cut, meshed in 2-D, levels.
+struct AxisSweep {
+  AxisCut cut;                 ///< the profile cut at the core's radius
+  std::vector<double> levels;  ///< the full turn's levels (an even number of slices)
+  Mesh ring_profile;           ///< 2-D ILA mesh of cut.outer
+  Mesh disk;                   ///< 2-D ILA mesh of the core's disk (axis_core_disk)
+};
+/// Cut a solid of revolution (SweptSolid::axis_curve != 0) and mesh its parts in 2-D: slices as
+/// sweep_levels gives them for `size` (made even), the core's radius so that its rim segments
+/// are about the profile's mean segment h (r0 = slices h / 2 pi) but at most 0.6 of
+/// axis_core_limit, the cut in segments of about h. fields(domain, is_disk) gives the fields of
+/// each 2-D mesh. The surfaces are then axis_core_surface(disk, ...) and swept_surface(
+/// ring_profile, ...). Throws MeshingError (why the profile cannot be cut, or a 2-D failure).
+AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<double(Vec3)>& size,
+                              const std::function<Fields(const Domain2D&, bool)>& fields,
+                              const QuadOptions& options);
 
 /// A closed quad surface made by revolving a planar quad mesh (in the x-y plane) about the line
 /// x = axis_x: the 2-D point (x, y) at angle t goes to ((x - axis_x) cos t, (x - axis_x) sin t,

@@ -97,6 +97,10 @@ struct SweptSolid {
                           ///< with the same section (its cap), in its own lifted frame
   double cad_volume = 0;  ///< the solid's volume as the CAD kernel computes it (0: unknown)
   std::size_t faces = 0;  ///< number of faces of the solid (caps and sides)
+  /// Full turns whose profile runs along the axis (a solid of revolution: a shaft, a sphere, a
+  /// cone): the curve tag of the profile's segments on the axis (plane x = 0); 0: the profile
+  /// keeps off the axis (a ring).
+  int axis_curve = 0;
 };
 /// Where the sweep takes point p of the source cap at fraction t (0 = p, 1 = on the target).
 Vec3 swept_point(const SweptSolid& s, Vec3 p, double t);

@@ -65,15 +65,34 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
   // and both circles): the first axis that every face agrees with is taken.
   std::vector<std::map<int, int>> uses(faces.size());  // per face: curve -> times in its boundary
   std::map<int, CircleInfo> round;
+  std::map<int, Vec3> poles;  // degenerate curves (OpenCASCADE's at a sphere's or cone's apex)
   for (std::size_t i = 0; i < faces.size(); ++i) {
     gmsh::vectorpair b;
     gmsh::model::getBoundary({{2, faces[i].tag}}, b, false, false, false);
     for (const auto& [d, c] : b) ++uses[i][std::abs(c)];
-    for (const auto& [c, n] : uses[i])
-      if (!round.count(c))
-        if (const std::optional<CircleInfo> ci = closed_circle(c, tol)) round.emplace(c, *ci);
+    for (const auto& [c, n] : uses[i]) {
+      if (round.count(c) || poles.count(c)) continue;
+      const std::vector<Vec3> s = sample_curve(c, 4);
+      double span = 0;
+      for (const Vec3& x : s) span = std::max(span, norm(x - s[0]));
+      if (span <= tol)
+        poles.emplace(c, s[0]);
+      else if (const std::optional<CircleInfo> ci = closed_circle(c, tol))
+        round.emplace(c, *ci);
+    }
   }
-  if (round.empty()) {
+  // Candidate axes: each circle's; without circles (a sphere), the line through the ends of a
+  // seam (a meridian from pole to pole).
+  std::vector<std::pair<Vec3, Vec3>> axes;  // (unit direction, point)
+  for (const auto& [t, ci] : round) axes.emplace_back(ci.normal, ci.centre);
+  if (round.empty())
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      for (const auto& [c, n] : uses[i]) {
+        if (n != 2 || poles.count(c)) continue;
+        const std::vector<Vec3> s = sample_curve(c, 2);
+        if (norm(s[2] - s[0]) > tol) axes.emplace_back(unit(s[2] - s[0]), s[0]);
+      }
+  if (axes.empty()) {
     why = "it has no circles about an axis";
     return std::nullopt;
   }
@@ -81,16 +100,24 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
   std::vector<std::pair<int, int>> seams;   // (meridian curve, face)
   std::vector<std::pair<int, int>> annuli;  // (circle a, circle b) of a face without a seam
   std::vector<int> annulus_face;
+  std::vector<std::pair<int, int>> disks;  // (circle, face): a plane face across the axis
+  bool on_axis = false;                    // some face reaches the axis
   Vec3 u, a;
   std::string first_why;
   bool found = false;
-  for (const auto& [t0, c0] : round) {
-    u = c0.normal;
-    a = c0.centre;
+  for (const auto& [u0, a0] : axes) {
+    u = u0;
+    a = a0;
     circles.clear();
     seams.clear();
     annuli.clear();
     annulus_face.clear();
+    disks.clear();
+    on_axis = false;
+    auto near_axis = [&](Vec3 p) {
+      const Vec3 q = p - a;
+      return norm(q - dot(q, u) * u) <= tol;
+    };
     auto parallel = [&](int c) {
       const auto r = round.find(c);
       if (r == round.end()) return false;
@@ -103,6 +130,11 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
       std::vector<int> par;  // parallels, by use
       int seam = 0, seam_uses = 0;
       for (const auto& [c, n] : uses[i]) {
+        if (const auto pole = poles.find(c); pole != poles.end()) {
+          if (!near_axis(pole->second))
+            bad = fmt::format("face {} has a degenerate curve {} off the axis", faces[i].tag, c);
+          continue;
+        }
         if (parallel(c)) {
           circles.emplace(c, round.at(c));
           for (int k = 0; k < n; ++k) par.push_back(c);
@@ -115,11 +147,18 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
         }
       }
       if (!bad.empty()) break;
-      if (par.size() != 2)
+      // A face with fewer than two circles reaches the axis: a plane disk (one circle), or a
+      // curved face whose seam runs to the axis (a cone, a dome: one circle; a sphere: none).
+      const bool disk = par.size() == 1 && seam == 0 && faces[i].planar &&
+                        std::fabs(std::fabs(dot(faces[i].normal, u)) - 1) <= 1e-6;
+      if (par.size() < 2 && (disk || (seam != 0 && seam_uses == 2))) on_axis = true;
+      if (par.size() > 2 || (par.size() < 2 && !disk && !(seam != 0 && seam_uses == 2)))
         bad = fmt::format(
-            "face {} has {} about the axis (a ring's faces run between two; one that reaches the "
-            "axis would make degenerate hexes)",
+            "face {} has {} about the axis (a face of revolution runs between two, "
+            "or reaches the axis as a plane disk or from its seam)",
             faces[i].tag, count(par.size(), "circle"));
+      else if (disk)
+        disks.emplace_back(par[0], faces[i].tag);
       else if (seam != 0 && seam_uses == 2)
         seams.emplace_back(seam, faces[i].tag);
       else if (par[0] != par[1]) {
@@ -141,15 +180,24 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
     why = first_why;
     return std::nullopt;
   }
-  const CircleInfo& c0 = circles.begin()->second;
-  // The meridian half-plane: that of the circles' vertices (the seams lie in it too).
+  // The meridian half-plane: that of the circles' vertices (the seams lie in it too); without
+  // circles (a sphere), that of the seam's middle.
   std::vector<double> xyz;
-  gmsh::model::getValue(0, c0.point, {}, xyz);
-  if (xyz.size() < 3) {
-    why = "a circle has no vertex";
+  Vec3 v0;
+  if (!circles.empty()) {
+    gmsh::model::getValue(0, circles.begin()->second.point, {}, xyz);
+    if (xyz.size() < 3) {
+      why = "a circle has no vertex";
+      return std::nullopt;
+    }
+    v0 = {xyz[0], xyz[1], xyz[2]};
+  } else if (!seams.empty()) {
+    v0 = sample_curve(seams[0].first, 2)[1];
+  }
+  if (!(norm((v0 - a) - dot(v0 - a, u) * u) > tol)) {
+    why = "its profile has no point off the axis";
     return std::nullopt;
   }
-  const Vec3 v0{xyz[0], xyz[1], xyz[2]};
   const Vec3 radial = unit((v0 - a) - dot(v0 - a, u) * u);
   PlaneFrame frame;
   frame.origin = a;
@@ -157,7 +205,7 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
   frame.e2 = u;
   auto on_meridian = [&](Vec3 p) {
     const Vec3 q = p - a;
-    return std::fabs(dot(q, cross(u, radial))) <= tol && dot(q, radial) > 0;
+    return std::fabs(dot(q, cross(u, radial))) <= tol && dot(q, radial) > -tol;
   };
   for (const auto& [t, ci] : circles) {
     gmsh::model::getValue(0, ci.point, {}, xyz);
@@ -203,33 +251,80 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
   }
   std::size_t fake_node = std::size_t(1) << 60;
   SweptSolid p;
-  for (std::size_t i = 0; i < annuli.size(); ++i) {
-    const CircleInfo &ca = circles.at(annuli[i].first), &cb = circles.at(annuli[i].second);
-    std::vector<std::size_t> tags;
-    std::vector<double> nx, np;
+  std::vector<std::size_t> tags;
+  std::vector<double> nx, np;
+  auto vertex_node = [&](int point) {
+    gmsh::model::mesh::getNodes(tags, nx, np, 0, point, false, false);
+    return tags.empty() ? std::size_t(0) : tags[0];
+  };
+  // A straight piece of the profile from node na at pa to node nb at pb, at the size (a curve of
+  // the profile no CAD curve is: tag `tag`).
+  auto straight = [&](int tag, std::size_t na, Vec2 pa, std::size_t nb, Vec2 pb) {
     CurveMesh m;
-    m.tag = max_curve + annulus_face[i];  // a curve of the profile no CAD curve is
+    m.tag = tag;
     m.frame = frame;
-    const Vec3 xa = ca.centre + ca.radius * radial, xb = cb.centre + cb.radius * radial;
-    const Vec2 pa = frame.to_plane(xa.x, xa.y, xa.z), pb = frame.to_plane(xb.x, xb.y, xb.z);
     const double target = size2 ? size2(0.5 * (pa + pb)) : mean;
     const std::size_t n =
         std::max<std::size_t>(1, std::size_t(std::lround(norm(pb - pa) / target)));
-    auto vertex_node = [&](int point) {
-      gmsh::model::mesh::getNodes(tags, nx, np, 0, point, false, false);
-      return tags.empty() ? std::size_t(0) : tags[0];
-    };
-    m.nodes.push_back(vertex_node(ca.point));
+    m.nodes.push_back(na);
     for (std::size_t k = 1; k < n; ++k) m.nodes.push_back(fake_node++);
-    m.nodes.push_back(vertex_node(cb.point));
-    if (m.nodes.front() == 0 || m.nodes.back() == 0) {
+    m.nodes.push_back(nb);
+    for (std::size_t k = 0; k <= n; ++k)
+      m.points.push_back(pa + (double(k) / double(n)) * (pb - pa));
+    return m;
+  };
+  auto vertex_of = [&](const CircleInfo& ci) {
+    const Vec3 x = ci.centre + ci.radius * radial;
+    return frame.to_plane(x.x, x.y, x.z);
+  };
+  for (std::size_t i = 0; i < annuli.size(); ++i) {
+    const CircleInfo &ca = circles.at(annuli[i].first), &cb = circles.at(annuli[i].second);
+    const std::size_t na = vertex_node(ca.point), nb = vertex_node(cb.point);
+    if (na == 0 || nb == 0) {
       why = "a circle's vertex has no mesh node";
       return std::nullopt;
     }
-    for (std::size_t k = 0; k <= n; ++k)
-      m.points.push_back(pa + (double(k) / double(n)) * (pb - pa));
+    CurveMesh m = straight(max_curve + annulus_face[i], na, vertex_of(ca), nb, vertex_of(cb));
     p.side_of_curve[m.tag] = annulus_face[i];
     curves.push_back(std::move(m));
+  }
+  // A plane disk across the axis: the segment from its circle's vertex to its centre.
+  for (const auto& [c, f] : disks) {
+    const CircleInfo& ci = circles.at(c);
+    const std::size_t na = vertex_node(ci.point);
+    if (na == 0) {
+      why = "a circle's vertex has no mesh node";
+      return std::nullopt;
+    }
+    const Vec2 centre{0, dot(ci.centre - a, u)};
+    CurveMesh m = straight(max_curve + f, na, vertex_of(ci), fake_node++, centre);
+    p.side_of_curve[m.tag] = f;
+    curves.push_back(std::move(m));
+  }
+  if (on_axis) {
+    // The profile runs along the axis between the two ends of its pieces that lie on it (no
+    // face: the piece is inside the solid).
+    std::vector<std::pair<std::size_t, Vec2>> ends;
+    for (CurveMesh& m : curves)
+      for (const std::size_t k : {std::size_t(0), m.points.size() - 1}) {
+        if (std::fabs(m.points[k].x) > tol) continue;
+        m.points[k].x = 0;  // exactly on the axis
+        if (std::none_of(ends.begin(), ends.end(),
+                         [&](const auto& e) { return e.first == m.nodes[k]; }))
+          ends.emplace_back(m.nodes[k], m.points[k]);
+      }
+    if (ends.size() != 2) {
+      why = fmt::format(
+          "its profile meets the axis at {} points (a solid of revolution meets "
+          "it along one segment)",
+          ends.size());
+      return std::nullopt;
+    }
+    int fresh = max_curve;
+    for (const FaceInfo& f : faces) fresh = std::max(fresh, max_curve + f.tag);
+    curves.push_back(
+        straight(fresh + 1, ends[0].first, ends[0].second, ends[1].first, ends[1].second));
+    p.axis_curve = fresh + 1;
   }
   for (const auto& [c, f] : seams) p.side_of_curve[c] = f;
   PieceLoops loops = chain_loops(curves, size2, path);

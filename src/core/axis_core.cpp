@@ -1,0 +1,287 @@
+// Solids of revolution whose profile runs along the axis (shafts, spheres, cones, domes), as two
+// sweeps that share a cylinder r = r0: the core, a stack of disks swept along the axis (a
+// prismatic body), and the ring around it, the rest of the profile turned about the axis (a
+// rotational sweep). Turning the whole profile would make wedges with an edge of length 0 on
+// the axis; cutting the core out keeps every hex a sweep's. Both parts put the same nodes on
+// the cylinder (one per slice and cut node), so their hex meshes join conformingly.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "ila/error.hpp"
+#include "ila/hex.hpp"
+#include "ila/quad.hpp"
+
+namespace ila {
+
+namespace {
+
+/// The outer loop of a profile from where it leaves the axis back to where it meets it again:
+/// pts.front() and pts.back() lie on the axis (x = 0), no other point does; tags[i] is the
+/// curve of segment pts[i] -> pts[i + 1].
+struct OffAxisChain {
+  std::vector<Vec2> pts;  ///< bottom end on the axis, ..., top end on the axis
+  std::vector<int> tags;  ///< curve tag per segment (pts.size() - 1)
+};
+
+/// Points within this of x = 0 are on the axis (the reader puts them at 0 exactly).
+double axis_tolerance(const BoundaryLoop& l) {
+  double span = 0;
+  for (const Vec2& p : l.points) span = std::max({span, std::fabs(p.x), std::fabs(p.y)});
+  return 1e-12 * std::max(1.0, span);
+}
+
+OffAxisChain off_axis_chain(const Domain2D& d) {
+  if (d.loops.empty()) throw MeshingError("the profile has no boundary");
+  const BoundaryLoop& l = d.loops[0];
+  const std::size_t n = l.points.size();
+  const double tol = axis_tolerance(l);
+  auto on = [&](std::size_t i) { return std::fabs(l.points[i % n].x) <= tol; };
+  // Segments on the axis: both ends on it. There must be one run of them.
+  std::size_t runs = 0, last = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool here = on(i) && on(i + 1), before = on(i + n - 1) && on(i);
+    if (here && !before) ++runs;
+    if (here && !(on(i + 1) && on(i + 2))) last = i;  // the run's last segment
+  }
+  if (runs != 1 || last == n)
+    throw MeshingError("the profile does not run along the axis in one segment");
+  OffAxisChain c;
+  for (std::size_t k = last + 1;; ++k) {
+    c.pts.push_back(l.points[k % n]);
+    if (c.pts.size() > 1 && on(k)) break;
+    c.tags.push_back(l.curve_tags[k % n]);
+  }
+  c.pts.front().x = 0;
+  c.pts.back().x = 0;
+  if (!(c.pts.front().y < c.pts.back().y))
+    throw MeshingError("the profile is not counter-clockwise about the axis");
+  return c;
+}
+
+/// Height of a polyline whose x increases, at x (clamped to its ends).
+double height_at(const std::vector<Vec2>& line, double x) {
+  if (x <= line.front().x) return line.front().y;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    if (x <= line[i + 1].x) {
+      const double f = (x - line[i].x) / (line[i + 1].x - line[i].x);
+      return line[i].y + f * (line[i + 1].y - line[i].y);
+    }
+  return line.back().y;
+}
+
+/// Index of the segment of `line` (x increasing) over x.
+std::size_t segment_at(const std::vector<Vec2>& line, double x) {
+  for (std::size_t i = 0; i + 2 < line.size(); ++i)
+    if (x <= line[i + 1].x) return i;
+  return line.size() - 2;
+}
+
+}  // namespace
+
+double axis_core_limit(const Domain2D& profile) {
+  const OffAxisChain c = off_axis_chain(profile);
+  const std::size_t n = c.pts.size();
+  // The bands from either end where x strictly increases: over them the lower and upper
+  // boundaries are functions of x. A step (x constant) or a turn back ends them.
+  std::size_t i = 0, j = n - 1;
+  while (i + 1 < n && c.pts[i + 1].x > c.pts[i].x) ++i;
+  while (j > 0 && c.pts[j - 1].x > c.pts[j].x) --j;
+  double limit = std::min(c.pts[i].x, c.pts[j].x);
+  // In between, the profile must keep beyond the cut, or the cut would cross it again.
+  for (std::size_t k = i; k <= j && k < n; ++k) limit = std::min(limit, c.pts[k].x);
+  for (std::size_t h = 1; h < profile.loops.size(); ++h)
+    for (const Vec2& p : profile.loops[h].points) limit = std::min(limit, p.x);
+  return limit;
+}
+
+AxisCut cut_about_axis(const Domain2D& profile, double r0, double h) {
+  const OffAxisChain c = off_axis_chain(profile);
+  const std::size_t n = c.pts.size();
+  if (!(r0 > 0) || !(r0 < axis_core_limit(profile)))
+    throw MeshingError("no core radius fits the profile");
+  AxisCut cut;
+  cut.r0 = r0;
+  // k1: the last point of the lower band left of the cut; k2: the first of the upper band.
+  std::size_t k1 = 0, k2 = n - 1;
+  while (c.pts[k1 + 1].x < r0) ++k1;
+  while (c.pts[k2 - 1].x < r0) --k2;
+  auto at_cut = [&](std::size_t a, std::size_t b) {
+    const Vec2 p = c.pts[a], q = c.pts[b];
+    const double f = (r0 - p.x) / (q.x - p.x);
+    return Vec2{r0, p.y + f * (q.y - p.y)};
+  };
+  const Vec2 x1 = at_cut(k1, k1 + 1), x2 = at_cut(k2, k2 - 1);
+  for (std::size_t k = 0; k <= k1; ++k) cut.bottom.push_back(c.pts[k]);
+  cut.bottom.push_back(x1);
+  cut.bottom_tags.assign(c.tags.begin(), c.tags.begin() + std::ptrdiff_t(k1 + 1));
+  for (std::size_t k = n - 1; k >= k2; --k) {
+    cut.top.push_back(c.pts[k]);
+    if (k != n - 1) cut.top_tags.push_back(c.tags[k]);
+  }
+  cut.top.push_back(x2);
+  cut.top_tags.push_back(c.tags[k2 - 1]);
+  // The ring's profile: x1, the chain beyond the cut, x2, then down the cut. A point of the
+  // chain that would make a sliver with x1 or x2 (closer than a third of its segment, and not
+  // a corner of the profile) is left out.
+  auto smooth_point = [&](std::size_t k) {
+    const Vec2 a = c.pts[k] - c.pts[k - 1], b = c.pts[k + 1] - c.pts[k];
+    return std::fabs(cross(a, b)) <= 0.2 * norm(a) * norm(b) && dot(a, b) > 0;
+  };
+  std::size_t first = k1 + 1, end = k2;  // chain points kept: [first, end)
+  if (first + 1 < end && smooth_point(first) && c.tags[first - 1] == c.tags[first] &&
+      norm(c.pts[first] - x1) < norm(c.pts[first] - c.pts[k1]) / 3)
+    ++first;
+  if (first + 1 < end && smooth_point(end - 1) && c.tags[end - 2] == c.tags[end - 1] &&
+      norm(c.pts[end - 1] - x2) < norm(c.pts[end - 1] - c.pts[k2]) / 3)
+    --end;
+  BoundaryLoop out;
+  auto add = [&out](Vec2 p, int tag) {
+    if (!out.points.empty() && p.x == out.points.back().x && p.y == out.points.back().y) return;
+    out.points.push_back(p);
+    out.curve_tags.push_back(tag);
+  };
+  add(x1, c.tags[k1]);
+  for (std::size_t k = first; k < end; ++k) add(c.pts[k], c.tags[k]);
+  if (end < k2) out.curve_tags.back() = c.tags[k2 - 1];  // its segment now ends at x2
+  add(x2, cut.cut_tag);
+  const double length = x2.y - x1.y;
+  if (!(length > 0)) throw MeshingError("the profile's cut at the core has no length");
+  int m = std::max(1, int(std::lround(length / h)));
+  if ((out.points.size() - 1 + std::size_t(m)) % 2)  // the ring's profile must be even
+    m += (m == 1 || length / h > m) ? 1 : -1;
+  cut.layers = m;
+  for (int k = 1; k < m; ++k) add({r0, x2.y - length * k / m}, cut.cut_tag);
+  cut.outer.loops.push_back(std::move(out));
+  for (std::size_t l = 1; l < profile.loops.size(); ++l)
+    cut.outer.loops.push_back(profile.loops[l]);
+  cut.outer.curve_names = profile.curve_names;
+  cut.outer.source = profile.source;
+  return cut;
+}
+
+Domain2D axis_core_disk(double r0, const std::vector<double>& levels) {
+  Domain2D d;
+  BoundaryLoop l;
+  const double turn = 2 * std::acos(-1.0);
+  for (std::size_t j = 0; j + 1 < levels.size(); ++j) {
+    l.points.push_back({r0 * std::cos(turn * levels[j]), r0 * std::sin(turn * levels[j])});
+    l.curve_tags.push_back(1);
+  }
+  d.loops.push_back(std::move(l));
+  d.source = "the core's disk";
+  return d;
+}
+
+Mesh axis_core_surface(const Mesh& disk, const AxisCut& cut, const SweptSolid& s,
+                       const std::vector<double>& levels) {
+  const double turn = 2 * std::acos(-1.0);
+  const int m = cut.layers;
+  const double z1 = cut.bottom.back().y, z2 = cut.top.back().y;
+  const std::size_t nv = disk.nodes.size();
+  Mesh out;
+  out.kind = MeshKind::Surface;
+  // Node v of the disk at level k (0 = the lower boundary, m = the upper one): at the heights
+  // between the boundaries in the ratio of the cut's node k (so that the rim meets the ring's
+  // nodes on the cut), turned to the disk point's angle.
+  for (int k = 0; k <= m; ++k) {
+    const double t = double(k) / m;
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double x = disk.nodes[v].x, y = disk.nodes[v].y;
+      double r = std::hypot(x, y), a = std::atan2(y, x) / turn;
+      if (a < 0) a += 1;
+      if (std::fabs(r - cut.r0) <= 1e-9 * cut.r0) {  // a rim node: exactly a slice's angle
+        r = cut.r0;
+        std::size_t best = 0;
+        for (std::size_t j = 0; j + 1 < levels.size(); ++j) {
+          const double dj = std::fabs(levels[j] - a), db = std::fabs(levels[best] - a);
+          if (std::min(dj, 1 - dj) < std::min(db, 1 - db)) best = j;
+        }
+        a = levels[best];
+      }
+      const double lo = r == cut.r0 ? z1 : height_at(cut.bottom, r);
+      const double hi = r == cut.r0 ? z2 : height_at(cut.top, r);
+      out.nodes.push_back(swept_point(s, s.origin + r * s.e1 + (lo + t * (hi - lo)) * s.e2, a));
+    }
+  }
+  auto at = [nv](Index v, int k) { return Index(std::size_t(k) * nv + std::size_t(v)); };
+  auto face_tag = [&](int curve) {
+    const auto f = s.side_of_curve.find(curve);
+    return f == s.side_of_curve.end() ? 0 : f->second;
+  };
+  // Caps: the lower one reversed (it faces the other way in the disk's frame).
+  std::map<std::pair<Index, Index>, int> edge_uses;
+  for (const Quad& q : disk.quads) {
+    double cx = 0, cy = 0;
+    for (int i = 0; i < 4; ++i) {
+      cx += 0.25 * disk.nodes[std::size_t(q[i])].x;
+      cy += 0.25 * disk.nodes[std::size_t(q[i])].y;
+    }
+    const double r = std::hypot(cx, cy);
+    out.quads.push_back({at(q[3], 0), at(q[2], 0), at(q[1], 0), at(q[0], 0)});
+    out.quad_tags.push_back(face_tag(cut.bottom_tags[segment_at(cut.bottom, r)]));
+    out.quads.push_back({at(q[0], m), at(q[1], m), at(q[2], m), at(q[3], m)});
+    out.quad_tags.push_back(face_tag(cut.top_tags[segment_at(cut.top, r)]));
+    for (int i = 0; i < 4; ++i) {
+      const Index a = q[i], b = q[(i + 1) % 4];
+      ++edge_uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  // The cylinder: each rim edge (as its quad runs it) through the layers; tag 0, no CAD face
+  // (it is inside the solid, shared with the ring).
+  for (const Quad& q : disk.quads)
+    for (int i = 0; i < 4; ++i) {
+      const Index a = q[i], b = q[(i + 1) % 4];
+      if (edge_uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
+      for (int k = 0; k < m; ++k) {
+        out.quads.push_back({at(a, k), at(b, k), at(b, k + 1), at(a, k + 1)});
+        out.quad_tags.push_back(0);
+      }
+    }
+  // Outward: the frame of the disk and levels may mirror space.
+  double vol = 0;
+  for (const Quad& q : out.quads) {
+    const Vec3 &p0 = out.nodes[std::size_t(q[0])], &p1 = out.nodes[std::size_t(q[1])],
+               &p2 = out.nodes[std::size_t(q[2])], &p3 = out.nodes[std::size_t(q[3])];
+    vol += dot(p0, cross(p1, p2)) + dot(p0, cross(p2, p3));
+  }
+  if (vol < 0)
+    for (Quad& q : out.quads) std::swap(q[1], q[3]);
+  for (const auto& [key, name] : s.names)
+    if (key.first == 2) out.names[key] = name;
+  return out;
+}
+
+AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<double(Vec3)>& size,
+                              const std::function<Fields(const Domain2D&, bool)>& fields,
+                              const QuadOptions& options) {
+  // The profile's mean segment off the axis: the size of the slices and of the cut.
+  double h = 0;
+  std::size_t segs = 0;
+  for (const BoundaryLoop& l : solid.cap.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      if (l.curve_tags[i] != solid.axis_curve) {
+        h += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
+        ++segs;
+      }
+  h /= double(std::max<std::size_t>(1, segs));
+  AxisSweep sw;
+  sw.levels = sweep_levels(solid, size, h);
+  if ((sw.levels.size() - 1) % 2) {  // the core's disk has one rim node per slice: even
+    const std::size_t slices = sw.levels.size();
+    sw.levels.clear();
+    for (std::size_t k = 0; k < slices; ++k) sw.levels.push_back(double(k) / double(slices));
+    sw.levels.push_back(1.0);
+  }
+  const double slices = double(sw.levels.size() - 1);
+  // The cut keeps to 0.6 of the radius where the profile stops being one band (a shaft's step,
+  // a sphere's equator), leaving the ring room.
+  const double r0 = std::min(slices * h / (2 * std::acos(-1.0)), 0.6 * axis_core_limit(solid.cap));
+  sw.cut = cut_about_axis(solid.cap, r0, h);
+  const Domain2D disk = axis_core_disk(r0, sw.levels);
+  sw.ring_profile = mesh_quad(sw.cut.outer, fields(sw.cut.outer, false), options).mesh;
+  sw.disk = mesh_quad(disk, fields(disk, true), options).mesh;
+  return sw;
+}
+
+}  // namespace ila
