@@ -53,6 +53,8 @@ struct CadInput {
   int layers = 0;                  ///< quads along the sweep on the sides
   double largest_step = 0;  ///< largest gap between successive levels (fraction of the sweep)
   double axis_core = 0;     ///< a solid of revolution: radius of its core about the axis (0: none)
+  Mesh core;                ///< its core's hexes (built, not filled: axis_core_mesh)
+  std::size_t disk_quads = 0;  ///< quads of the core's disk
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -249,7 +251,13 @@ std::vector<Mesh> axis_surfaces(const HexArgs& a, const SweptSolid& solid, const
   for (std::size_t k = 0; k + 1 < sw.levels.size(); ++k)
     cad.largest_step = std::max(cad.largest_step, sw.levels[k + 1] - sw.levels[k]);
   cad.axis_core = sw.cut.r0;
-  std::vector<Mesh> surfaces = {axis_core_surface(sw.disk, sw.cut, solid, sw.levels),
+  cad.core = axis_core_mesh(sw.disk, sw.cut, solid, sw.levels);
+  cad.disk_quads = sw.disk.quads.size();
+  Mesh core_surface = cad.core;
+  core_surface.kind = MeshKind::Surface;
+  core_surface.hexes.clear();
+  core_surface.hex_tags.clear();
+  std::vector<Mesh> surfaces = {std::move(core_surface),
                                 swept_surface(sw.ring_profile, solid, sw.levels)};
   const SweptSolid both = solid;  // `solid` is cad.solids[0]
   cad.solids.assign(2, both);
@@ -326,10 +334,11 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   if (!f3)
     qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
   if (solid.axis_curve != 0) {
+    // (axis_surfaces replaces cad.solids: `solid` is not used after it.)
     std::vector<Mesh> surfaces = axis_surfaces(a, solid, f2, bool(f3), cfg2, qo, size3, cad);
     if (!a.write_surface.empty()) {
       Mesh grouped = join_meshes(surfaces, true);
-      apply_physical_groups(grouped, solid.groups);
+      apply_physical_groups(grouped, cad.solids[0].groups);
       write_mesh(grouped, a.write_surface);
     }
     return surfaces;
@@ -494,7 +503,17 @@ Command add_hex(CLI::App& root, const Common& common) {
       // CAD: the sweep's source cap is known.
       if (cad) opt.source_tag = cad->solids[i].source_tag;
       try {
-        parts.push_back(mesh_hex(surfaces[i], fields, opt));
+        if (cad && cad->axis_core > 0 && i == 0) {  // the core is built (axis_core_mesh)
+          HexResult core;
+          core.mesh = cad->core;
+          core.stats.layers =
+              int(core.mesh.hexes.size() / std::max<std::size_t>(1, cad->disk_quads));
+          core.stats.strategy = fmt::format("its disk ({} quads) swept along the axis, {} layers",
+                                            cad->disk_quads, core.stats.layers);
+          parts.push_back(std::move(core));
+        } else {
+          parts.push_back(mesh_hex(surfaces[i], fields, opt));
+        }
       } catch (const MeshingError& e) {
         throw MeshingError(
             a->surface + ": " +

@@ -144,12 +144,14 @@ AxisCut cut_about_axis(const Domain2D& profile, double r0, double h);
 /// The core's disk: radius r0 about the origin, one boundary point per slice of the full-turn
 /// levels (at angle 2 pi levels[j]); levels.size() - 1 must be even.
 Domain2D axis_core_disk(double r0, const std::vector<double>& levels);
-/// The closed quad surface of the core from a quad mesh of its disk: the disk lifted onto the
-/// lower and upper boundaries (tagged with their CAD faces) and its rim swept through the cut's
-/// layers (tag 0: shared with the ring, inside the solid); node positions turned as
-/// swept_surface turns the ring's, so the rims meet node for node. Faces outward.
-Mesh axis_core_surface(const Mesh& disk, const AxisCut& cut, const SweptSolid& solid,
-                       const std::vector<double>& levels);
+/// The core's hex mesh from a quad mesh of its disk: the disk swept along the axis through the
+/// cut's layers, each level between the lower and upper boundaries in the ratio of the cut's
+/// node (straight columns; nodes turned as swept_surface turns the ring's, so the rims meet
+/// node for node). Its boundary quads: the disk on the lower and upper boundaries (tagged with
+/// their CAD faces) and the cylinder (tag 0: shared with the ring, inside the solid), outward.
+/// The core is built, not searched for: a sweep's column walk would run on over a steep cap.
+Mesh axis_core_mesh(const Mesh& disk, const AxisCut& cut, const SweptSolid& solid,
+                    const std::vector<double>& levels);
 
 /// The parts of a solid of revolution made ready for mesh_hex: cut, meshed in 2-D, levels.
 struct AxisSweep {
@@ -162,8 +164,9 @@ struct AxisSweep {
 /// sweep_levels gives them for `size` (made even), the core's radius so that its rim segments
 /// are about the profile's mean segment h (r0 = slices h / 2 pi) but at most 0.6 of
 /// axis_core_limit, the cut in segments of about h. fields(domain, is_disk) gives the fields of
-/// each 2-D mesh. The surfaces are then axis_core_surface(disk, ...) and swept_surface(
-/// ring_profile, ...). Throws MeshingError (why the profile cannot be cut, or a 2-D failure).
+/// each 2-D mesh. The core is then axis_core_mesh(disk, ...), the ring's surface
+/// swept_surface(ring_profile, ...). Throws MeshingError (why the profile cannot be cut, or a 2-D
+/// failure).
 AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<double(Vec3)>& size,
                               const std::function<Fields(const Domain2D&, bool)>& fields,
                               const QuadOptions& options);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "front3d/smooth3d.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/quad.hpp"
@@ -173,17 +174,25 @@ Domain2D axis_core_disk(double r0, const std::vector<double>& levels) {
   return d;
 }
 
-Mesh axis_core_surface(const Mesh& disk, const AxisCut& cut, const SweptSolid& s,
-                       const std::vector<double>& levels) {
+Mesh axis_core_mesh(const Mesh& disk, const AxisCut& cut, const SweptSolid& s,
+                    const std::vector<double>& levels) {
   const double turn = 2 * std::acos(-1.0);
   const int m = cut.layers;
   const double z1 = cut.bottom.back().y, z2 = cut.top.back().y;
   const std::size_t nv = disk.nodes.size();
   Mesh out;
-  out.kind = MeshKind::Surface;
+  out.kind = MeshKind::Volume;
   // Node v of the disk at level k (0 = the lower boundary, m = the upper one): at the heights
   // between the boundaries in the ratio of the cut's node k (so that the rim meets the ring's
   // nodes on the cut), turned to the disk point's angle.
+  // Numbered fixed first (both caps, the rim at every level), then the free inside nodes, which
+  // the optimiser may move.
+  std::vector<char> rim(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v)
+    rim[v] = std::fabs(std::hypot(disk.nodes[v].x, disk.nodes[v].y) - cut.r0) <= 1e-9 * cut.r0;
+  std::vector<Index> id(std::size_t(m + 1) * nv, kNone);
+  std::vector<Vec3> free_nodes;
+  std::vector<Index> free_slot;
   for (int k = 0; k <= m; ++k) {
     const double t = double(k) / m;
     for (std::size_t v = 0; v < nv; ++v) {
@@ -201,10 +210,22 @@ Mesh axis_core_surface(const Mesh& disk, const AxisCut& cut, const SweptSolid& s
       }
       const double lo = r == cut.r0 ? z1 : height_at(cut.bottom, r);
       const double hi = r == cut.r0 ? z2 : height_at(cut.top, r);
-      out.nodes.push_back(swept_point(s, s.origin + r * s.e1 + (lo + t * (hi - lo)) * s.e2, a));
+      const Vec3 x3 = swept_point(s, s.origin + r * s.e1 + (lo + t * (hi - lo)) * s.e2, a);
+      if (k == 0 || k == m || rim[v]) {
+        id[std::size_t(k) * nv + v] = Index(out.nodes.size());
+        out.nodes.push_back(x3);
+      } else {
+        free_slot.push_back(Index(std::size_t(k) * nv + v));
+        free_nodes.push_back(x3);
+      }
     }
   }
-  auto at = [nv](Index v, int k) { return Index(std::size_t(k) * nv + std::size_t(v)); };
+  const Index first_free = Index(out.nodes.size());
+  for (std::size_t i = 0; i < free_nodes.size(); ++i) {
+    id[std::size_t(free_slot[i])] = Index(out.nodes.size());
+    out.nodes.push_back(free_nodes[i]);
+  }
+  auto at = [&id, nv](Index v, int k) { return id[std::size_t(k) * nv + std::size_t(v)]; };
   auto face_tag = [&](int curve) {
     const auto f = s.side_of_curve.find(curve);
     return f == s.side_of_curve.end() ? 0 : f->second;
@@ -238,15 +259,31 @@ Mesh axis_core_surface(const Mesh& disk, const AxisCut& cut, const SweptSolid& s
         out.quad_tags.push_back(0);
       }
     }
-  // Outward: the frame of the disk and levels may mirror space.
+  // The hexes: each disk quad (counter-clockwise) at level k below itself at level k + 1.
+  for (int k = 0; k < m; ++k)
+    for (const Quad& q : disk.quads) {
+      out.hexes.push_back({at(q[0], k), at(q[1], k), at(q[2], k), at(q[3], k), at(q[0], k + 1),
+                           at(q[1], k + 1), at(q[2], k + 1), at(q[3], k + 1)});
+      out.hex_tags.push_back(1);
+    }
+  // Outward quads and positive hexes: the frame of the disk and levels may mirror space.
   double vol = 0;
   for (const Quad& q : out.quads) {
     const Vec3 &p0 = out.nodes[std::size_t(q[0])], &p1 = out.nodes[std::size_t(q[1])],
                &p2 = out.nodes[std::size_t(q[2])], &p3 = out.nodes[std::size_t(q[3])];
     vol += dot(p0, cross(p1, p2)) + dot(p0, cross(p2, p3));
   }
-  if (vol < 0)
+  if (vol < 0) {
     for (Quad& q : out.quads) std::swap(q[1], q[3]);
+    for (Hex& x : out.hexes) {
+      std::swap(x[1], x[3]);
+      std::swap(x[5], x[7]);
+    }
+  }
+  // Straight columns under a steep cap (a cone's) make skewed hexes at the top: the inside
+  // nodes are raised by the general front's ascent of the worst scaled Jacobian (the caps and
+  // the rim, shared with the ring, stay).
+  front3d::optimise_min_jacobian(out.nodes, out.hexes, first_free);
   for (const auto& [key, name] : s.names)
     if (key.first == 2) out.names[key] = name;
   return out;

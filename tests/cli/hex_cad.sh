@@ -96,6 +96,36 @@ Disk(2) = {3, 0.5, 0, 0.25};
 BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
 Extrude{ {0, 1, 0}, {0, 0, 0}, 2*Pi } { Surface{1}; }
 GEO
+# Solids of revolution whose profile runs along the axis (refused before 2026-12-20): a core
+# about the axis (a disk swept along it) and the ring around it (the rotational sweep), joined on
+# the cut's cylinder. A stepped shaft revolved from its profile, OpenCASCADE's sphere and cone
+# primitives (their poles are degenerate curves), and a cylinder with a dome.
+cat >shaft.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 0, 2}; Point(4) = {0.6, 0, 2};
+Point(5) = {0.6, 0, 3.5}; Point(6) = {0, 0, 3.5};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6};
+Line(6) = {6, 1};
+Curve Loop(1) = {1:6}; Plane Surface(1) = {1};
+Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
+Physical Volume("shaft") = {1};
+GEO
+cat >sphere.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Sphere(1) = {0, 0, 0, 1};
+GEO
+cat >cone.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Cone(1) = {0, 0, 0, 0, 0, 2, 1, 0};
+GEO
+cat >dome.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 0, 1}; Point(4) = {0, 0, 2};
+Point(5) = {0, 0, 1};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Circle(3) = {3, 5, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
+GEO
 # (tests/data/cad/flange-revolved.step is that flange, without its sizes, written by Gmsh's
 # OpenCASCADE as STEP.)
 # Several volumes extruded from one section: examples/composite-plate.geo's four faces (matrix in
@@ -147,6 +177,10 @@ CASES=(
   "flange|$src/examples/flange.geo||-|0.002|0.9|110"
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
   "holed-ring|holed-ring.geo|--size 0.15|-|0.01|0.8|-"
+  "shaft|shaft.geo|--size 0.15|-|0.015|0.6|24"
+  "sphere|sphere.geo|--size 0.1|-|0.02|0.6|32"
+  "cone|cone.geo|--size 0.15|-|0.02|0.2|24"
+  "dome|dome.geo|--size 0.15|-|0.02|0.6|24"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "composite-block|composite-block.geo||120|1e-9|0.7|5"
   "laminate|laminate.geo|--size 0.2|19.564248|0.005|0.75|10"
@@ -196,7 +230,7 @@ if sj < float(min_sj):
     errs.append(f"min scaled Jacobian {sj:.4f} < {min_sj}")
 # A straight sweep keeps the cap's quality, times the cosine of an oblique sweep's slant.
 floor = cad.get("cap_min_scaled_jacobian", 2) * cad.get("sweep_cosine", 1)
-if sj < floor - 1e-6:
+if cad.get("axis_core_radius") is None and sj < floor - 1e-6:  # (a core has curved caps)
     errs.append(f"min scaled Jacobian {sj:.4f} below the cap's times the sweep's cosine {floor:.4f}")
 if layers != "-" and cad.get("layers") != int(layers):
     errs.append(f"layers {cad.get('layers')}, want {layers}")
@@ -260,10 +294,25 @@ PYEOF
   fail=1
 fi
 
+# The core and the ring of a solid of revolution are one volume: the cut is inside.
+grep -q "core about the axis (radius" shaft.txt ||
+  { echo "FAIL shaft: not meshed as a core about the axis and a ring"; fail=1; }
+grep -q '"shaft"' shaft.msh || { echo "FAIL shaft: physical name shaft missing"; fail=1; }
+"$PY" - <<'PYEOF' || { echo "FAIL shaft: not one volume with a closed outer boundary"; fail=1; }
+import json
+r = json.load(open("shaft.json"))
+m = json.load(open("shaft-m.json"))
+print(f"  shaft: {r['strategy']}")
+raise SystemExit(0 if r["cad"]["volumes"] == 1 and r["boundary_quads"] == m["boundary_quads"] else 1)
+PYEOF
+
 # Inputs that are not one extruded solid: exit 2, one line naming the file and the reason.
-cat >sphere.geo <<'GEO'
+# A hollow sphere's profile meets the axis along two segments.
+cat >hollow-sphere.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Sphere(1) = {0, 0, 0, 1};
+Sphere(2) = {0, 0, 0, 0.5};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
 GEO
 cat >box-and-cylinder.geo <<'GEO'
 SetFactory("OpenCASCADE");
@@ -290,7 +339,7 @@ Extrude{ {0, 1, 0}, {0, 0, 0}, Pi/2 } { Surface{1}; }
 GEO
 # file | words the message must hold
 BAD=(
-  "sphere.geo|not an extrusion or a revolution of a planar face"
+  "hollow-sphere.geo|its profile meets the axis at 4 points"
   "on-axis.geo|touches the revolution axis"
   "box-and-cylinder.geo|not extruded by one translation from one plane"
   "grooved.geo|not an extrusion"
