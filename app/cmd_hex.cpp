@@ -53,7 +53,7 @@ struct CadInput {
   int layers = 0;                  ///< quads along the sweep on the sides
   double largest_step = 0;  ///< largest gap between successive levels (fraction of the sweep)
   double axis_core = 0;     ///< a solid of revolution: radius of its core about the axis (0: none)
-  Mesh core;                ///< its core's hexes (built, not filled: axis_core_mesh)
+  std::vector<Mesh> cores;  ///< its cores' hexes (built, not filled: axis_core_mesh)
   std::size_t disk_quads = 0;  ///< quads of the core's disk
 };
 
@@ -251,16 +251,19 @@ std::vector<Mesh> axis_surfaces(const HexArgs& a, const SweptSolid& solid, const
   for (std::size_t k = 0; k + 1 < sw.levels.size(); ++k)
     cad.largest_step = std::max(cad.largest_step, sw.levels[k + 1] - sw.levels[k]);
   cad.axis_core = sw.cut.r0;
-  cad.core = axis_core_mesh(sw.disk, sw.cut, solid, sw.levels);
   cad.disk_quads = sw.disk.quads.size();
-  Mesh core_surface = cad.core;
-  core_surface.kind = MeshKind::Surface;
-  core_surface.hexes.clear();
-  core_surface.hex_tags.clear();
-  std::vector<Mesh> surfaces = {std::move(core_surface),
-                                swept_surface(sw.ring_profile, solid, sw.levels)};
-  const SweptSolid both = solid;  // `solid` is cad.solids[0]
-  cad.solids.assign(2, both);
+  std::vector<Mesh> surfaces;
+  for (const AxisCore& c : sw.cut.cores) {
+    cad.cores.push_back(axis_core_mesh(sw.disk, c, solid, sw.levels));
+    Mesh core_surface = cad.cores.back();
+    core_surface.kind = MeshKind::Surface;
+    core_surface.hexes.clear();
+    core_surface.hex_tags.clear();
+    surfaces.push_back(std::move(core_surface));
+  }
+  surfaces.push_back(swept_surface(sw.ring_profile, solid, sw.levels));
+  const SweptSolid all = solid;  // `solid` is cad.solids[0]
+  cad.solids.assign(surfaces.size(), all);
   return surfaces;
 }
 
@@ -503,9 +506,9 @@ Command add_hex(CLI::App& root, const Common& common) {
       // CAD: the sweep's source cap is known.
       if (cad) opt.source_tag = cad->solids[i].source_tag;
       try {
-        if (cad && cad->axis_core > 0 && i == 0) {  // the core is built (axis_core_mesh)
+        if (cad && i < cad->cores.size()) {  // a core is built (axis_core_mesh)
           HexResult core;
-          core.mesh = cad->core;
+          core.mesh = cad->cores[i];
           core.stats.layers =
               int(core.mesh.hexes.size() / std::max<std::size_t>(1, cad->disk_quads));
           core.stats.strategy = fmt::format("its disk ({} quads) swept along the axis, {} layers",
@@ -515,16 +518,17 @@ Command add_hex(CLI::App& root, const Common& common) {
           parts.push_back(mesh_hex(surfaces[i], fields, opt));
         }
       } catch (const MeshingError& e) {
-        throw MeshingError(
-            a->surface + ": " +
-            (cad && cad->axis_core > 0
-                 ? std::string(i ? "the ring around the core: " : "the core about the axis: ")
-             : surfaces.size() > 1 ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
-                                   : std::string()) +
-            e.what() +
-            (a->allow_change ? ""
-                             : "; --allow-boundary-change would finish it by "
-                               "changing the quads"));
+        throw MeshingError(a->surface + ": " +
+                           (cad && cad->axis_core > 0
+                                ? std::string(i == cad->cores.size() ? "the ring around the core: "
+                                                                     : "a core about the axis: ")
+                            : surfaces.size() > 1
+                                ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
+                                : std::string()) +
+                           e.what() +
+                           (a->allow_change ? ""
+                                            : "; --allow-boundary-change would finish it by "
+                                              "changing the quads"));
       }
       if (cad && parts.back().stats.changed_quads > 0 && surfaces.size() > 1)
         // The volumes are joined along their shared quads, which the last resort replaced.
@@ -554,8 +558,11 @@ Command add_hex(CLI::App& root, const Common& common) {
         if (cad->axis_core > 0)
           strategy +=
               fmt::format("{}{}: {}", i ? "; " : "",
-                          i ? "ring around it"
-                            : fmt::format("core about the axis (radius {:.4g})", cad->axis_core),
+                          i == cad->cores.size()
+                              ? std::string(i > 1 ? "ring around them" : "ring around it")
+                              : fmt::format("core {}about the axis (radius {:.4g})",
+                                            cad->cores.size() > 1 ? fmt::format("{} ", i + 1) : "",
+                                            cad->axis_core),
                           p.strategy);
         else
           strategy +=
@@ -638,10 +645,12 @@ Command add_hex(CLI::App& root, const Common& common) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
       if (cad && cad->axis_core > 0)
         std::printf(
-            "  CAD solid: revolution of its profile about an axis it runs along (%zu faces): a "
-            "core of radius %.4g about the axis and the ring around it; ring profile %zu quads, "
-            "min scaled Jacobian %.3f; %d slices\n",
-            cad->solids[0].faces, cad->axis_core, cad->cap_quads, cad->cap_min_sj, cad->layers);
+            "  CAD solid: revolution of its profile about an axis it runs along (%zu faces): %s "
+            "of radius %.4g about the axis and the ring around; ring profile %zu quads, min "
+            "scaled Jacobian %.3f; %d slices\n",
+            cad->solids[0].faces,
+            cad->cores.size() > 1 ? fmt::format("{} cores", cad->cores.size()).c_str() : "a core",
+            cad->axis_core, cad->cap_quads, cad->cap_min_sj, cad->layers);
       else if (cad && cad->solids.size() > 1)
         std::printf(
             "  CAD solids: %zu volumes extruded from one section (caps %zu quads, min scaled "

@@ -119,38 +119,44 @@ Mesh swept_surface(const Mesh& planar, const SweptSolid& prism, const std::vecto
 std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<double(Vec3)>& size,
                                  double default_size);
 
-/// A solid of revolution (SweptSolid::axis_curve != 0) cut at radius r0 about its axis into a
-/// core (r <= r0: a stack of disks along the axis, a prismatic body) and the ring around it (the
-/// rest of the profile turned a full turn), so that no hex has an edge on the axis
-/// (core/axis_core.cpp). The profile's parts, in its meridian half-plane (x = radius).
-struct AxisCut {
-  Domain2D outer;    ///< the ring's profile (x >= r0), its segments on the cut tagged cut_tag
-  double r0 = 0;     ///< radius of the cut
-  int layers = 0;    ///< segments on the cut: the core's layers
-  int cut_tag = -1;  ///< curve tag of the cut's segments (no CAD curve, so no face)
-  std::vector<Vec2> bottom;  ///< the core's lower boundary from the axis to the cut (x increasing)
-  std::vector<Vec2> top;     ///< its upper boundary, likewise
+/// One core of a solid of revolution: the part of it about a segment of the axis within radius
+/// r0, a stack of disks (a prismatic body), in the profile's meridian half-plane (x = radius).
+struct AxisCore {
+  double r0 = 0;                 ///< radius of the cut
+  int layers = 0;                ///< segments of its cut: the core's layers
+  std::vector<Vec2> bottom;      ///< lower boundary from the axis to the cut (x increasing)
+  std::vector<Vec2> top;         ///< upper boundary, likewise
   std::vector<int> bottom_tags;  ///< curve tag of each segment of `bottom`
   std::vector<int> top_tags;     ///< curve tag of each segment of `top`
 };
-/// Largest core radius the profile allows: below it the profile is one band between a lower and
-/// an upper boundary that are functions of the radius (a shaft's first step, a sphere's equator,
-/// the nearest hole). Throws MeshingError when the profile does not run along the axis in one
-/// segment.
+/// A solid of revolution (SweptSolid::axis_curve != 0) cut at radius r0 about its axis into a
+/// core about each segment where the profile runs along the axis (one for a shaft or a sphere,
+/// two for a closed vessel) and the ring around them (the rest of the profile turned a full
+/// turn), so that no hex has an edge on the axis (core/axis_core.cpp).
+struct AxisCut {
+  Domain2D outer;               ///< the ring's profile (x >= r0), its cut segments tagged cut_tag
+  double r0 = 0;                ///< radius of the cut
+  int cut_tag = -1;             ///< curve tag of the cut's segments (no CAD curve, so no face)
+  std::vector<AxisCore> cores;  ///< one per segment of the profile on the axis, in loop order
+};
+/// Largest core radius the profile allows: below it the profile is, about each of its segments on
+/// the axis, one band between a lower and an upper boundary that are functions of the radius (a
+/// shaft's first step, a sphere's equator, the nearest hole). Throws MeshingError when the
+/// profile does not run along the axis, or touches it at a point.
 double axis_core_limit(const Domain2D& profile);
-/// Cut the profile at radius r0 (0 < r0 < axis_core_limit), the cut in segments of about h
-/// (one more or less so that the ring's profile stays even).
+/// Cut the profile at radius r0 (0 < r0 < axis_core_limit), each core's cut in segments of about
+/// h (the last one more or less so that the ring's profile stays even).
 AxisCut cut_about_axis(const Domain2D& profile, double r0, double h);
 /// The core's disk: radius r0 about the origin, one boundary point per slice of the full-turn
 /// levels (at angle 2 pi levels[j]); levels.size() - 1 must be even.
 Domain2D axis_core_disk(double r0, const std::vector<double>& levels);
-/// The core's hex mesh from a quad mesh of its disk: the disk swept along the axis through the
+/// A core's hex mesh from a quad mesh of its disk: the disk swept along the axis through its
 /// cut's layers, each level between the lower and upper boundaries in the ratio of the cut's
 /// node (straight columns; nodes turned as swept_surface turns the ring's, so the rims meet
 /// node for node). Its boundary quads: the disk on the lower and upper boundaries (tagged with
 /// their CAD faces) and the cylinder (tag 0: shared with the ring, inside the solid), outward.
 /// The core is built, not searched for: a sweep's column walk would run on over a steep cap.
-Mesh axis_core_mesh(const Mesh& disk, const AxisCut& cut, const SweptSolid& solid,
+Mesh axis_core_mesh(const Mesh& disk, const AxisCore& core, const SweptSolid& solid,
                     const std::vector<double>& levels);
 
 /// The parts of a solid of revolution made ready for mesh_hex: cut, meshed in 2-D, levels.
@@ -164,7 +170,7 @@ struct AxisSweep {
 /// sweep_levels gives them for `size` (made even), the core's radius so that its rim segments
 /// are about the profile's mean segment h (r0 = slices h / 2 pi) but at most 0.6 of
 /// axis_core_limit, the cut in segments of about h. fields(domain, is_disk) gives the fields of
-/// each 2-D mesh. The core is then axis_core_mesh(disk, ...), the ring's surface
+/// each 2-D mesh. The cores are then axis_core_mesh(disk, cut.cores[i], ...), the ring's surface
 /// swept_surface(ring_profile, ...). Throws MeshingError (why the profile cannot be cut, or a 2-D
 /// failure).
 AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<double(Vec3)>& size,

@@ -17,11 +17,12 @@ namespace ila {
 
 namespace {
 
-/// The outer loop of a profile from where it leaves the axis back to where it meets it again:
-/// pts.front() and pts.back() lie on the axis (x = 0), no other point does; tags[i] is the
-/// curve of segment pts[i] -> pts[i + 1].
+/// A piece of the profile's outer loop off the axis: from where the loop leaves the axis (the
+/// lower end of one of its segments on it) to where it meets it next (the upper end of the
+/// next); pts.front() and pts.back() lie on the axis (x = 0), no other point does; tags[i] is
+/// the curve of segment pts[i] -> pts[i + 1].
 struct OffAxisChain {
-  std::vector<Vec2> pts;  ///< bottom end on the axis, ..., top end on the axis
+  std::vector<Vec2> pts;  ///< lower end of one run on the axis, ..., upper end of the next
   std::vector<int> tags;  ///< curve tag per segment (pts.size() - 1)
 };
 
@@ -32,32 +33,48 @@ double axis_tolerance(const BoundaryLoop& l) {
   return 1e-12 * std::max(1.0, span);
 }
 
-OffAxisChain off_axis_chain(const Domain2D& d) {
+/// The outer loop's chains between its runs of segments on the axis, in loop order: chain j
+/// leaves run j (at its lower end: counter-clockwise, a run goes down the axis) and enters run
+/// j + 1 (cyclically). Core j lies between the start of chain j (below) and the end of chain
+/// j - 1 (above).
+std::vector<OffAxisChain> off_axis_chains(const Domain2D& d) {
   if (d.loops.empty()) throw MeshingError("the profile has no boundary");
   const BoundaryLoop& l = d.loops[0];
   const std::size_t n = l.points.size();
   const double tol = axis_tolerance(l);
   auto on = [&](std::size_t i) { return std::fabs(l.points[i % n].x) <= tol; };
-  // Segments on the axis: both ends on it. There must be one run of them.
-  std::size_t runs = 0, last = n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool here = on(i) && on(i + 1), before = on(i + n - 1) && on(i);
-    if (here && !before) ++runs;
-    if (here && !(on(i + 1) && on(i + 2))) last = i;  // the run's last segment
+  auto run = [&](std::size_t i) { return on(i) && on(i + 1); };  // segment i on the axis
+  std::size_t first = n;                                         // the last segment of some run
+  for (std::size_t i = 0; i < n && first == n; ++i)
+    if (run(i) && !run(i + 1)) first = i;
+  if (first == n) throw MeshingError("the profile does not run along the axis");
+  std::vector<OffAxisChain> chains;
+  std::size_t k = first + 1;  // a point where the loop leaves the axis
+  while (chains.empty() || k % n != (first + 1) % n) {
+    OffAxisChain c;
+    for (;; ++k) {
+      c.pts.push_back(l.points[k % n]);
+      if (c.pts.size() > 1 && on(k)) break;
+      c.tags.push_back(l.curve_tags[k % n]);
+    }
+    if (!run(k)) throw MeshingError("the profile touches the axis at a point");
+    while (run(k)) ++k;  // along the run to where the loop leaves it again
+    c.pts.front().x = 0;
+    c.pts.back().x = 0;
+    chains.push_back(std::move(c));
+    if (chains.size() > n) throw MeshingError("the profile's runs on the axis do not close");
   }
-  if (runs != 1 || last == n)
-    throw MeshingError("the profile does not run along the axis in one segment");
-  OffAxisChain c;
-  for (std::size_t k = last + 1;; ++k) {
-    c.pts.push_back(l.points[k % n]);
-    if (c.pts.size() > 1 && on(k)) break;
-    c.tags.push_back(l.curve_tags[k % n]);
-  }
-  c.pts.front().x = 0;
-  c.pts.back().x = 0;
-  if (!(c.pts.front().y < c.pts.back().y))
-    throw MeshingError("the profile is not counter-clockwise about the axis");
-  return c;
+  return chains;
+}
+
+/// Where chain c leaves the band in which its x strictly increases from its start (prefix) and
+/// from its end (suffix): over them the core's boundaries are functions of x.
+std::pair<std::size_t, std::size_t> bands(const OffAxisChain& c) {
+  const std::size_t n = c.pts.size();
+  std::size_t i = 0, j = n - 1;
+  while (i + 1 < n && c.pts[i + 1].x > c.pts[i].x) ++i;
+  while (j > 0 && c.pts[j - 1].x > c.pts[j].x) --j;
+  return {i, j};
 }
 
 /// Height of a polyline whose x increases, at x (clamped to its ends).
@@ -81,78 +98,114 @@ std::size_t segment_at(const std::vector<Vec2>& line, double x) {
 }  // namespace
 
 double axis_core_limit(const Domain2D& profile) {
-  const OffAxisChain c = off_axis_chain(profile);
-  const std::size_t n = c.pts.size();
-  // The bands from either end where x strictly increases: over them the lower and upper
-  // boundaries are functions of x. A step (x constant) or a turn back ends them.
-  std::size_t i = 0, j = n - 1;
-  while (i + 1 < n && c.pts[i + 1].x > c.pts[i].x) ++i;
-  while (j > 0 && c.pts[j - 1].x > c.pts[j].x) --j;
-  double limit = std::min(c.pts[i].x, c.pts[j].x);
-  // In between, the profile must keep beyond the cut, or the cut would cross it again.
-  for (std::size_t k = i; k <= j && k < n; ++k) limit = std::min(limit, c.pts[k].x);
+  double limit = INFINITY;
+  for (const OffAxisChain& c : off_axis_chains(profile)) {
+    const auto [i, j] = bands(c);
+    // Between the bands the profile must keep beyond the cut, or the cut would cross it again.
+    for (std::size_t k = std::min(i, j); k <= std::max(i, j); ++k)
+      limit = std::min(limit, c.pts[k].x);
+  }
   for (std::size_t h = 1; h < profile.loops.size(); ++h)
     for (const Vec2& p : profile.loops[h].points) limit = std::min(limit, p.x);
   return limit;
 }
 
 AxisCut cut_about_axis(const Domain2D& profile, double r0, double h) {
-  const OffAxisChain c = off_axis_chain(profile);
-  const std::size_t n = c.pts.size();
+  const std::vector<OffAxisChain> chains = off_axis_chains(profile);
+  const std::size_t nc = chains.size();
   if (!(r0 > 0) || !(r0 < axis_core_limit(profile)))
     throw MeshingError("no core radius fits the profile");
   AxisCut cut;
   cut.r0 = r0;
-  // k1: the last point of the lower band left of the cut; k2: the first of the upper band.
-  std::size_t k1 = 0, k2 = n - 1;
-  while (c.pts[k1 + 1].x < r0) ++k1;
-  while (c.pts[k2 - 1].x < r0) --k2;
-  auto at_cut = [&](std::size_t a, std::size_t b) {
-    const Vec2 p = c.pts[a], q = c.pts[b];
+  cut.cores.resize(nc);
+  auto at_cut = [r0](Vec2 p, Vec2 q) {
     const double f = (r0 - p.x) / (q.x - p.x);
     return Vec2{r0, p.y + f * (q.y - p.y)};
   };
-  const Vec2 x1 = at_cut(k1, k1 + 1), x2 = at_cut(k2, k2 - 1);
-  for (std::size_t k = 0; k <= k1; ++k) cut.bottom.push_back(c.pts[k]);
-  cut.bottom.push_back(x1);
-  cut.bottom_tags.assign(c.tags.begin(), c.tags.begin() + std::ptrdiff_t(k1 + 1));
-  for (std::size_t k = n - 1; k >= k2; --k) {
-    cut.top.push_back(c.pts[k]);
-    if (k != n - 1) cut.top_tags.push_back(c.tags[k]);
+  // Per chain: k1, the last point of its prefix left of the cut, and x1 on the cut (core j's
+  // lower boundary ends there); k2, the first point of its suffix left of the cut, and x2 (core
+  // j + 1's upper boundary ends there).
+  std::vector<std::size_t> k1(nc), k2(nc);
+  std::vector<Vec2> x1(nc), x2(nc);
+  for (std::size_t j = 0; j < nc; ++j) {
+    const OffAxisChain& c = chains[j];
+    const std::size_t n = c.pts.size();
+    k1[j] = 0;
+    k2[j] = n - 1;
+    while (c.pts[k1[j] + 1].x < r0) ++k1[j];
+    while (c.pts[k2[j] - 1].x < r0) --k2[j];
+    x1[j] = at_cut(c.pts[k1[j]], c.pts[k1[j] + 1]);
+    x2[j] = at_cut(c.pts[k2[j]], c.pts[k2[j] - 1]);
+    AxisCore& below = cut.cores[j];
+    for (std::size_t k = 0; k <= k1[j]; ++k) below.bottom.push_back(c.pts[k]);
+    below.bottom.push_back(x1[j]);
+    below.bottom_tags.assign(c.tags.begin(), c.tags.begin() + std::ptrdiff_t(k1[j] + 1));
+    AxisCore& above = cut.cores[(j + 1) % nc];
+    for (std::size_t k = n - 1; k >= k2[j]; --k) {
+      above.top.push_back(c.pts[k]);
+      if (k != n - 1) above.top_tags.push_back(c.tags[k]);
+    }
+    above.top.push_back(x2[j]);
+    above.top_tags.push_back(c.tags[k2[j] - 1]);
   }
-  cut.top.push_back(x2);
-  cut.top_tags.push_back(c.tags[k2 - 1]);
-  // The ring's profile: x1, the chain beyond the cut, x2, then down the cut. A point of the
-  // chain that would make a sliver with x1 or x2 (closer than a third of its segment, and not
-  // a corner of the profile) is left out.
-  auto smooth_point = [&](std::size_t k) {
-    const Vec2 a = c.pts[k] - c.pts[k - 1], b = c.pts[k + 1] - c.pts[k];
-    return std::fabs(cross(a, b)) <= 0.2 * norm(a) * norm(b) && dot(a, b) > 0;
-  };
-  std::size_t first = k1 + 1, end = k2;  // chain points kept: [first, end)
-  if (first + 1 < end && smooth_point(first) && c.tags[first - 1] == c.tags[first] &&
-      norm(c.pts[first] - x1) < norm(c.pts[first] - c.pts[k1]) / 3)
-    ++first;
-  if (first + 1 < end && smooth_point(end - 1) && c.tags[end - 2] == c.tags[end - 1] &&
-      norm(c.pts[end - 1] - x2) < norm(c.pts[end - 1] - c.pts[k2]) / 3)
-    --end;
+  for (AxisCore& core : cut.cores)
+    if (!(core.top.back().y > core.bottom.back().y))
+      throw MeshingError("the profile's cut at a core has no length");
+  // The ring's profile: per chain x1, the chain beyond the cut, x2, then down the next core's
+  // cut. A point of the chain that would make a sliver with x1 or x2 (closer than a third of
+  // its segment, not a corner, no change of curve) is left out.
   BoundaryLoop out;
   auto add = [&out](Vec2 p, int tag) {
     if (!out.points.empty() && p.x == out.points.back().x && p.y == out.points.back().y) return;
     out.points.push_back(p);
     out.curve_tags.push_back(tag);
   };
-  add(x1, c.tags[k1]);
-  for (std::size_t k = first; k < end; ++k) add(c.pts[k], c.tags[k]);
-  if (end < k2) out.curve_tags.back() = c.tags[k2 - 1];  // its segment now ends at x2
-  add(x2, cut.cut_tag);
-  const double length = x2.y - x1.y;
-  if (!(length > 0)) throw MeshingError("the profile's cut at the core has no length");
-  int m = std::max(1, int(std::lround(length / h)));
-  if ((out.points.size() - 1 + std::size_t(m)) % 2)  // the ring's profile must be even
-    m += (m == 1 || length / h > m) ? 1 : -1;
-  cut.layers = m;
-  for (int k = 1; k < m; ++k) add({r0, x2.y - length * k / m}, cut.cut_tag);
+  std::vector<std::size_t> after(nc);  // where in `out` the cut after chain j goes
+  for (std::size_t j = 0; j < nc; ++j) {
+    const OffAxisChain& c = chains[j];
+    auto smooth_point = [&](std::size_t k) {
+      const Vec2 a = c.pts[k] - c.pts[k - 1], b = c.pts[k + 1] - c.pts[k];
+      return std::fabs(cross(a, b)) <= 0.2 * norm(a) * norm(b) && dot(a, b) > 0 &&
+             c.tags[k - 1] == c.tags[k];
+    };
+    std::size_t first = k1[j] + 1, end = k2[j];  // chain points kept: [first, end)
+    if (first + 1 < end && smooth_point(first) &&
+        norm(c.pts[first] - x1[j]) < norm(c.pts[first] - c.pts[k1[j]]) / 3)
+      ++first;
+    if (first + 1 < end && smooth_point(end - 1) &&
+        norm(c.pts[end - 1] - x2[j]) < norm(c.pts[end - 1] - c.pts[k2[j]]) / 3)
+      --end;
+    add(x1[j], c.tags[k1[j]]);
+    for (std::size_t k = first; k < end; ++k) add(c.pts[k], c.tags[k]);
+    if (end < k2[j]) out.curve_tags.back() = c.tags[k2[j] - 1];  // its segment now ends at x2
+    add(x2[j], cut.cut_tag);
+    after[j] = out.points.size();
+  }
+  // Each core's cut in segments of about h; the last one more or less to make the ring even.
+  std::size_t segments = out.points.size();
+  for (std::size_t j = 0; j < nc; ++j) {
+    AxisCore& core = cut.cores[(j + 1) % nc];  // the cut after chain j
+    const double length = core.top.back().y - core.bottom.back().y;
+    core.r0 = r0;
+    core.layers = std::max(1, int(std::lround(length / h)));
+    if (j + 1 == nc && (segments + std::size_t(core.layers) - 1) % 2)
+      core.layers += (core.layers == 1 || length / h > core.layers) ? 1 : -1;
+    segments += std::size_t(core.layers) - 1;
+  }
+  BoundaryLoop ring;
+  for (std::size_t j = 0, i = 0; j < nc; ++j) {
+    for (; i < after[j]; ++i) {
+      ring.points.push_back(out.points[i]);
+      ring.curve_tags.push_back(out.curve_tags[i]);
+    }
+    const AxisCore& core = cut.cores[(j + 1) % nc];
+    const double top = core.top.back().y, length = top - core.bottom.back().y;
+    for (int k = 1; k < core.layers; ++k) {
+      ring.points.push_back({r0, top - length * k / core.layers});
+      ring.curve_tags.push_back(cut.cut_tag);
+    }
+  }
+  out = std::move(ring);
   cut.outer.loops.push_back(std::move(out));
   for (std::size_t l = 1; l < profile.loops.size(); ++l)
     cut.outer.loops.push_back(profile.loops[l]);
@@ -174,7 +227,7 @@ Domain2D axis_core_disk(double r0, const std::vector<double>& levels) {
   return d;
 }
 
-Mesh axis_core_mesh(const Mesh& disk, const AxisCut& cut, const SweptSolid& s,
+Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
                     const std::vector<double>& levels) {
   const double turn = 2 * std::acos(-1.0);
   const int m = cut.layers;

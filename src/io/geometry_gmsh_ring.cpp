@@ -302,8 +302,8 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
     curves.push_back(std::move(m));
   }
   if (on_axis) {
-    // The profile runs along the axis between the two ends of its pieces that lie on it (no
-    // face: the piece is inside the solid).
+    // The profile runs along the axis between the ends of its pieces that lie on it (no face:
+    // such a piece is inside the solid).
     std::vector<std::pair<std::size_t, Vec2>> ends;
     for (CurveMesh& m : curves)
       for (const std::size_t k : {std::size_t(0), m.points.size() - 1}) {
@@ -313,17 +313,19 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
                          [&](const auto& e) { return e.first == m.nodes[k]; }))
           ends.emplace_back(m.nodes[k], m.points[k]);
       }
-    if (ends.size() != 2) {
-      why = fmt::format(
-          "its profile meets the axis at {} points (a solid of revolution meets "
-          "it along one segment)",
-          ends.size());
+    // Along the axis the solid is the intervals between alternate ends (a hollow sphere: two).
+    if (ends.size() < 2 || ends.size() % 2) {
+      why = fmt::format("its profile meets the axis at {}, not at the ends of segments",
+                        count(ends.size(), "point"));
       return std::nullopt;
     }
+    std::sort(ends.begin(), ends.end(),
+              [](const auto& x, const auto& y) { return x.second.y < y.second.y; });
     int fresh = max_curve;
     for (const FaceInfo& f : faces) fresh = std::max(fresh, max_curve + f.tag);
-    curves.push_back(
-        straight(fresh + 1, ends[0].first, ends[0].second, ends[1].first, ends[1].second));
+    for (std::size_t k = 0; k < ends.size(); k += 2)
+      curves.push_back(straight(fresh + 1, ends[k].first, ends[k].second, ends[k + 1].first,
+                                ends[k + 1].second));
     p.axis_curve = fresh + 1;
   }
   for (const auto& [c, f] : seams) p.side_of_curve[c] = f;

@@ -126,6 +126,24 @@ Line(1) = {1, 2}; Line(2) = {2, 3}; Circle(3) = {3, 5, 4}; Line(4) = {4, 1};
 Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
 Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
 GEO
+# Profiles on the axis twice (a core in each; the ring around both): a closed vessel with
+# hemispherical heads (a tube of radius 1, wall 0.1), and a hollow sphere.
+cat >vessel.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Point(1) = {0, 0, -1}; Point(2) = {0, 0, -0.9}; Point(3) = {0, 0, 0}; Point(4) = {1, 0, 0};
+Point(5) = {0.9, 0, 0}; Point(6) = {1, 0, 3}; Point(7) = {0.9, 0, 3}; Point(8) = {0, 0, 3};
+Point(9) = {0, 0, 4}; Point(10) = {0, 0, 3.9};
+Circle(1) = {1, 3, 4}; Line(2) = {4, 6}; Circle(3) = {6, 8, 9}; Line(4) = {9, 10};
+Circle(5) = {10, 8, 7}; Line(6) = {7, 5}; Circle(7) = {5, 3, 2}; Line(8) = {2, 1};
+Curve Loop(1) = {1:8}; Plane Surface(1) = {1};
+Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
+GEO
+cat >hollow-sphere.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Sphere(1) = {0, 0, 0, 1};
+Sphere(2) = {0, 0, 0, 0.5};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+GEO
 # (tests/data/cad/flange-revolved.step is that flange, without its sizes, written by Gmsh's
 # OpenCASCADE as STEP.)
 # Several volumes extruded from one section: examples/composite-plate.geo's four faces (matrix in
@@ -181,6 +199,8 @@ CASES=(
   "sphere|sphere.geo|--size 0.1|-|0.02|0.6|32"
   "cone|cone.geo|--size 0.15|-|0.02|0.2|24"
   "dome|dome.geo|--size 0.15|-|0.02|0.6|24"
+  "vessel|vessel.geo|--size 0.05|-|0.005|0.7|64"
+  "hollow-sphere|hollow-sphere.geo|--size 0.08|-|0.01|0.6|-"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "composite-block|composite-block.geo||120|1e-9|0.7|5"
   "laminate|laminate.geo|--size 0.2|19.564248|0.005|0.75|10"
@@ -295,6 +315,8 @@ PYEOF
 fi
 
 # The core and the ring of a solid of revolution are one volume: the cut is inside.
+grep -q "core 2 about the axis" vessel.txt ||
+  { echo "FAIL vessel: not meshed with a core in each head"; fail=1; }
 grep -q "core about the axis (radius" shaft.txt ||
   { echo "FAIL shaft: not meshed as a core about the axis and a ring"; fail=1; }
 grep -q '"shaft"' shaft.msh || { echo "FAIL shaft: physical name shaft missing"; fail=1; }
@@ -307,12 +329,13 @@ raise SystemExit(0 if r["cad"]["volumes"] == 1 and r["boundary_quads"] == m["bou
 PYEOF
 
 # Inputs that are not one extruded solid: exit 2, one line naming the file and the reason.
-# A hollow sphere's profile meets the axis along two segments.
-cat >hollow-sphere.geo <<'GEO'
+# A triangle revolved about one of its vertices: the profile touches the axis at a point.
+cat >apex.geo <<'GEO'
 SetFactory("OpenCASCADE");
-Sphere(1) = {0, 0, 0, 1};
-Sphere(2) = {0, 0, 0, 0.5};
-BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+Point(1) = {0, 0, 1}; Point(2) = {1, 0, 0}; Point(3) = {1, 0, 2};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 1};
+Curve Loop(1) = {1:3}; Plane Surface(1) = {1};
+Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
 GEO
 cat >box-and-cylinder.geo <<'GEO'
 SetFactory("OpenCASCADE");
@@ -339,7 +362,7 @@ Extrude{ {0, 1, 0}, {0, 0, 0}, Pi/2 } { Surface{1}; }
 GEO
 # file | words the message must hold
 BAD=(
-  "hollow-sphere.geo|its profile meets the axis at 4 points"
+  "apex.geo|its profile meets the axis at 1 point,"
   "on-axis.geo|touches the revolution axis"
   "box-and-cylinder.geo|not extruded by one translation from one plane"
   "grooved.geo|not an extrusion"

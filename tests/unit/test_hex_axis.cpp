@@ -44,6 +44,13 @@ Domain2D polygon(const std::vector<Vec2>& corners, double h) {
 /// A stepped shaft's profile (radius 1 up to z = 2, then 0.6 up to 3.5), counter-clockwise.
 const std::vector<Vec2> kShaft = {{0, 0}, {1, 0}, {1, 2}, {0.6, 2}, {0.6, 3.5}, {0, 3.5}};
 
+/// A profile on the axis twice, from z = 0 to 1 and from 2 to 3, notched to x = 0.5 between.
+const std::vector<Vec2> kNotched = {{0, 0}, {1, 0}, {1, 3}, {0, 3}, {0, 2}, {0.5, 1.5}, {0, 1}};
+/// A closed vessel's profile: a tube of radius 1, wall 0.2, its heads 0.2 thick (a U on the
+/// axis: two cores, one in each head).
+const std::vector<Vec2> kVessel = {{0, 0},   {1, 0},     {1, 3},     {0, 3},
+                                   {0, 2.8}, {0.8, 2.8}, {0.8, 0.2}, {0, 0.2}};
+
 /// Area under a polyline whose x increases, from its first x to its last.
 double area_under(const std::vector<Vec2>& line) {
   double a = 0;
@@ -62,21 +69,27 @@ TEST(AxisCore, LimitIsTheFirstStepOrTheEquator) {
   half.front().x = half.back().x = 0;
   const Domain2D d = polygon(half, 0.1);
   EXPECT_NEAR(axis_core_limit(d), 1.0, 1e-12);
-  // A profile that leaves the axis and comes back (two segments on it): refused.
-  EXPECT_THROW(
-      axis_core_limit(polygon({{0, 0}, {1, 0}, {1, 3}, {0, 3}, {0, 2}, {0.5, 1.5}, {0, 1}}, 0.25)),
-      MeshingError);
+  // A profile that runs along the axis twice (two cores): the notch between them limits both.
+  EXPECT_NEAR(axis_core_limit(polygon(kNotched, 0.25)), 0.5, 1e-12);
+  // Touching the axis at a point, or not running along it: refused.
+  EXPECT_THROW(axis_core_limit(polygon(
+                   {{0, 0}, {1, 0}, {1, 3}, {0, 3}, {0, 2}, {0.4, 1.5}, {0, 1}, {0.4, 0.5}}, 0.25)),
+               MeshingError);
+  EXPECT_THROW(axis_core_limit(polygon({{0, 0}, {1, 0}, {1, 3}, {0, 3}, {0.5, 1.5}}, 0.25)),
+               MeshingError);
 }
 
 TEST(AxisCore, CutKeepsTheAreaAndAnEvenRing) {
   const Domain2D d = polygon(kShaft, 0.1);
   for (const double r0 : {0.1, 0.3, 0.35, 0.5}) {
     SCOPED_TRACE(r0);
-    const AxisCut c = cut_about_axis(d, r0, 0.1);
-    EXPECT_EQ(c.r0, r0);
-    ASSERT_EQ(c.outer.loops.size(), 1u);
-    EXPECT_EQ(c.outer.segment_count() % 2, 0u) << "the ring's profile is even";
-    for (const Vec2& p : c.outer.loops[0].points) EXPECT_GE(p.x, r0);
+    const AxisCut cut = cut_about_axis(d, r0, 0.1);
+    EXPECT_EQ(cut.r0, r0);
+    ASSERT_EQ(cut.cores.size(), 1u);
+    const AxisCore& c = cut.cores[0];
+    ASSERT_EQ(cut.outer.loops.size(), 1u);
+    EXPECT_EQ(cut.outer.segment_count() % 2, 0u) << "the ring's profile is even";
+    for (const Vec2& p : cut.outer.loops[0].points) EXPECT_GE(p.x, r0);
     EXPECT_EQ(c.bottom.front().x, 0);
     EXPECT_EQ(c.bottom.back().x, r0);
     EXPECT_EQ(c.top.back().x, r0);
@@ -86,13 +99,26 @@ TEST(AxisCore, CutKeepsTheAreaAndAnEvenRing) {
     EXPECT_NEAR(c.top.back().y - c.bottom.back().y, 3.5, 1e-12);
     EXPECT_NEAR(c.layers, 35, 1);
     int on_cut = 0;
-    for (const int t : c.outer.loops[0].curve_tags) on_cut += t == c.cut_tag;
+    for (const int t : cut.outer.loops[0].curve_tags) on_cut += t == cut.cut_tag;
     EXPECT_EQ(on_cut, c.layers);
     // Ring + core = the profile.
-    EXPECT_NEAR(domain_area(c.outer) + area_under(c.top) - area_under(c.bottom), domain_area(d),
+    EXPECT_NEAR(domain_area(cut.outer) + area_under(c.top) - area_under(c.bottom), domain_area(d),
                 1e-9);
   }
   EXPECT_THROW(cut_about_axis(d, 0.6, 0.1), MeshingError);  // at the step: no band left
+  // Two cores: a closed vessel's heads.
+  const Domain2D v = polygon(kVessel, 0.1);
+  EXPECT_NEAR(axis_core_limit(v), 0.8, 1e-12);
+  const AxisCut cut = cut_about_axis(v, 0.4, 0.1);
+  ASSERT_EQ(cut.cores.size(), 2u);
+  EXPECT_EQ(cut.outer.segment_count() % 2, 0u);
+  double cores = 0;
+  for (const AxisCore& c : cut.cores) {
+    EXPECT_NEAR(c.top.back().y - c.bottom.back().y, 0.2, 1e-12);
+    EXPECT_EQ(c.layers, 2);
+    cores += area_under(c.top) - area_under(c.bottom);
+  }
+  EXPECT_NEAR(domain_area(cut.outer) + cores, domain_area(v), 1e-9);
 }
 
 TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
@@ -163,7 +189,8 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
     }
     EXPECT_EQ((sw.levels.size() - 1) % 2, 0u);
     EXPECT_GT(sw.cut.r0, 0);
-    const Mesh core = axis_core_mesh(sw.disk, sw.cut, s, sw.levels);
+    ASSERT_EQ(sw.cut.cores.size(), 1u);
+    const Mesh core = axis_core_mesh(sw.disk, sw.cut.cores[0], s, sw.levels);
     const Mesh ring = swept_surface(sw.ring_profile, s, sw.levels);
     // The core's cylinder (tag 0) is the ring's inner wall, quad for quad at the same points.
     auto wall = [](const Mesh& m) {
@@ -183,7 +210,7 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
       return w;
     };
     const auto wc = wall(core), wr = wall(ring);
-    EXPECT_EQ(wc.size(), std::size_t((sw.levels.size() - 1) * sw.cut.layers));
+    EXPECT_EQ(wc.size(), std::size_t((sw.levels.size() - 1) * sw.cut.cores[0].layers));
     EXPECT_EQ(wc, wr);
     // The core: valid hexes whose boundary faces are its quads, the closed surface they
     // enclose.
