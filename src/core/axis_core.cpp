@@ -214,12 +214,22 @@ AxisCut cut_about_axis(const Domain2D& profile, double r0, double h) {
   return cut;
 }
 
-Domain2D axis_core_disk(double r0, const std::vector<double>& levels) {
+Domain2D axis_core_disk(double r0, double angle, const std::vector<double>& levels, double h) {
   Domain2D d;
   BoundaryLoop l;
-  const double turn = 2 * std::acos(-1.0);
-  for (std::size_t j = 0; j + 1 < levels.size(); ++j) {
-    l.points.push_back({r0 * std::cos(turn * levels[j]), r0 * std::sin(turn * levels[j])});
+  const bool full = std::fabs(angle - 2 * std::acos(-1.0)) < 1e-9;
+  // A partial turn's disk is a sector: its radii (on the solid's caps) in segments of about h.
+  const int radial = full ? 0 : std::max(1, int(std::lround(r0 / h)));
+  for (int i = 0; i < radial; ++i) {
+    l.points.push_back({r0 * i / radial, 0});
+    l.curve_tags.push_back(1);
+  }
+  for (std::size_t j = 0; j + (full ? 1 : 0) < levels.size(); ++j) {
+    l.points.push_back({r0 * std::cos(angle * levels[j]), r0 * std::sin(angle * levels[j])});
+    l.curve_tags.push_back(1);
+  }
+  for (int i = radial - 1; i > 0; --i) {
+    l.points.push_back({r0 * i / radial * std::cos(angle), r0 * i / radial * std::sin(angle)});
     l.curve_tags.push_back(1);
   }
   d.loops.push_back(std::move(l));
@@ -230,6 +240,7 @@ Domain2D axis_core_disk(double r0, const std::vector<double>& levels) {
 Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
                     const std::vector<double>& levels) {
   const double turn = 2 * std::acos(-1.0);
+  const bool full = std::fabs(s.angle - turn) < 1e-9;
   const int m = cut.layers;
   const double z1 = cut.bottom.back().y, z2 = cut.top.back().y;
   const std::size_t nv = disk.nodes.size();
@@ -238,11 +249,19 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
   // Node v of the disk at level k (0 = the lower boundary, m = the upper one): at the heights
   // between the boundaries in the ratio of the cut's node k (so that the rim meets the ring's
   // nodes on the cut), turned to the disk point's angle.
-  // Numbered fixed first (both caps, the rim at every level), then the free inside nodes, which
-  // the optimiser may move.
-  std::vector<char> rim(nv, 0);
+  // Numbered fixed first (both caps, the disk's boundary at every level: the rim, a sector's
+  // radii), then the free inside nodes, which the optimiser may move.
+  std::vector<char> rim(nv, 0), fixed(nv, 0);
   for (std::size_t v = 0; v < nv; ++v)
     rim[v] = std::fabs(std::hypot(disk.nodes[v].x, disk.nodes[v].y) - cut.r0) <= 1e-9 * cut.r0;
+  std::map<std::pair<Index, Index>, int> edge_uses;
+  for (const Quad& q : disk.quads)
+    for (int i = 0; i < 4; ++i) {
+      const Index a = q[i], b = q[(i + 1) % 4];
+      ++edge_uses[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [e, n] : edge_uses)
+    if (n == 1) fixed[std::size_t(e.first)] = fixed[std::size_t(e.second)] = 1;
   std::vector<Index> id(std::size_t(m + 1) * nv, kNone);
   std::vector<Vec3> free_nodes;
   std::vector<Index> free_slot;
@@ -250,21 +269,23 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
     const double t = double(k) / m;
     for (std::size_t v = 0; v < nv; ++v) {
       const double x = disk.nodes[v].x, y = disk.nodes[v].y;
-      double r = std::hypot(x, y), a = std::atan2(y, x) / turn;
-      if (a < 0) a += 1;
-      if (std::fabs(r - cut.r0) <= 1e-9 * cut.r0) {  // a rim node: exactly a slice's angle
+      // Its fraction of the turn: a sector's first radius at 0 exactly, the last at 1.
+      double r = std::hypot(x, y), theta = std::atan2(y, x);
+      if (theta < 0) theta += turn;
+      double a = std::min(1.0, std::max(0.0, theta / s.angle));
+      if (rim[v]) {  // a rim node: exactly a slice's fraction
         r = cut.r0;
         std::size_t best = 0;
-        for (std::size_t j = 0; j + 1 < levels.size(); ++j) {
+        for (std::size_t j = 0; j + (full ? 1 : 0) < levels.size(); ++j) {
           const double dj = std::fabs(levels[j] - a), db = std::fabs(levels[best] - a);
-          if (std::min(dj, 1 - dj) < std::min(db, 1 - db)) best = j;
+          if ((full ? std::min(dj, 1 - dj) : dj) < (full ? std::min(db, 1 - db) : db)) best = j;
         }
         a = levels[best];
       }
       const double lo = r == cut.r0 ? z1 : height_at(cut.bottom, r);
       const double hi = r == cut.r0 ? z2 : height_at(cut.top, r);
       const Vec3 x3 = swept_point(s, s.origin + r * s.e1 + (lo + t * (hi - lo)) * s.e2, a);
-      if (k == 0 || k == m || rim[v]) {
+      if (k == 0 || k == m || fixed[v]) {
         id[std::size_t(k) * nv + v] = Index(out.nodes.size());
         out.nodes.push_back(x3);
       } else {
@@ -284,7 +305,6 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
     return f == s.side_of_curve.end() ? 0 : f->second;
   };
   // Caps: the lower one reversed (it faces the other way in the disk's frame).
-  std::map<std::pair<Index, Index>, int> edge_uses;
   for (const Quad& q : disk.quads) {
     double cx = 0, cy = 0;
     for (int i = 0; i < 4; ++i) {
@@ -296,20 +316,22 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
     out.quad_tags.push_back(face_tag(cut.bottom_tags[segment_at(cut.bottom, r)]));
     out.quads.push_back({at(q[0], m), at(q[1], m), at(q[2], m), at(q[3], m)});
     out.quad_tags.push_back(face_tag(cut.top_tags[segment_at(cut.top, r)]));
-    for (int i = 0; i < 4; ++i) {
-      const Index a = q[i], b = q[(i + 1) % 4];
-      ++edge_uses[{std::min(a, b), std::max(a, b)}];
-    }
   }
-  // The cylinder: each rim edge (as its quad runs it) through the layers; tag 0, no CAD face
-  // (it is inside the solid, shared with the ring).
+  // The walls: each boundary edge of the disk (as its quad runs it) through the layers. On the
+  // rim, tag 0: no CAD face (inside the solid, shared with the ring); a sector's radii lie on
+  // the solid's caps (the first on the source, the last on the target).
   for (const Quad& q : disk.quads)
     for (int i = 0; i < 4; ++i) {
       const Index a = q[i], b = q[(i + 1) % 4];
       if (edge_uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
+      const Vec3 pa = disk.nodes[std::size_t(a)], pb = disk.nodes[std::size_t(b)];
+      const bool on_rim = rim[std::size_t(a)] && rim[std::size_t(b)];
+      const bool first_radius =
+          std::fabs(pa.y) + std::fabs(pb.y) <= 1e-12 * cut.r0 && pa.x + pb.x >= 0;
+      const int tag = on_rim ? 0 : first_radius ? s.source_tag : s.target_tag;
       for (int k = 0; k < m; ++k) {
         out.quads.push_back({at(a, k), at(b, k), at(b, k + 1), at(a, k + 1)});
-        out.quad_tags.push_back(0);
+        out.quad_tags.push_back(tag);
       }
     }
   // The hexes: each disk quad (counter-clockwise) at level k below itself at level k + 1.
@@ -345,12 +367,13 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
 AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<double(Vec3)>& size,
                               const std::function<Fields(const Domain2D&, bool)>& fields,
                               const QuadOptions& options) {
-  // The profile's mean segment off the axis: the size of the slices and of the cut.
+  // The profile's mean segment off the axis (the reader puts the axis at x = 0 exactly): the
+  // size of the slices and of the cut.
   double h = 0;
   std::size_t segs = 0;
   for (const BoundaryLoop& l : solid.cap.loops)
     for (std::size_t i = 0; i < l.points.size(); ++i)
-      if (l.curve_tags[i] != solid.axis_curve) {
+      if (!(l.points[i].x == 0 && l.points[(i + 1) % l.points.size()].x == 0)) {
         h += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
         ++segs;
       }
@@ -364,11 +387,12 @@ AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<doubl
     sw.levels.push_back(1.0);
   }
   const double slices = double(sw.levels.size() - 1);
-  // The cut keeps to 0.6 of the radius where the profile stops being one band (a shaft's step,
-  // a sphere's equator), leaving the ring room.
-  const double r0 = std::min(slices * h / (2 * std::acos(-1.0)), 0.6 * axis_core_limit(solid.cap));
+  // The disk's rim segments are about h (its arc is the angle times r0), but the cut keeps to
+  // 0.6 of the radius where the profile stops being one band (a shaft's step, a sphere's
+  // equator), leaving the ring room.
+  const double r0 = std::min(slices * h / solid.angle, 0.6 * axis_core_limit(solid.cap));
   sw.cut = cut_about_axis(solid.cap, r0, h);
-  const Domain2D disk = axis_core_disk(r0, sw.levels);
+  const Domain2D disk = axis_core_disk(r0, solid.angle, sw.levels, h);
   sw.ring_profile = mesh_quad(sw.cut.outer, fields(sw.cut.outer, false), options).mesh;
   sw.disk = mesh_quad(disk, fields(disk, true), options).mesh;
   return sw;

@@ -217,9 +217,13 @@ std::string sweep_mismatch(const FaceInfo& a, const FaceInfo& b, const Motion& m
       const std::vector<Vec3> s = sample_curve(c, 12);
       if (s.empty()) return fmt::format("curve {} has no parametrisation", c);
       if (m.rotation) {
-        // A lateral arc: constant radius and height about the axis, angles within the sweep.
+        // A lateral arc: constant radius and height about the axis, angles within the sweep
+        // (or a degenerate curve on the axis: the apex of a cone turned about it).
         const Vec3 q0 = s.front() - m.ap;
         const double z0 = dot(q0, m.u), r0 = norm(q0 - z0 * m.u);
+        if (r0 <= tol && std::all_of(s.begin(), s.end(),
+                                     [&](const Vec3& p) { return norm(p - s.front()) <= tol; }))
+          continue;
         for (const Vec3& p : s) {
           const Vec3 q = p - m.ap;
           const double z = dot(q, m.u), r = norm(q - z * m.u);
@@ -270,6 +274,9 @@ std::optional<Motion> rotation_candidate(const FaceInfo& a, const FaceInfo& b,
         continue;
       std::vector<Vec3> s = sample_curve(c, 2);
       if (s.size() != 3) return std::nullopt;
+      // A degenerate curve (OpenCASCADE's at the apex of a cone turned about the axis) says
+      // nothing of the rotation.
+      if (norm(s[1] - s[0]) <= tol && norm(s[2] - s[0]) <= tol) continue;
       double da = INFINITY, db = INFINITY;
       for (const int x : a.curves) da = std::min(da, distance_to_curve(x, s.front()));
       for (const int x : b.curves) db = std::min(db, distance_to_curve(x, s.front()));
@@ -293,6 +300,40 @@ std::optional<Motion> rotation_candidate(const FaceInfo& a, const FaceInfo& b,
       m.angle = angle_about(m, ref, s[2]);
       if (!(m.angle > 1e-6) || !(m.angle < 2 * std::acos(-1.0) - 1e-6)) return std::nullopt;
       return m;
+    }
+  }
+  // Caps that share a straight curve: a sector of a solid of revolution whose profile runs
+  // along the axis (a wedge of a sphere, whose only lateral curves are its degenerate poles).
+  // That curve is the axis; of its two senses, the one that turns a onto b through the side
+  // faces (the mean of a side face's samples between them).
+  for (const int c : a.curves) {
+    if (std::find(b.curves.begin(), b.curves.end(), c) == b.curves.end()) continue;
+    const std::vector<Vec3> s = sample_curve(c, 2);
+    if (s.size() != 3 || !(norm(s[2] - s[0]) > tol) ||
+        norm(cross(s[1] - s[0], s[2] - s[0])) > tol * norm(s[2] - s[0]))
+      continue;
+    std::optional<Vec3> side;
+    for (const FaceInfo& f : faces) {
+      if (f.tag == a.tag || f.tag == b.tag) continue;
+      const std::vector<Vec3> pts = face_samples(f.tag);
+      if (pts.empty()) continue;
+      Vec3 mean{0, 0, 0};
+      for (const Vec3& p : pts) mean = mean + (1.0 / double(pts.size())) * p;
+      side = mean;
+      break;
+    }
+    if (!side) continue;
+    for (const double sense : {1.0, -1.0}) {
+      Motion m;
+      m.rotation = true;
+      m.ap = s[0];
+      m.u = sense * unit(s[2] - s[0]);
+      Vec3 ref = unit(cross(a.normal, m.u));
+      if (dot(a.point - m.ap, ref) < 0) ref = -1.0 * ref;
+      m.angle = angle_about(m, ref, b.point);
+      const double phi = angle_about(m, ref, *side);
+      if (m.angle > 1e-6 && m.angle < 2 * std::acos(-1.0) - 1e-6 && phi > 1e-6 && phi < m.angle)
+        return m;
     }
   }
   return std::nullopt;
@@ -431,18 +472,37 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
     for (const auto& [c, f] : best.side_of_curve) by_like[best_to_like.at(c)] = f;
     best.side_of_curve = std::move(by_like);
   }
-  // A revolved cap must keep off the axis: where it touches it, the sweep's hexes would be
-  // degenerate (wedges with an edge of length 0).
-  if (best.revolution)
-    for (const int c : src->curves)
-      for (const Vec3& p : sample_curve(c, 24)) {
-        const Vec3 q = p - best.axis_point;
-        if (norm(q - dot(q, best.axis) * best.axis) <= tol)
-          throw InputError(fmt::format(
-              "{}: the cap {} touches the revolution axis (at {:g} {:g} {:g}): a swept hex mesh "
-              "would be degenerate there; mesh the solid's surface another way",
-              path, best.source_tag, p.x, p.y, p.z));
+  // A revolved cap that runs along the axis (a sector of a shaft or a sphere) is a solid of
+  // revolution: its core about the axis is built apart (core/axis_core.cpp), so the cap is
+  // expressed in the meridian frame (x = radius, y along the axis) with the curve on the axis
+  // marked. One that only touches it at a point would make degenerate hexes: refused.
+  if (best.revolution) {
+    auto on_axis = [&](const Vec3& p) {
+      const Vec3 q = p - best.axis_point;
+      return norm(q - dot(q, best.axis) * best.axis) <= tol;
+    };
+    std::optional<Vec3> touch;
+    for (const int c : src->curves) {
+      const std::vector<Vec3> samples = sample_curve(c, 24);
+      if (std::all_of(samples.begin(), samples.end(), on_axis)) {
+        best.axis_curve = c;
+        continue;
       }
+      for (const Vec3& p : samples)
+        if (!touch && on_axis(p)) touch = p;
+    }
+    if (best.axis_curve == 0 && touch)
+      throw InputError(fmt::format(
+          "{}: the cap {} touches the revolution axis at a point ({:g} {:g} {:g}): a swept hex "
+          "mesh would be degenerate there; mesh the solid's surface another way",
+          path, best.source_tag, touch->x, touch->y, touch->z));
+    if (best.axis_curve != 0) {
+      const Vec3 q = src->point - best.axis_point;
+      best.e1 = unit(q - dot(q, best.axis) * best.axis);
+      best.e2 = -1.0 * best.axis;  // e1 x e2 = axis x e1: the direction the cap turns in
+      best.origin = best.axis_point;
+    }
+  }
   // The kernel's volume, when it has one (OpenCASCADE: the built-in kernel computes none), must
   // be what the sweep encloses: the cap's area times the height (extrusion) or times the path
   // of its centroid (revolution, Pappus). This catches side faces that bulge between their
@@ -628,6 +688,14 @@ std::vector<SweptSolid> read_swept_in_session(const std::string& path, const Siz
   }
   SweptSolid p = std::move(*found);
   p.cap = std::move(discretise_caps(path, size, p, {p.source_tag})[0]);
+  if (p.axis_curve != 0) {  // the points on the axis at x = 0 exactly (the cut finds them so)
+    double span = 0;
+    for (const BoundaryLoop& l : p.cap.loops)
+      for (const Vec2& q : l.points) span = std::max({span, std::fabs(q.x), std::fabs(q.y)});
+    for (BoundaryLoop& l : p.cap.loops)
+      for (Vec2& q : l.points)
+        if (std::fabs(q.x) <= 1e-9 * span) q.x = 0;
+  }
   add_physical(p);
   return {std::move(p)};
 }

@@ -126,6 +126,18 @@ Line(1) = {1, 2}; Line(2) = {2, 3}; Circle(3) = {3, 5, 4}; Line(4) = {4, 1};
 Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
 Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
 GEO
+# Sectors of solids of revolution (a partial turn of a profile on the axis; refused before
+# 2026-12-20): a rectangle turned by 90 degrees about its own edge (a quarter cylinder: the
+# core's disk is a sector, its radii on the caps) and a 90-degree wedge of OpenCASCADE's sphere.
+cat >on-axis.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {0, 0, 0, 1, 2};
+Extrude{ {0, 1, 0}, {0, 0, 0}, Pi/2 } { Surface{1}; }
+GEO
+cat >sphere-wedge.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Sphere(1) = {0, 0, 0, 1, -Pi/2, Pi/2, Pi/2};
+GEO
 # Profiles on the axis twice (a core in each; the ring around both): a closed vessel with
 # hemispherical heads (a tube of radius 1, wall 0.1), and a hollow sphere.
 cat >vessel.geo <<'GEO'
@@ -200,6 +212,8 @@ CASES=(
   "cone|cone.geo|--size 0.15|-|0.02|0.2|24"
   "dome|dome.geo|--size 0.15|-|0.02|0.6|24"
   "vessel|vessel.geo|--size 0.05|-|0.005|0.7|64"
+  "on-axis|on-axis.geo|--size 0.15|1.5707963267948966|0.02|0.8|6"
+  "sphere-wedge|sphere-wedge.geo|--size 0.1|-|0.02|0.7|8"
   "hollow-sphere|hollow-sphere.geo|--size 0.08|-|0.01|0.6|-"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "composite-block|composite-block.geo||120|1e-9|0.7|5"
@@ -354,16 +368,19 @@ Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
 Curve Loop(1) = {1, 2, 3, 4};
 Plane Surface(1) = {1};
 GEO
-# A rectangle revolved about its own edge: the sweep would be degenerate on the axis.
-cat >on-axis.geo <<'GEO'
+# A triangle revolved by 90 degrees about one of its vertices: the cap touches the axis at a
+# point, where the sweep would be degenerate.
+cat >apex-sector.geo <<'GEO'
 SetFactory("OpenCASCADE");
-Rectangle(1) = {0, 0, 0, 1, 2};
-Extrude{ {0, 1, 0}, {0, 0, 0}, Pi/2 } { Surface{1}; }
+Point(1) = {0, 0, 1}; Point(2) = {1, 0, 0}; Point(3) = {1, 0, 2};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 1};
+Curve Loop(1) = {1:3}; Plane Surface(1) = {1};
+Extrude{ {0, 0, 1}, {0, 0, 0}, Pi/2 } { Surface{1}; }
 GEO
 # file | words the message must hold
 BAD=(
   "apex.geo|its profile meets the axis at 1 point,"
-  "on-axis.geo|touches the revolution axis"
+  "apex-sector.geo|touches the revolution axis at a point"
   "box-and-cylinder.geo|not extruded by one translation from one plane"
   "grooved.geo|not an extrusion"
   "flat.geo|has no volume"

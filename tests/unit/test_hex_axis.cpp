@@ -1,7 +1,7 @@
 // Solids of revolution whose profile runs along the axis (core/axis_core.cpp): the cut of the
-// profile into a core about the axis and the ring around it, and random such solids written as
-// a user's OpenCASCADE .geo, read through Gmsh, cut, meshed and filled (4 trials;
-// ILA_AXIS_TRIALS=N runs N, ILA_KEEP_AXIS=1 keeps the .geo files in the temp directory).
+// profile into a core about the axis and the ring around it, and random such solids (full turns
+// and sectors) written as a user's OpenCASCADE .geo, read through Gmsh, cut, meshed and filled (4
+// trials; ILA_AXIS_TRIALS=N runs N, ILA_KEEP_AXIS=1 keeps the .geo files in the temp directory).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -160,7 +160,13 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
       geo += "Line(" + std::to_string(n + 1) + ") = {" + std::to_string(n + 1) + ", 1};\n";
     }
     geo += "Curve Loop(1) = {1:" + std::to_string(n + 1) + "};\nPlane Surface(1) = {1};\n";
-    geo += "Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }\n";
+    // Every third trial a sector (a partial turn: its core's disk is a sector, its ring swept
+    // between the caps).
+    const bool full = trial % 3 != 2;
+    const double degrees = full ? 360 : 60 + 240 * u(rng);
+    geo += "Extrude{ {0, 0, 1}, {0, 0, 0}, " +
+           (full ? std::string("2*Pi") : std::to_string(degrees * M_PI / 180)) +
+           " } { Surface{1}; }\n";
     geo += "Rotate{ {" + std::to_string(u(rng)) + ", " + std::to_string(u(rng)) +
            ", 1}, {1, 2, 3}, " + std::to_string(u(rng) * 3) + " } { Volume{1}; }\n";
     const auto path =
@@ -178,6 +184,7 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
       continue;
     }
     ASSERT_NE(s.axis_curve, 0) << "read as a solid of revolution about an axis it runs along";
+    EXPECT_NEAR(s.angle * 180 / M_PI, degrees, 1e-3);
     AxisSweep sw;
     try {
       sw = axis_sweep_surfaces(
@@ -228,13 +235,15 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
     checked = ring;
     EXPECT_EQ(prepare_hex_surface(checked, {}), 0u) << "closed and outward as made";
     try {
+      HexOptions o;
+      o.source_tag = s.source_tag;  // as ila hex tells it for a CAD sweep
       const HexResult r =
-          mesh_hex(ring, Fields::constant(h, {{-10, -10, -10}, {10, 10, 10}}, 3), {});
+          mesh_hex(ring, Fields::constant(h, {{-10, -10, -10}, {10, 10, 10}}, 3), o);
       const QualityReport q = check_mesh(r.mesh, {});
       EXPECT_TRUE(q.valid) << r.stats.strategy;
       EXPECT_GT(q.scaled_jacobian.min, 0.1) << r.stats.strategy;
       EXPECT_EQ(r.stats.changed_quads, 0u);
-      EXPECT_NE(r.stats.strategy.find("rotational sweep"), std::string::npos) << r.stats.strategy;
+      EXPECT_NE(r.stats.strategy.find("sweep"), std::string::npos) << r.stats.strategy;
       volume += q.measure;
     } catch (const MeshingError& e) {
       ADD_FAILURE() << "ring: " << e.what();
