@@ -29,6 +29,8 @@ VIEWS=(
   "pipe-elbow|@cad/pipe-elbow.msh|--normal 0,-1,0 --view=-60,35"
   "flange|@cad/flange.msh|--normal 0,0,1 --view=-60,35"
   "holed-ring|@cad/holed-ring.msh|--normal 0,0,1 --view=-60,35"
+  "sphere|@cad/sphere.msh|--normal 0,-1,0 --view=-60,20"
+  "vessel|@cad/vessel.msh|--normal 0,-1,0 --view=-60,20"
   "last-resort-pyramid|@bad/schneiders-pyramid-bc.vtu|--normal 0,-1,0 --view=-60,30"
 )
 for entry in "${VIEWS[@]}"; do
