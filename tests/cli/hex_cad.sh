@@ -150,6 +150,13 @@ Circle(5) = {10, 8, 7}; Line(6) = {7, 5}; Circle(7) = {5, 3, 2}; Line(8) = {2, 1
 Curve Loop(1) = {1:8}; Plane Surface(1) = {1};
 Extrude{ {0, 0, 1}, {0, 0, 0}, 2*Pi } { Surface{1}; }
 GEO
+# A sphere with a toroidal cavity: the ring carries the hole round, the core keeps inside it.
+cat >sphere-torus-cavity.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Sphere(1) = {0, 0, 0, 1};
+Torus(2) = {0, 0, 0, 0.6, 0.15};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+GEO
 cat >hollow-sphere.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Sphere(1) = {0, 0, 0, 1};
@@ -215,6 +222,7 @@ CASES=(
   "on-axis|on-axis.geo|--size 0.15|1.5707963267948966|0.02|0.8|6"
   "sphere-wedge|sphere-wedge.geo|--size 0.1|-|0.02|0.7|8"
   "hollow-sphere|hollow-sphere.geo|--size 0.08|-|0.01|0.6|-"
+  "sphere-torus-cavity|sphere-torus-cavity.geo|--size 0.1|-|0.02|0.6|-"
   "flange-step|$src/tests/data/cad/flange-revolved.step|--size 0.2|-|0.005|0.9|-"
   "composite-block|composite-block.geo||120|1e-9|0.7|5"
   "laminate|laminate.geo|--size 0.2|19.564248|0.005|0.75|10"
