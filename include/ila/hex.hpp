@@ -124,6 +124,8 @@ std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<do
 struct AxisCore {
   double r0 = 0;                 ///< radius of the cut
   int layers = 0;                ///< segments of its cut: the core's layers
+  std::vector<double> heights;   ///< the cut's nodes as fractions from its lower end (0) to its
+                                 ///< upper end (1), layers + 1 of them
   std::vector<Vec2> bottom;      ///< lower boundary from the axis to the cut (x increasing)
   std::vector<Vec2> top;         ///< upper boundary, likewise
   std::vector<int> bottom_tags;  ///< curve tag of each segment of `bottom`
@@ -145,8 +147,10 @@ struct AxisCut {
 /// profile does not run along the axis, or touches it at a point.
 double axis_core_limit(const Domain2D& profile);
 /// Cut the profile at radius r0 (0 < r0 < axis_core_limit), each core's cut in segments of about
-/// h (the last one more or less so that the ring's profile stays even).
-AxisCut cut_about_axis(const Domain2D& profile, double r0, double h);
+/// h, or of `size` (plane coordinates) along it when given (spaced by equal integrals of
+/// 1 / size); the last one more or less so that the ring's profile stays even.
+AxisCut cut_about_axis(const Domain2D& profile, double r0, double h,
+                       const std::function<double(Vec2)>& size = {});
 /// The core's disk: radius r0 about the origin, one boundary point per slice of the full-turn
 /// levels (at angle 2 pi levels[j]); levels.size() - 1 must be even.
 Domain2D axis_core_disk(double r0, const std::vector<double>& levels);

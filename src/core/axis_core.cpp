@@ -110,7 +110,8 @@ double axis_core_limit(const Domain2D& profile) {
   return limit;
 }
 
-AxisCut cut_about_axis(const Domain2D& profile, double r0, double h) {
+AxisCut cut_about_axis(const Domain2D& profile, double r0, double h,
+                       const std::function<double(Vec2)>& size) {
   const std::vector<OffAxisChain> chains = off_axis_chains(profile);
   const std::size_t nc = chains.size();
   if (!(r0 > 0) || !(r0 < axis_core_limit(profile)))
@@ -181,16 +182,32 @@ AxisCut cut_about_axis(const Domain2D& profile, double r0, double h) {
     add(x2[j], cut.cut_tag);
     after[j] = out.points.size();
   }
-  // Each core's cut in segments of about h; the last one more or less to make the ring even.
+  // Each core's cut in segments of about the size (h, or `size` along it: spaced by equal
+  // integrals of 1 / size); the last one more or less to make the ring even.
   std::size_t segments = out.points.size();
+  constexpr int kSamples = 64;
   for (std::size_t j = 0; j < nc; ++j) {
     AxisCore& core = cut.cores[(j + 1) % nc];  // the cut after chain j
-    const double length = core.top.back().y - core.bottom.back().y;
+    const double z0 = core.bottom.back().y, length = core.top.back().y - z0;
+    std::vector<double> cum(1, 0.0);  // integral of dz / size from the lower end
+    for (int i = 0; i < kSamples; ++i) {
+      double hz = size ? size({r0, z0 + length * (i + 0.5) / kSamples}) : h;
+      if (!(hz > 0) || !std::isfinite(hz)) hz = h;
+      cum.push_back(cum.back() + length / kSamples / hz);
+    }
     core.r0 = r0;
-    core.layers = std::max(1, int(std::lround(length / h)));
+    core.layers = std::max(1, int(std::lround(cum.back())));
     if (j + 1 == nc && (segments + std::size_t(core.layers) - 1) % 2)
-      core.layers += (core.layers == 1 || length / h > core.layers) ? 1 : -1;
+      core.layers += (core.layers == 1 || cum.back() > core.layers) ? 1 : -1;
     segments += std::size_t(core.layers) - 1;
+    core.heights.assign(1, 0.0);
+    std::size_t i = 0;
+    for (int k = 1; k < core.layers; ++k) {
+      const double want = cum.back() * k / core.layers;
+      while (cum[i + 1] < want) ++i;
+      core.heights.push_back((double(i) + (want - cum[i]) / (cum[i + 1] - cum[i])) / kSamples);
+    }
+    core.heights.push_back(1.0);
   }
   BoundaryLoop ring;
   for (std::size_t j = 0, i = 0; j < nc; ++j) {
@@ -198,10 +215,10 @@ AxisCut cut_about_axis(const Domain2D& profile, double r0, double h) {
       ring.points.push_back(out.points[i]);
       ring.curve_tags.push_back(out.curve_tags[i]);
     }
-    const AxisCore& core = cut.cores[(j + 1) % nc];
-    const double top = core.top.back().y, length = top - core.bottom.back().y;
-    for (int k = 1; k < core.layers; ++k) {
-      ring.points.push_back({r0, top - length * k / core.layers});
+    const AxisCore& core = cut.cores[(j + 1) % nc];  // its cut, from the top down
+    const double z0 = core.bottom.back().y, length = core.top.back().y - z0;
+    for (int k = core.layers - 1; k > 0; --k) {
+      ring.points.push_back({r0, z0 + length * core.heights[std::size_t(k)]});
       ring.curve_tags.push_back(cut.cut_tag);
     }
   }
@@ -266,7 +283,7 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
   std::vector<Vec3> free_nodes;
   std::vector<Index> free_slot;
   for (int k = 0; k <= m; ++k) {
-    const double t = double(k) / m;
+    const double t = cut.heights[std::size_t(k)];
     for (std::size_t v = 0; v < nv; ++v) {
       const double x = disk.nodes[v].x, y = disk.nodes[v].y;
       // Its fraction of the turn: a sector's first radius at 0 exactly, the last at 1.
@@ -391,7 +408,9 @@ AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<doubl
   // 0.6 of the radius where the profile stops being one band (a shaft's step, a sphere's
   // equator), leaving the ring room.
   const double r0 = std::min(slices * h / solid.angle, 0.6 * axis_core_limit(solid.cap));
-  sw.cut = cut_about_axis(solid.cap, r0, h);
+  std::function<double(Vec2)> size2;
+  if (size) size2 = [&](Vec2 q) { return size(solid.origin + q.x * solid.e1 + q.y * solid.e2); };
+  sw.cut = cut_about_axis(solid.cap, r0, h, size2);
   const Domain2D disk = axis_core_disk(r0, solid.angle, sw.levels, h);
   sw.ring_profile = mesh_quad(sw.cut.outer, fields(sw.cut.outer, false), options).mesh;
   sw.disk = mesh_quad(disk, fields(disk, true), options).mesh;

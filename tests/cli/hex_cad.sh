@@ -215,6 +215,7 @@ CASES=(
   "torus|torus.geo|--size 0.25|-|0.02|0.8|75"
   "holed-ring|holed-ring.geo|--size 0.15|-|0.01|0.8|-"
   "shaft|shaft.geo|--size 0.15|-|0.015|0.6|24"
+  "shaft-graded|shaft.geo|--size-expr z<2?0.08:0.25|-|0.015|0.75|-"
   "sphere|sphere.geo|--size 0.1|-|0.02|0.6|32"
   "cone|cone.geo|--size 0.15|-|0.02|0.2|24"
   "dome|dome.geo|--size 0.15|-|0.02|0.6|24"

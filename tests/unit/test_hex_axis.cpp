@@ -106,6 +106,23 @@ TEST(AxisCore, CutKeepsTheAreaAndAnEvenRing) {
                 1e-9);
   }
   EXPECT_THROW(cut_about_axis(d, 0.6, 0.1), MeshingError);  // at the step: no band left
+  // A size along the cut grades it: 0.1 below z = 2, 0.3 above (the ring's profile stays even).
+  {
+    const AxisCut g = cut_about_axis(d, 0.3, 0.1, [](Vec2 q) { return q.y < 2 ? 0.1 : 0.3; });
+    const AxisCore& c = g.cores[0];
+    ASSERT_EQ(c.heights.size(), std::size_t(c.layers) + 1);
+    EXPECT_NEAR(c.layers, 20 + 5, 1);
+    EXPECT_EQ(g.outer.segment_count() % 2, 0u);
+    for (std::size_t k = 0; k + 1 < c.heights.size(); ++k) {
+      const double z = 3.5 * c.heights[k], dz = 3.5 * (c.heights[k + 1] - c.heights[k]);
+      if (z + dz < 1.9) {
+        EXPECT_NEAR(dz, 0.1, 0.01);
+      }
+      if (z > 2.1) {
+        EXPECT_NEAR(dz, 0.3, 0.03);
+      }
+    }
+  }
   // Two cores: a closed vessel's heads.
   const Domain2D v = polygon(kVessel, 0.1);
   EXPECT_NEAR(axis_core_limit(v), 0.8, 1e-12);
