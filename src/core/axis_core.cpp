@@ -374,8 +374,14 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
   }
   // Straight columns under a steep cap (a cone's) make skewed hexes at the top: the inside
   // nodes are raised by the general front's ascent of the worst scaled Jacobian (the caps and
-  // the rim, shared with the ring, stay).
-  front3d::optimise_min_jacobian(out.nodes, out.hexes, first_free);
+  // the rim, shared with the ring, stay). Only a core whose worst hex is below 0.7: the ascent
+  // costs more than the rest of the run on a fine sphere's core, whose hexes are good (measured:
+  // 20 sweeps take the cone from 0.190 to 0.275, 8 to 0.218).
+  if (front3d::worst_of(out.nodes, out.hexes) < 0.7) {
+    front3d::OptimiseOptions oo;
+    oo.sweeps = 20;
+    front3d::optimise_min_jacobian(out.nodes, out.hexes, first_free, oo);
+  }
   for (const auto& [key, name] : s.names)
     if (key.first == 2) out.names[key] = name;
   return out;

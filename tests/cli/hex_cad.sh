@@ -217,7 +217,7 @@ CASES=(
   "shaft|shaft.geo|--size 0.15|-|0.015|0.6|24"
   "shaft-graded|shaft.geo|--size-expr z<2?0.08:0.25|-|0.015|0.75|-"
   "sphere|sphere.geo|--size 0.1|-|0.02|0.6|32"
-  "cone|cone.geo|--size 0.15|-|0.02|0.2|24"
+  "cone|cone.geo|--size 0.15|-|0.02|0.25|24"
   "dome|dome.geo|--size 0.15|-|0.02|0.6|24"
   "vessel|vessel.geo|--size 0.05|-|0.005|0.7|64"
   "on-axis|on-axis.geo|--size 0.15|1.5707963267948966|0.02|0.8|6"
