@@ -1,6 +1,7 @@
 // Solids of revolution whose profile runs along the axis (core/axis_core.cpp): the cut of the
 // profile into a core about the axis and the ring around it, and random such solids (full turns
-// and sectors) written as a user's OpenCASCADE .geo, read through Gmsh, cut, meshed and filled (4
+// and sectors, some hollow) written as a user's OpenCASCADE .geo, read through Gmsh, cut, meshed
+// and filled (4
 // trials; ILA_AXIS_TRIALS=N runs N, ILA_KEEP_AXIS=1 keeps the .geo files in the temp directory).
 #include <gtest/gtest.h>
 
@@ -184,8 +185,17 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
     geo += "Extrude{ {0, 0, 1}, {0, 0, 0}, " +
            (full ? std::string("2*Pi") : std::to_string(degrees * M_PI / 180)) +
            " } { Surface{1}; }\n";
+    // Every fourth trial hollow: minus its copy shrunk by 0.4 about (0, 0, height / 2), which
+    // keeps inside (the profile's side stays beyond x = 0.6); the profile then runs along the
+    // axis twice (two cores).
+    const bool hollow = full && trial % 4 == 0;
+    if (hollow)
+      geo += "Dilate{ {0, 0, " + std::to_string(height / 2) +
+             "}, 0.4 } { Duplicata{ Volume{1}; } }\n"
+             "v() = BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; };\n";
     geo += "Rotate{ {" + std::to_string(u(rng)) + ", " + std::to_string(u(rng)) +
-           ", 1}, {1, 2, 3}, " + std::to_string(u(rng) * 3) + " } { Volume{1}; }\n";
+           ", 1}, {1, 2, 3}, " + std::to_string(u(rng) * 3) + " } { Volume{" +
+           (hollow ? "v()" : "1") + "}; }\n";
     const auto path =
         std::filesystem::temp_directory_path() / ("ila_axis_" + std::to_string(trial) + ".geo");
     std::ofstream(path) << geo;
@@ -213,8 +223,7 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
     }
     EXPECT_EQ((sw.levels.size() - 1) % 2, 0u);
     EXPECT_GT(sw.cut.r0, 0);
-    ASSERT_EQ(sw.cut.cores.size(), 1u);
-    const Mesh core = axis_core_mesh(sw.disk, sw.cut.cores[0], s, sw.levels);
+    ASSERT_EQ(sw.cut.cores.size(), hollow ? 2u : 1u);
     const Mesh ring = swept_surface(sw.ring_profile, s, sw.levels);
     // The core's cylinder (tag 0) is the ring's inner wall, quad for quad at the same points.
     auto wall = [](const Mesh& m) {
@@ -233,21 +242,29 @@ TEST(AxisCore, RandomSolidsOfRevolutionAreCutMeshedAndFilled) {
       }
       return w;
     };
-    const auto wc = wall(core), wr = wall(ring);
-    EXPECT_EQ(wc.size(), std::size_t((sw.levels.size() - 1) * sw.cut.cores[0].layers));
-    EXPECT_EQ(wc, wr);
-    // The core: valid hexes whose boundary faces are its quads, the closed surface they
-    // enclose.
-    Mesh core_surface = core;
-    core_surface.kind = MeshKind::Surface;
-    core_surface.hexes.clear();
-    core_surface.hex_tags.clear();
-    Mesh checked = core_surface;
-    EXPECT_EQ(prepare_hex_surface(checked, {}), 0u) << "closed and outward as made";
-    const QualityReport qc = test_support::check_filled(core_surface, core.nodes, core.hexes);
-    EXPECT_TRUE(qc.valid);
-    EXPECT_GT(qc.scaled_jacobian.min, 0.1);
-    double volume = qc.measure;
+    // Each core: valid hexes whose boundary faces are its quads, the closed surface they
+    // enclose; together their cylinders (tag 0) are the ring's inner walls.
+    std::map<std::array<long long, 12>, int> wc;
+    std::size_t wall_quads = 0;
+    double volume = 0;
+    for (const AxisCore& c : sw.cut.cores) {
+      const Mesh core = axis_core_mesh(sw.disk, c, s, sw.levels);
+      for (const auto& [key, uses] : wall(core)) wc[key] += uses;
+      wall_quads += (sw.levels.size() - 1) * std::size_t(c.layers);
+      Mesh core_surface = core;
+      core_surface.kind = MeshKind::Surface;
+      core_surface.hexes.clear();
+      core_surface.hex_tags.clear();
+      Mesh checked = core_surface;
+      EXPECT_EQ(prepare_hex_surface(checked, {}), 0u) << "closed and outward as made";
+      const QualityReport qc = test_support::check_filled(core_surface, core.nodes, core.hexes);
+      EXPECT_TRUE(qc.valid);
+      EXPECT_GT(qc.scaled_jacobian.min, 0.1);
+      volume += qc.measure;
+    }
+    EXPECT_EQ(wc.size(), wall_quads);
+    EXPECT_EQ(wc, wall(ring));
+    Mesh checked;
     // The ring: filled by mesh_hex (the rotational sweep), its quads kept.
     checked = ring;
     EXPECT_EQ(prepare_hex_surface(checked, {}), 0u) << "closed and outward as made";
