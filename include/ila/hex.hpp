@@ -151,9 +151,11 @@ double axis_core_limit(const Domain2D& profile);
 /// 1 / size); the last one more or less so that the ring's profile stays even.
 AxisCut cut_about_axis(const Domain2D& profile, double r0, double h,
                        const std::function<double(Vec2)>& size = {});
-/// The core's disk: radius r0 about the origin, one boundary point per slice of the full-turn
-/// levels (at angle 2 pi levels[j]); levels.size() - 1 must be even.
-Domain2D axis_core_disk(double r0, const std::vector<double>& levels);
+/// The core's disk: radius r0 about the origin, one rim point per level (at angle solid.angle
+/// levels[j]; a full turn's last level is its first); for a partial turn a sector, its two radii
+/// in segments of about h. The number of slices (levels.size() - 1) must be even.
+Domain2D axis_core_disk(const SweptSolid& solid, double r0, const std::vector<double>& levels,
+                        double h);
 /// A core's hex mesh from a quad mesh of its disk: the disk swept along the axis through its
 /// cut's layers, each level between the lower and upper boundaries in the ratio of the cut's
 /// node (straight columns; nodes turned as swept_surface turns the ring's, so the rims meet

@@ -6,8 +6,9 @@
 // the cylinder (one per slice and cut node), so their hex meshes join conformingly.
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <set>
 
+#include "core/sweep_parts.hpp"
 #include "front3d/smooth3d.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
@@ -231,10 +232,12 @@ AxisCut cut_about_axis(const Domain2D& profile, double r0, double h,
   return cut;
 }
 
-Domain2D axis_core_disk(double r0, double angle, const std::vector<double>& levels, double h) {
+Domain2D axis_core_disk(const SweptSolid& solid, double r0, const std::vector<double>& levels,
+                        double h) {
   Domain2D d;
   BoundaryLoop l;
-  const bool full = std::fabs(angle - 2 * std::acos(-1.0)) < 1e-9;
+  const bool full = is_full_turn(solid);
+  const double angle = solid.angle;
   // A partial turn's disk is a sector: its radii (on the solid's caps) in segments of about h.
   const int radial = full ? 0 : std::max(1, int(std::lround(r0 / h)));
   for (int i = 0; i < radial; ++i) {
@@ -257,7 +260,7 @@ Domain2D axis_core_disk(double r0, double angle, const std::vector<double>& leve
 Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
                     const std::vector<double>& levels) {
   const double turn = 2 * std::acos(-1.0);
-  const bool full = std::fabs(s.angle - turn) < 1e-9;
+  const bool full = is_full_turn(s);
   const int m = cut.layers;
   const double z1 = cut.bottom.back().y, z2 = cut.top.back().y;
   const std::size_t nv = disk.nodes.size();
@@ -268,17 +271,12 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
   // nodes on the cut), turned to the disk point's angle.
   // Numbered fixed first (both caps, the disk's boundary at every level: the rim, a sector's
   // radii), then the free inside nodes, which the optimiser may move.
+  const PlanarBoundary pb = planar_boundary(disk);
+  const std::set<std::pair<Index, Index>> boundary(pb.boundary.begin(), pb.boundary.end());
   std::vector<char> rim(nv, 0), fixed(nv, 0);
   for (std::size_t v = 0; v < nv; ++v)
     rim[v] = std::fabs(std::hypot(disk.nodes[v].x, disk.nodes[v].y) - cut.r0) <= 1e-9 * cut.r0;
-  std::map<std::pair<Index, Index>, int> edge_uses;
-  for (const Quad& q : disk.quads)
-    for (int i = 0; i < 4; ++i) {
-      const Index a = q[i], b = q[(i + 1) % 4];
-      ++edge_uses[{std::min(a, b), std::max(a, b)}];
-    }
-  for (const auto& [e, n] : edge_uses)
-    if (n == 1) fixed[std::size_t(e.first)] = fixed[std::size_t(e.second)] = 1;
+  for (const auto& [a, b] : pb.boundary) fixed[std::size_t(a)] = fixed[std::size_t(b)] = 1;
   std::vector<Index> id(std::size_t(m + 1) * nv, kNone);
   std::vector<Vec3> free_nodes;
   std::vector<Index> free_slot;
@@ -322,7 +320,7 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
     return f == s.side_of_curve.end() ? 0 : f->second;
   };
   // Caps: the lower one reversed (it faces the other way in the disk's frame).
-  for (const Quad& q : disk.quads) {
+  for (const Quad& q : pb.quads) {
     double cx = 0, cy = 0;
     for (int i = 0; i < 4; ++i) {
       cx += 0.25 * disk.nodes[std::size_t(q[i])].x;
@@ -337,14 +335,14 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
   // The walls: each boundary edge of the disk (as its quad runs it) through the layers. On the
   // rim, tag 0: no CAD face (inside the solid, shared with the ring); a sector's radii lie on
   // the solid's caps (the first on the source, the last on the target).
-  for (const Quad& q : disk.quads)
+  for (const Quad& q : pb.quads)
     for (int i = 0; i < 4; ++i) {
       const Index a = q[i], b = q[(i + 1) % 4];
-      if (edge_uses[{std::min(a, b), std::max(a, b)}] != 1) continue;
-      const Vec3 pa = disk.nodes[std::size_t(a)], pb = disk.nodes[std::size_t(b)];
+      if (!boundary.count({a, b})) continue;
+      const Vec3 xa = disk.nodes[std::size_t(a)], xb = disk.nodes[std::size_t(b)];
       const bool on_rim = rim[std::size_t(a)] && rim[std::size_t(b)];
       const bool first_radius =
-          std::fabs(pa.y) + std::fabs(pb.y) <= 1e-12 * cut.r0 && pa.x + pb.x >= 0;
+          std::fabs(xa.y) + std::fabs(xb.y) <= 1e-12 * cut.r0 && xa.x + xb.x >= 0;
       const int tag = on_rim ? 0 : first_radius ? s.source_tag : s.target_tag;
       for (int k = 0; k < m; ++k) {
         out.quads.push_back({at(a, k), at(b, k), at(b, k + 1), at(a, k + 1)});
@@ -353,7 +351,7 @@ Mesh axis_core_mesh(const Mesh& disk, const AxisCore& cut, const SweptSolid& s,
     }
   // The hexes: each disk quad (counter-clockwise) at level k below itself at level k + 1.
   for (int k = 0; k < m; ++k)
-    for (const Quad& q : disk.quads) {
+    for (const Quad& q : pb.quads) {
       out.hexes.push_back({at(q[0], k), at(q[1], k), at(q[2], k), at(q[3], k), at(q[0], k + 1),
                            at(q[1], k + 1), at(q[2], k + 1), at(q[3], k + 1)});
       out.hex_tags.push_back(1);
@@ -417,7 +415,7 @@ AxisSweep axis_sweep_surfaces(const SweptSolid& solid, const std::function<doubl
   std::function<double(Vec2)> size2;
   if (size) size2 = [&](Vec2 q) { return size(solid.origin + q.x * solid.e1 + q.y * solid.e2); };
   sw.cut = cut_about_axis(solid.cap, r0, h, size2);
-  const Domain2D disk = axis_core_disk(r0, solid.angle, sw.levels, h);
+  const Domain2D disk = axis_core_disk(solid, r0, sw.levels, h);
   sw.ring_profile = mesh_quad(sw.cut.outer, fields(sw.cut.outer, false), options).mesh;
   sw.disk = mesh_quad(disk, fields(disk, true), options).mesh;
   return sw;

@@ -8,20 +8,12 @@
 #include <functional>
 #include <map>
 
+#include "core/sweep_parts.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
 #include "ila/io.hpp"
 
 namespace ila {
-
-namespace {
-
-/// A planar quad mesh checked for sweeping: its quads counter-clockwise from +z and its boundary
-/// edges (a, b) with the domain on the left of a -> b.
-struct PlanarBoundary {
-  std::vector<Quad> quads;                        ///< the quads, counter-clockwise from +z
-  std::vector<std::pair<Index, Index>> boundary;  ///< boundary edges, domain on the left
-};
 
 PlanarBoundary planar_boundary(const Mesh& planar) {
   if (!planar.hexes.empty() || planar.quads.empty())
@@ -52,6 +44,12 @@ PlanarBoundary planar_boundary(const Mesh& planar) {
   }
   return pb;
 }
+
+bool is_full_turn(const SweptSolid& s) {
+  return s.revolution && std::fabs(s.angle - 2 * std::acos(-1.0)) < 1e-12;
+}
+
+namespace {
 
 /// Drop the nodes no quad uses (first use order) and set the tag names.
 void compact(Mesh& s, std::map<std::pair<int, int>, std::string> names) {
@@ -102,11 +100,6 @@ Mesh sweep_to_surface(const Mesh& planar, int layers, const std::function<Vec3(V
     }
   compact(s, std::move(names));
   return s;
-}
-
-/// A revolution by a whole turn (no caps: the profile's boundary swept round and closed).
-bool is_full_turn(const SweptSolid& s) {
-  return s.revolution && std::fabs(s.angle - 2 * std::acos(-1.0)) < 1e-12;
 }
 
 /// The closed surface of a profile revolved by a whole turn: each boundary edge (a, b) of the

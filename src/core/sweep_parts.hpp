@@ -1,0 +1,27 @@
+// Pieces the sweeps of core/ share (extrude.cpp: the swept surfaces; axis_core.cpp: the core of a
+// solid of revolution): the boundary of a planar quad mesh and the test for a whole turn.
+#pragma once
+#include <utility>
+#include <vector>
+
+#include "ila/io.hpp"
+#include "ila/mesh.hpp"
+
+namespace ila {
+
+/// A planar quad mesh checked for sweeping: its quads counter-clockwise from +z and its boundary
+/// edges (a, b) with the domain on the left of a -> b.
+struct PlanarBoundary {
+  std::vector<Quad> quads;                        ///< the quads, counter-clockwise from +z
+  std::vector<std::pair<Index, Index>> boundary;  ///< boundary edges, domain on the left
+};
+
+/// The quads (a clockwise mesh taken reversed) and boundary edges of a planar quad mesh at
+/// z = 0. Throws InputError for one with hexes, no quads, nodes off z = 0 or an edge used twice
+/// the same way.
+PlanarBoundary planar_boundary(const Mesh& planar);
+
+/// A revolution by a whole turn (no caps: the profile's boundary swept round and closed).
+bool is_full_turn(const SweptSolid& s);
+
+}  // namespace ila
