@@ -190,25 +190,18 @@ AxisCut cut_about_axis(const Domain2D& profile, double r0, double h,
   for (std::size_t j = 0; j < nc; ++j) {
     AxisCore& core = cut.cores[(j + 1) % nc];  // the cut after chain j
     const double z0 = core.bottom.back().y, length = core.top.back().y - z0;
-    std::vector<double> cum(1, 0.0);  // integral of dz / size from the lower end
-    for (int i = 0; i < kSamples; ++i) {
-      double hz = size ? size({r0, z0 + length * (i + 0.5) / kSamples}) : h;
-      if (!(hz > 0) || !std::isfinite(hz)) hz = h;
-      cum.push_back(cum.back() + length / kSamples / hz);
-    }
+    const std::vector<double> cum = size_integral(  // of dz / size from the lower end
+        length, kSamples,
+        [&](double t) {
+          return size ? size({r0, z0 + length * t}) : h;
+        },
+        h);
     core.r0 = r0;
     core.layers = std::max(1, int(std::lround(cum.back())));
     if (j + 1 == nc && (segments + std::size_t(core.layers) - 1) % 2)
       core.layers += (core.layers == 1 || cum.back() > core.layers) ? 1 : -1;
     segments += std::size_t(core.layers) - 1;
-    core.heights.assign(1, 0.0);
-    std::size_t i = 0;
-    for (int k = 1; k < core.layers; ++k) {
-      const double want = cum.back() * k / core.layers;
-      while (cum[i + 1] < want) ++i;
-      core.heights.push_back((double(i) + (want - cum[i]) / (cum[i + 1] - cum[i])) / kSamples);
-    }
-    core.heights.push_back(1.0);
+    core.heights = equal_integral_fractions(cum, core.layers);
   }
   BoundaryLoop ring;
   for (std::size_t j = 0, i = 0; j < nc; ++j) {

@@ -49,6 +49,30 @@ bool is_full_turn(const SweptSolid& s) {
   return s.revolution && std::fabs(s.angle - 2 * std::acos(-1.0)) < 1e-12;
 }
 
+std::vector<double> size_integral(double length, int samples,
+                                  const std::function<double(double)>& size_at, double fallback) {
+  std::vector<double> cum(1, 0.0);
+  for (int i = 0; i < samples; ++i) {
+    double h = size_at((i + 0.5) / samples);
+    if (!(h > 0) || !std::isfinite(h)) h = fallback;
+    cum.push_back(cum.back() + length / samples / h);
+  }
+  return cum;
+}
+
+std::vector<double> equal_integral_fractions(const std::vector<double>& cum, int parts) {
+  const int samples = int(cum.size()) - 1;
+  std::vector<double> f(1, 0.0);
+  std::size_t i = 0;
+  for (int k = 1; k < parts; ++k) {
+    const double want = cum.back() * k / parts;
+    while (cum[i + 1] < want) ++i;
+    f.push_back((double(i) + (want - cum[i]) / (cum[i + 1] - cum[i])) / samples);
+  }
+  f.push_back(1.0);
+  return f;
+}
+
 namespace {
 
 /// Drop the nodes no quad uses (first use order) and set the tag names.
@@ -195,29 +219,17 @@ std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<do
   const double length =
       prism.revolution ? prism.angle * norm(cross(prism.axis, prism.cap_center - prism.axis_point))
                        : norm(prism.sweep);
-  std::vector<double> cum(1, 0.0);
-  for (int i = 0; i < kSamples; ++i) {
-    const double t = (i + 0.5) / kSamples;
-    double h = size ? size(swept_point(prism, prism.cap_center, t)) : default_size;
-    if (!(h > 0) || !std::isfinite(h)) h = default_size;
-    cum.push_back(cum.back() + length / kSamples / h);
-  }
+  const std::vector<double> cum = size_integral(
+      length, kSamples,
+      [&](double t) { return size ? size(swept_point(prism, prism.cap_center, t)) : default_size; },
+      default_size);
   // A revolution turns by at most 15 degrees per layer, so that the hexes stay close to prisms
   // (a layer's hexes lean by half its angle; the sweep's column walks would follow bends up to
   // 40 degrees, front3d/sweep.cpp).
   const int fewest =
       prism.revolution ? int(std::ceil(prism.angle / (std::acos(-1.0) / 12) - 1e-9)) : 1;
   const int layers = std::max(fewest, int(std::lround(cum.back())));
-  std::vector<double> levels(1, 0.0);
-  std::size_t i = 0;
-  for (int k = 1; k < layers; ++k) {
-    const double want = cum.back() * k / layers;
-    while (cum[i + 1] < want) ++i;
-    const double f = (want - cum[i]) / (cum[i + 1] - cum[i]);
-    levels.push_back((double(i) + f) / kSamples);
-  }
-  levels.push_back(1.0);
-  return levels;
+  return equal_integral_fractions(cum, layers);
 }
 
 Mesh revolve_surface(const Mesh& planar, double axis_x, double angle_deg, int slices) {

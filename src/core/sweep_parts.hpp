@@ -1,6 +1,8 @@
 // Pieces the sweeps of core/ share (extrude.cpp: the swept surfaces; axis_core.cpp: the core of a
-// solid of revolution): the boundary of a planar quad mesh and the test for a whole turn.
+// solid of revolution): the boundary of a planar quad mesh, the test for a whole turn, and the
+// spacing of nodes along a path by a size field.
 #pragma once
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -23,5 +25,14 @@ PlanarBoundary planar_boundary(const Mesh& planar);
 
 /// A revolution by a whole turn (no caps: the profile's boundary swept round and closed).
 bool is_full_turn(const SweptSolid& s);
+
+/// The integral of 1 / size along a path of `length`, sampled at the midpoints of `samples`
+/// equal pieces: cum[i] up to fraction i / samples (samples + 1 values). A size that is not a
+/// positive finite number counts as `fallback`.
+std::vector<double> size_integral(double length, int samples,
+                                  const std::function<double(double)>& size_at, double fallback);
+/// Fractions 0 = f_0 < ... < f_parts = 1 of the path that cut the integral `cum` (size_integral)
+/// into `parts` equal pieces, linear within a sample: nodes spaced by the size.
+std::vector<double> equal_integral_fractions(const std::vector<double>& cum, int parts);
 
 }  // namespace ila
