@@ -73,9 +73,7 @@ std::optional<SweptSolid> full_revolution(const std::string& path, const SizeFun
     for (const auto& [c, n] : uses[i]) {
       if (round.count(c) || poles.count(c)) continue;
       const std::vector<Vec3> s = sample_curve(c, 4);
-      double span = 0;
-      for (const Vec3& x : s) span = std::max(span, norm(x - s[0]));
-      if (span <= tol)
+      if (degenerate(s, tol))
         poles.emplace(c, s[0]);
       else if (const std::optional<CircleInfo> ci = closed_circle(c, tol))
         round.emplace(c, *ci);

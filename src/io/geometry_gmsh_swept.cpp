@@ -31,6 +31,12 @@ std::vector<Vec3> sample_curve(int c, int n) {
   return pts;
 }
 
+bool degenerate(const std::vector<Vec3>& samples, double tol) {
+  return !samples.empty() && std::all_of(samples.begin(), samples.end(), [&](const Vec3& p) {
+    return norm(p - samples.front()) <= tol;
+  });
+}
+
 /// Bounding box of an entity as (low corner, high corner).
 std::pair<Vec3, Vec3> entity_box(int dim, int tag) {
   double x0, y0, z0, x1, y1, z1;
@@ -221,9 +227,7 @@ std::string sweep_mismatch(const FaceInfo& a, const FaceInfo& b, const Motion& m
         // (or a degenerate curve on the axis: the apex of a cone turned about it).
         const Vec3 q0 = s.front() - m.ap;
         const double z0 = dot(q0, m.u), r0 = norm(q0 - z0 * m.u);
-        if (r0 <= tol && std::all_of(s.begin(), s.end(),
-                                     [&](const Vec3& p) { return norm(p - s.front()) <= tol; }))
-          continue;
+        if (r0 <= tol && degenerate(s, tol)) continue;
         for (const Vec3& p : s) {
           const Vec3 q = p - m.ap;
           const double z = dot(q, m.u), r = norm(q - z * m.u);
@@ -276,7 +280,7 @@ std::optional<Motion> rotation_candidate(const FaceInfo& a, const FaceInfo& b,
       if (s.size() != 3) return std::nullopt;
       // A degenerate curve (OpenCASCADE's at the apex of a cone turned about the axis) says
       // nothing of the rotation.
-      if (norm(s[1] - s[0]) <= tol && norm(s[2] - s[0]) <= tol) continue;
+      if (degenerate(s, tol)) continue;
       double da = INFINITY, db = INFINITY;
       for (const int x : a.curves) da = std::min(da, distance_to_curve(x, s.front()));
       for (const int x : b.curves) db = std::min(db, distance_to_curve(x, s.front()));

@@ -13,6 +13,9 @@ namespace ila::geometry::solid {
 
 /// Points along curve `c` at n + 1 equally spaced parameters (both ends included).
 std::vector<Vec3> sample_curve(int c, int n = 24);
+/// Whether a curve's samples (at least one) all lie within tol of the first: a degenerate curve
+/// (OpenCASCADE's at a sphere's pole or a cone's apex), which says nothing of a sweep.
+bool degenerate(const std::vector<Vec3>& samples, double tol);
 /// Bounding box of an entity as (low corner, high corner).
 std::pair<Vec3, Vec3> entity_box(int dim, int tag);
 /// Tags of the boundary entities of (dim, tag), unsigned, in Gmsh's order.
