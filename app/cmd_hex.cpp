@@ -222,6 +222,14 @@ Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared = false) {
   return out;
 }
 
+/// Largest gap between successive sweep levels (fractions of the sweep).
+double largest_step(const std::vector<double>& levels) {
+  double step = 0;
+  for (std::size_t k = 0; k + 1 < levels.size(); ++k)
+    step = std::max(step, levels[k + 1] - levels[k]);
+  return step;
+}
+
 /// A solid of revolution whose profile runs along the axis (a shaft, a sphere, a cone): the core
 /// about the axis and the ring around it (core/axis_core.cpp), two closed surfaces sharing the
 /// cylinder of the cut, each what mesh_hex fills by a sweep; joined after.
@@ -247,9 +255,7 @@ std::vector<Mesh> axis_surfaces(const HexArgs& a, const SweptSolid& solid, const
   cad.cap_quads = sw.ring_profile.quads.size();
   cad.cap_segments = sw.cut.outer.segment_count();
   cad.layers = int(sw.levels.size()) - 1;
-  cad.largest_step = 0;
-  for (std::size_t k = 0; k + 1 < sw.levels.size(); ++k)
-    cad.largest_step = std::max(cad.largest_step, sw.levels[k + 1] - sw.levels[k]);
+  cad.largest_step = largest_step(sw.levels);
   cad.axis_core = sw.cut.r0;
   cad.disk_quads = sw.disk.quads.size();
   std::vector<Mesh> surfaces;
@@ -376,8 +382,7 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
   const std::vector<double> levels = sweep_levels(solid, size3, mean_seg);
   cad.layers = int(levels.size()) - 1;
-  for (std::size_t k = 0; k + 1 < levels.size(); ++k)
-    cad.largest_step = std::max(cad.largest_step, levels[k + 1] - levels[k]);
+  cad.largest_step = largest_step(levels);
   std::vector<Mesh> surfaces;
   for (const SweptSolid& s : cad.solids) {
     if (cad.solids.size() == 1) {
