@@ -58,7 +58,8 @@ file(GLOB_RECURSE ILA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 # need no CAD (JSON polygons, meshes) should not pay.
 list(REMOVE_ITEM ILA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
      ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp)
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_surface.cpp)
 add_library(ila ${ILA_SOURCES})
 add_library(ila::ila ALIAS ila)
 set_target_properties(ila PROPERTIES EXPORT_NAME ila OUTPUT_NAME ilamesh POSITION_INDEPENDENT_CODE ON)
@@ -75,7 +76,8 @@ target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
 # in the install libdir (ILA_GMSH_PLUGIN in the environment overrides both).
 add_library(ila_gmsh MODULE ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
                             ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp
-                            ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp)
+                            ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_surface.cpp)
 set_target_properties(ila_gmsh PROPERTIES OUTPUT_NAME ilamesh_gmsh PREFIX "lib")
 target_include_directories(ila_gmsh PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMSH_INCLUDE_DIR})
 target_link_libraries(ila_gmsh PRIVATE ila ila_flags fmt::fmt ${GMSH_LIBRARY})

@@ -55,6 +55,12 @@ struct CadInput {
   double axis_core = 0;     ///< a solid of revolution: radius of its core about the axis (0: none)
   std::vector<Mesh> cores;  ///< its cores' hexes (built, not filled: axis_core_mesh)
   std::size_t disk_quads = 0;  ///< quads of the core's disk
+  /// A solid that is no sweep: its boundary meshed face by face (read_cad_surface), and
+  /// `solids` holds one entry with only its identity (volume tag, faces, names, groups, volume).
+  bool general = false;
+  std::string not_swept;   ///< why the sweep readers refused it
+  CadRemesh remesh;        ///< what 2-D ILA did on its planar faces
+  double surface_min = 0;  ///< minimum scaled Jacobian of its surface quads
 };
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
@@ -413,6 +419,68 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   return surfaces;
 }
 
+/// The general route of the CAD input: a solid that is no sweep has its boundary meshed face by
+/// face (Gmsh's recombined quads on curved faces, 2-D ILA on planar ones; core/cad_surface.cpp),
+/// and that closed quad surface goes to mesh_hex like any other. `why` is the sweep readers'
+/// refusal, reported.
+std::vector<Mesh> general_cad_surface(const HexArgs& a, const Common& common, CadInput& cad,
+                                      const std::string& why) {
+  const FieldsConfig cfg = hex_fields_config(a);
+  std::optional<Fields> f3;
+  SizingForBox sizing;
+  if (cfg.size.kind != FieldSpec::Kind::Unset)
+    sizing = [&](Vec3 lo, Vec3 hi) -> SizeFunction3 {
+      FieldsConfig only_size;
+      only_size.size = cfg.size;
+      only_size.grid_cells = cfg.grid_cells;
+      try {
+        f3 = Fields::build(only_size, Box{lo, hi}, 3, {}, 1.0);
+      } catch (const InputError& e) {
+        const std::string from =
+            !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
+        throw InputError(from + ": " + e.what());
+      }
+      return [&f3](Vec3 p) { return f3->size(p); };
+    };
+  const CadSurface cs = read_cad_surface(a.surface, sizing);
+  // The planar faces' 2-D fields: the size in space seen through each face's plane, or the
+  // boundary-interpolated default of `ila quad` (Gmsh's boundary sizes).
+  FieldsConfig cfg2;
+  cfg2.grid_cells = cfg.grid_cells;
+  auto face_fields = [&](const CadPlanarFace& pf) {
+    if (!f3) return Fields::from_boundary(pf.boundary, cfg2);
+    const Box box2 = bounding_box(pf.boundary);
+    const GridField g = GridField::sample(box2, cfg.grid_cells, 2, [&](Vec3 q) {
+      return f3->size(pf.origin + q.x * pf.e1 + q.y * pf.e2);
+    });
+    return Fields::build(cfg2, box2, 2, rule_geometry(pf.boundary), g);
+  };
+  QuadOptions qo;
+  qo.threads = common.threads;
+  // A surface that cannot bound hexes (a solid pinched at a point: not manifold) throws
+  // InputError, and the caller gives the sweep readers' reason.
+  Mesh surface = cad_quad_surface(cs, face_fields, qo, &cad.remesh);
+  cad.general = true;
+  cad.not_swept = why;
+  SweptSolid identity;
+  identity.volume_tag = cs.volume_tag;
+  identity.faces = cs.faces;
+  identity.names = cs.names;
+  identity.groups = cs.groups;
+  identity.cad_volume = cs.cad_volume;
+  cad.solids = {identity};
+  QualityOptions q2;
+  q2.file = a.surface;
+  cad.surface_min = check_mesh(surface, q2).scaled_jacobian.min;
+  cad.cap_quads = surface.quads.size();
+  if (!a.write_surface.empty()) {
+    Mesh grouped = surface;
+    apply_physical_groups(grouped, cs.groups);
+    write_mesh(grouped, a.write_surface);
+  }
+  return {std::move(surface)};
+}
+
 }  // namespace
 
 Command add_hex(CLI::App& root, const Common& common) {
@@ -459,7 +527,20 @@ Command add_hex(CLI::App& root, const Common& common) {
     std::vector<Mesh> surfaces;  // one per volume (CAD: one per swept volume)
     if (is_cad_file(a->surface)) {
       cad.emplace();
-      surfaces = cad_surfaces(*a, common, *cad);
+      try {
+        surfaces = cad_surfaces(*a, common, *cad);
+      } catch (const InputError& sweep) {
+        // No sweep: the general route. Where it cannot read the file either (no volume,
+        // several, a bad size), the sweep readers' reason is the one to give.
+        std::string why = sweep.what();
+        if (why.rfind(a->surface + ": ", 0) == 0) why.erase(0, a->surface.size() + 2);
+        try {
+          cad.emplace();
+          surfaces = general_cad_surface(*a, common, *cad, why);
+        } catch (const InputError&) {
+          throw sweep;
+        }
+      }
     } else {
       surfaces.push_back(read_mesh(a->surface));
     }
@@ -523,17 +604,20 @@ Command add_hex(CLI::App& root, const Common& common) {
           parts.push_back(mesh_hex(surfaces[i], fields, opt));
         }
       } catch (const MeshingError& e) {
-        throw MeshingError(a->surface + ": " +
-                           (cad && cad->axis_core > 0
-                                ? std::string(i == cad->cores.size() ? "the ring around the core: "
-                                                                     : "a core about the axis: ")
-                            : surfaces.size() > 1
-                                ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
-                                : std::string()) +
-                           e.what() +
-                           (a->allow_change ? ""
-                                            : "; --allow-boundary-change would finish it by "
-                                              "changing the quads"));
+        throw MeshingError(
+            a->surface + ": " +
+            (cad && cad->general ? fmt::format("{}; so its boundary was meshed face by face ({} "
+                                               "quads), and: ",
+                                               cad->not_swept, surfaces[i].quads.size())
+             : cad && cad->axis_core > 0
+                 ? std::string(i == cad->cores.size() ? "the ring around the core: "
+                                                      : "a core about the axis: ")
+             : surfaces.size() > 1 ? fmt::format("volume {}: ", cad->solids[i].volume_tag)
+                                   : std::string()) +
+            e.what() +
+            (a->allow_change ? ""
+                             : "; --allow-boundary-change would finish it by "
+                               "changing the quads"));
       }
       if (cad && parts.back().stats.changed_quads > 0 && surfaces.size() > 1)
         // The volumes are joined along their shared quads, which the last resort replaced.
@@ -617,7 +701,21 @@ Command add_hex(CLI::App& root, const Common& common) {
                             {"scaled_jacobian", qj["scaled_jacobian"]},
                             {"edge_ratio", qj.value("edge_ratio", nlohmann::json())},
                             {"volume", q.measure}}}};
-      if (cad) {
+      if (cad && cad->general) {
+        const SweptSolid& p = cad->solids[0];
+        j["cad"] = {
+            {"kind", "general"},
+            {"volumes", 1},
+            {"volume_tag", p.volume_tag},
+            {"faces", p.faces},
+            {"not_a_sweep", cad->not_swept},
+            {"surface_quads", cad->cap_quads},
+            {"surface_min_scaled_jacobian", cad->surface_min},
+            {"planar_faces_ila", cad->remesh.ila_faces},
+            {"planar_faces_gmsh", cad->remesh.kept_faces},
+            {"curved_faces", cad->remesh.curved_faces},
+            {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
+      } else if (cad) {
         const SweptSolid& p = cad->solids[0];
         j["cad"] = {
             {"kind", p.revolution ? "revolution" : "extrusion"},
@@ -648,7 +746,17 @@ Command add_hex(CLI::App& root, const Common& common) {
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
-      if (cad && cad->axis_core > 0)
+      if (cad && cad->general)
+        std::printf(
+            "  CAD solid: no sweep (%zu faces); its boundary meshed face by face: %zu quads (%zu "
+            "planar faces by 2-D ILA, %zu curved faces by Gmsh's recombination%s), min scaled "
+            "Jacobian %.3f\n",
+            cad->solids[0].faces, cad->cap_quads, cad->remesh.ila_faces, cad->remesh.curved_faces,
+            cad->remesh.kept_faces
+                ? fmt::format(", {} planar kept Gmsh's", cad->remesh.kept_faces).c_str()
+                : "",
+            cad->surface_min);
+      else if (cad && cad->axis_core > 0)
         std::printf(
             "  CAD solid: revolution of its profile about an axis it runs along (%zu faces): %s "
             "of radius %.4g about the axis and the ring around; ring profile %zu quads, min "

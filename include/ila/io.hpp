@@ -114,6 +114,39 @@ SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size);
 /// part), their caps discretised together so that shared curves have the same points; one per
 /// volume, in Gmsh's order.
 std::vector<SweptSolid> read_swept_solids(const std::string& path, const SizeFunction3& size);
+/// A planar face of a CAD solid whose surface mesh is to be made again by 2-D ILA: its boundary
+/// as the surface mesh has it, in the face's plane frame.
+struct CadPlanarFace {
+  int tag = 0;        ///< CAD surface tag
+  Vec3 origin;        ///< plane frame origin: (x, y) is origin + x e1 + y e2 in space
+  Vec3 e1;            ///< first unit axis of the plane
+  Vec3 e2;            ///< second unit axis; e1 x e2 is the normal the face's quads turn about
+  Domain2D boundary;  ///< its loops (outer counter-clockwise, holes clockwise), even in total
+  /// Node of CadSurface::surface at each point of each loop (same shape as boundary.loops).
+  std::vector<std::vector<Index>> loop_nodes;
+};
+
+/// The boundary of a CAD solid meshed with quads face by face, for `ila hex` when the solid is
+/// no sweep: Gmsh's frontal-Delaunay triangles recombined and split into quads, so
+/// every face is all-quad and the total is even (3 per triangle, 4 per quad: a closed surface
+/// has an even number of triangles); planar faces come with their boundaries so that 2-D ILA
+/// can mesh them again.
+struct CadSurface {
+  Mesh surface;                       ///< the closed quad surface, quads tagged by CAD face
+  std::vector<CadPlanarFace> planar;  ///< its planar faces
+  int volume_tag = 0;                 ///< CAD tag of the solid
+  std::size_t faces = 0;              ///< number of faces of the solid
+  double cad_volume = 0;              ///< the kernel's volume of the solid (0: unknown)
+  std::map<std::pair<int, int>, std::string> names;  ///< (2, face) / (3, volume) -> name
+  PhysicalGroups groups;  ///< the file's physical groups of surfaces (2) and volumes (3)
+};
+/// Gives the size function in space for a model of bounding box [lo, hi] (empty: the file's own
+/// sizes).
+using SizingForBox = std::function<SizeFunction3(Vec3 lo, Vec3 hi)>;
+/// Mesh the boundary of the one solid of a CAD / .geo file with quads, at the sizes `sizing`
+/// gives for the model's box. Throws InputError("FILE: ...") for a file without exactly one
+/// volume, a bad size or one that would need too many quads, or a face Gmsh cannot mesh.
+CadSurface read_cad_surface(const std::string& path, const SizingForBox& sizing);
 /// True for the file extensions read through the Gmsh SDK (.geo, .step/.stp, .iges/.igs, .brep).
 bool is_cad_file(const std::string& path);
 

@@ -498,7 +498,7 @@ std::optional<SweptSolid> find_sweep(const std::string& path, const SizeFunction
     if (best.axis_curve == 0 && touch)
       throw InputError(fmt::format(
           "{}: the cap {} touches the revolution axis at a point ({:g} {:g} {:g}): a swept hex "
-          "mesh would be degenerate there; mesh the solid's surface another way",
+          "mesh would be degenerate there",
           path, best.source_tag, touch->x, touch->y, touch->z));
     if (best.axis_curve != 0) {
       const Vec3 q = src->point - best.axis_point;
@@ -684,8 +684,7 @@ std::vector<SweptSolid> read_swept_in_session(const std::string& path, const Siz
     if (!ring)
       throw InputError(
           fmt::format("{}: the solid is not an extrusion or a revolution of a planar face ({}; "
-                      "as a full revolution: {}); ila hex reads such CAD solids, otherwise give "
-                      "it the solid's closed quad surface",
+                      "as a full revolution: {})",
                       path, why, ring_why));
     add_physical(*ring);
     return {std::move(*ring)};

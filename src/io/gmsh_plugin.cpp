@@ -23,6 +23,7 @@ namespace {
 using ReadSweptFn = int (*)(const char*, const SizeFunction3*, std::vector<SweptSolid>*,
                             std::string*);
 using ReadFacesFn = int (*)(const char*, const SizeFunction*, PlanarFaces*, std::string*);
+using ReadSurfaceFn = int (*)(const char*, const SizingForBox*, CadSurface*, std::string*);
 
 /// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
 std::vector<std::string> plugin_candidates() {
@@ -97,6 +98,18 @@ std::vector<SweptSolid> read_swept_solids(const std::string& path, const SizeFun
   std::string message;
   geometry::check_code(read(path.c_str(), &size, &p, &message), path, message);
   return p;
+}
+
+CadSurface read_cad_surface(const std::string& path, const SizingForBox& sizing) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": cannot open (no such file)");
+  const auto read =
+      reinterpret_cast<geometry::ReadSurfaceFn>(geometry::load(path, "ila_gmsh_read_cad_surface"));
+  CadSurface s;
+  std::string message;
+  geometry::check_code(read(path.c_str(), &sizing, &s, &message), path, message);
+  return s;
 }
 
 SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size) {

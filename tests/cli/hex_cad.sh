@@ -11,7 +11,9 @@
 # the report's layer count; the physical names of the file reach the output .msh.
 # (cylinder-step-coarse: 20 boundary segments on the cap, where 2-D ILA once left quads holding
 # two of them at one node, min 0.31, until the flat-corner patches were re-meshed.)
-# Then solids that are not extrusions and files without one solid exit 2 with a one-line reason.
+# Then files without one solid exit 2 with a one-line reason; solids that are no sweep take the
+# general route (exit 1 where it cannot keep the quads, and to the end with
+# --allow-boundary-change).
 set -uo pipefail
 : "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
 PY=${PYTHON:-/usr/bin/python3}
@@ -386,25 +388,69 @@ Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 1};
 Curve Loop(1) = {1:3}; Plane Surface(1) = {1};
 Extrude{ {0, 0, 1}, {0, 0, 0}, Pi/2 } { Surface{1}; }
 GEO
-# file | words the message must hold
+# file | exit code | words the message must hold
 BAD=(
-  "apex.geo|its profile meets the axis at 1 point,"
-  "apex-sector.geo|touches the revolution axis at a point"
-  "box-and-cylinder.geo|not extruded by one translation from one plane"
-  "grooved.geo|not an extrusion"
-  "flat.geo|has no volume"
+  "box-and-cylinder.geo|2|ila: error: box-and-cylinder.geo: .*not extruded by one translation from one plane"
+  "flat.geo|2|ila: error: flat.geo: has no volume"
+  # Solids that are no sweep take the general route (their boundary meshed face by face, then
+  # the general front); where no strategy fills it keeping its quads: exit 1 with both reasons.
+  # A triangle turned about its vertex: the solid is pinched there (its surface not manifold).
+  "apex.geo|2|ila: error: apex.geo: .*its profile meets the axis at 1 point,"
+  "apex-sector.geo|1|ila: meshing failed: apex-sector.geo: .*touches the revolution axis at a point.*so its boundary was meshed face by face"
+  "grooved.geo|1|ila: meshing failed: grooved.geo: the solid is not an extrusion.*so its boundary was meshed face by face (.* quads), and: .*--allow-boundary-change would finish it"
 )
 for entry in "${BAD[@]}"; do
-  IFS='|' read -r file words <<<"$entry"
+  IFS='|' read -r file want words <<<"$entry"
   "$ILA" hex "$file" -o bad.msh >bad.txt 2>&1
   rc=$?
   lines=$(wc -l <bad.txt)
-  if [ "$rc" != 2 ] || [ "$lines" != 1 ] || ! grep -q "^ila: error: $file: .*$words" bad.txt || [ -e bad.msh ]; then
-    echo "FAIL $file: want exit 2 and one line with '$words', got exit $rc:"
+  if [ "$rc" != "$want" ] || [ "$lines" != 1 ] || ! grep -q "^$words" bad.txt || [ -e bad.msh ]; then
+    echo "FAIL $file: want exit $want and one line with '$words', got exit $rc:"
     cat bad.txt
     fail=1
   else
-    echo "  $file: $(cat bad.txt)"
+    echo "  $file: $(cut -c1-200 bad.txt)"
   fi
 done
+
+# The general route to the end (--allow-boundary-change): a bracket (an L of two boxes, a hole
+# through each leg, across each other) is no sweep. Its boundary is meshed face by face (2-D ILA
+# on its 8 planar faces, Gmsh's recombined quads on the 2 holes), checked closed and even by
+# meshcheck; the last resort fills it (tets split into hexes, each quad into 6), valid, with the
+# CAD volume within 1 % (the holes' chords).
+cat >bracket.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 2, 1};
+Box(2) = {0, 0, 0, 1, 2, 3};
+BooleanUnion{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+Cylinder(3) = {2.5, 1, -1, 0, 0, 3, 0.5};
+Cylinder(4) = {-1, 1, 2, 3, 0, 0, 0.4};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{3}; Volume{4}; Delete; }
+Physical Volume("bracket") = {1};
+GEO
+if "$ILA" hex bracket.geo -o bracket.msh --size 0.5 --write-surface bracket-s.msh \
+  --report bracket.json --allow-boundary-change >bracket.txt 2>&1 &&
+  "$MESHCHECK" bracket-s.msh --json bracket-s.check.json >/dev/null &&
+  "$MESHCHECK" bracket.msh --json bracket.check.json >/dev/null; then
+  "$PY" - <<'PYEOF' || { echo "FAIL bracket: general route"; cat bracket.txt; fail=1; }
+import json
+r = json.load(open("bracket.json"))
+s = json.load(open("bracket-s.check.json"))
+h = json.load(open("bracket.check.json"))
+c = r["cad"]
+print(f"  bracket: surface {c['surface_quads']} quads ({c['planar_faces_ila']} planar faces by "
+      f"ILA, {c['curved_faces']} curved), hexes {r['hexes']}, min {h['scaled_jacobian']['min']:.3f}")
+ok = (c["kind"] == "general" and c["planar_faces_ila"] == 8 and c["curved_faces"] == 2
+      and s["valid"] and s["quads"] == c["surface_quads"] and s["quads"] % 2 == 0
+      and abs(s["enclosed_volume"] - c["cad_volume"]) < 0.01 * c["cad_volume"]
+      and h["valid"] and h["inverted"] == 0 and h["elements"] == r["hexes"] and r["boundary_changed_quads"] == s["quads"]
+      and abs(r["quality"]["volume"] - c["cad_volume"]) < 0.01 * c["cad_volume"])
+raise SystemExit(0 if ok else 1)
+PYEOF
+  grep -q '"bracket"' bracket.msh || { echo "FAIL bracket: physical name missing"; fail=1; }
+else
+  echo "FAIL bracket: exit $?"
+  cat bracket.txt
+  fail=1
+fi
 exit $fail

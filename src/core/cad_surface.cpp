@@ -1,0 +1,155 @@
+// The quad surface of a CAD solid that is no sweep: Gmsh's split quads on its curved faces, 2-D
+// ILA on its planar faces (the issue's "ILA 2-D on planar faces; Gmsh recombination
+// elsewhere"), for the general route of `ila hex`.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <utility>
+
+#include "front3d/surface_check.hpp"
+#include "ila/error.hpp"
+#include "ila/hex.hpp"
+
+namespace ila {
+
+namespace {
+
+/// A planar face's ILA mesh mapped into space: its quads on the surface's nodes (boundary kept)
+/// and the nodes it adds (numbered from `first_new`).
+struct FaceMesh {
+  std::vector<Quad> quads;  ///< quads, on surface nodes and new nodes
+  std::vector<Vec3> added;  ///< new (interior) nodes, in order
+};
+
+/// Map the 2-D mesh `m` of face `pf` into space, or nothing when it does not keep the face's
+/// boundary exactly (every loop point a node, no other node on the boundary).
+std::optional<FaceMesh> to_space(const Mesh& m, const CadPlanarFace& pf, Index first_new) {
+  std::map<std::pair<double, double>, Index> boundary;  // loop point -> surface node
+  std::size_t points = 0;
+  for (std::size_t l = 0; l < pf.boundary.loops.size(); ++l)
+    for (std::size_t i = 0; i < pf.boundary.loops[l].points.size(); ++i, ++points) {
+      const Vec2 p = pf.boundary.loops[l].points[i];
+      boundary.emplace(std::pair{p.x, p.y}, pf.loop_nodes[l][i]);
+    }
+  FaceMesh out;
+  std::vector<Index> id(m.nodes.size());
+  std::size_t matched = 0;
+  for (std::size_t v = 0; v < m.nodes.size(); ++v) {
+    const auto it = boundary.find({m.nodes[v].x, m.nodes[v].y});
+    if (it != boundary.end()) {
+      id[v] = it->second;
+      ++matched;
+    } else {
+      id[v] = first_new + Index(out.added.size());
+      out.added.push_back(pf.origin + m.nodes[v].x * pf.e1 + m.nodes[v].y * pf.e2);
+    }
+  }
+  // Exactly the boundary's segments are used once.
+  std::map<std::pair<Index, Index>, int> uses;
+  for (const Quad& q : m.quads)
+    for (int i = 0; i < 4; ++i) {
+      const Index a = q[i], b = q[(i + 1) % 4];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::size_t once = 0;
+  for (const auto& [e, n] : uses)
+    if (n == 1) ++once;
+  if (matched != points || once != points) return std::nullopt;
+  for (const Quad& q : m.quads) out.quads.push_back({id[q[0]], id[q[1]], id[q[2]], id[q[3]]});
+  return out;
+}
+
+}  // namespace
+
+Mesh cad_quad_surface(const CadSurface& cad,
+                      const std::function<Fields(const CadPlanarFace&)>& fields,
+                      const QuadOptions& options, CadRemesh* stats) {
+  const Mesh& gm = cad.surface;
+  std::map<int, std::size_t> gmsh_quads;  // face -> its quads in Gmsh's mesh
+  for (const int t : gm.quad_tags) ++gmsh_quads[t];
+  CadRemesh st;
+  st.curved_faces = gmsh_quads.size() - cad.planar.size();
+  // Each planar face's ILA mesh; its new nodes numbered from gm.nodes.size() on, face by face.
+  const Index first_new = Index(gm.nodes.size());
+  std::map<int, FaceMesh> ila;
+  std::vector<int> odd;  // faces whose quad count changes parity
+  for (const CadPlanarFace& pf : cad.planar) {
+    std::optional<FaceMesh> fm;
+    try {
+      const QuadResult r = mesh_quad(pf.boundary, fields(pf), options);
+      fm = to_space(r.mesh, pf, first_new);
+    } catch (const MeshingError&) {
+      fm.reset();  // Gmsh's quads stay on this face
+    } catch (const InputError&) {
+      fm.reset();
+    }
+    if (!fm) {
+      ++st.kept_faces;
+      continue;
+    }
+    if ((fm->quads.size() + gmsh_quads[pf.tag]) % 2 == 1) odd.push_back(pf.tag);
+    ila.emplace(pf.tag, std::move(*fm));
+  }
+  // Gmsh's total is even; an odd number of parity changes would make it odd: the smallest such
+  // face keeps Gmsh's quads.
+  if (odd.size() % 2 == 1) {
+    const int back = *std::min_element(odd.begin(), odd.end(), [&](int a, int b) {
+      const std::size_t qa = ila.at(a).quads.size(), qb = ila.at(b).quads.size();
+      return qa != qb ? qa < qb : a < b;
+    });
+    ila.erase(back);
+    ++st.kept_faces;
+  }
+  st.ila_faces = ila.size();
+  // Assemble: Gmsh's quads off the re-meshed faces, then each re-meshed face's quads with its
+  // new nodes appended to Gmsh's; the nodes no quad uses any more are dropped.
+  Mesh out;
+  out.kind = MeshKind::Surface;
+  out.names = gm.names;
+  std::vector<Vec3> all = gm.nodes;
+  std::vector<std::pair<Quad, int>> quads;
+  for (std::size_t q = 0; q < gm.quads.size(); ++q)
+    if (!ila.count(gm.quad_tags[q])) quads.emplace_back(gm.quads[q], gm.quad_tags[q]);
+  for (const CadPlanarFace& pf : cad.planar) {
+    const auto it = ila.find(pf.tag);
+    if (it == ila.end()) continue;
+    const Index base = Index(all.size());
+    all.insert(all.end(), it->second.added.begin(), it->second.added.end());
+    for (Quad q : it->second.quads) {
+      for (Index& v : q)
+        if (v >= first_new) v = v - first_new + base;
+      quads.emplace_back(q, pf.tag);
+    }
+  }
+  std::vector<Index> id(all.size(), kNone);
+  for (auto& [q, tag] : quads)
+    for (Index& v : q) {
+      if (id[v] == kNone) {
+        id[v] = Index(out.nodes.size());
+        out.nodes.push_back(all[v]);
+      }
+      v = id[v];
+    }
+  for (const auto& [q, tag] : quads) {
+    out.quads.push_back(q);
+    out.quad_tags.push_back(tag);
+  }
+  try {
+    prepare_hex_surface(out, nullptr);
+  } catch (const InputError& e) {
+    // Quads that cross are ours (Gmsh's coarse walls of a curved face meeting a planar one),
+    // not the solid's: a meshing failure. Anything else (a solid pinched at a point) is its own.
+    if (const auto hit = front3d::find_self_intersection(out.nodes, out.quads))
+      throw MeshingError(fmt::format(
+          "the quad surface made from its faces crosses itself (quads of faces {} and {}); a "
+          "smaller --size may mend it",
+          out.quad_tags[hit->first], out.quad_tags[hit->second]));
+    throw;
+  }
+  if (stats) *stats = st;
+  return out;
+}
+
+}  // namespace ila

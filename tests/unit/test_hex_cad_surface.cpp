@@ -1,0 +1,146 @@
+// ila hex's general CAD route: the boundary of a solid that is no sweep meshed with quads face by
+// face (read_cad_surface: Gmsh's recombined and split quads; cad_quad_surface: 2-D ILA on the
+// planar faces). On random brackets (an L of two boxes with a hole through each leg, across
+// each other, at random sizes and places; 4 trials, ILA_CAD_SURFACE_TRIALS=N runs N) the surface
+// must be closed, even, outward, keep Gmsh's nodes on every curve, give each planar face its own
+// area back, and enclose the CAD volume up to the holes' chords.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include "ila/error.hpp"
+#include "ila/fields.hpp"
+#include "ila/hex.hpp"
+#include "ila/io.hpp"
+#include "ila/quad.hpp"
+
+using namespace ila;
+
+namespace {
+
+/// Volume enclosed by a closed quad surface (each quad as two triangles), > 0 when outward.
+double enclosed(const Mesh& m) {
+  double v = 0;
+  for (const Quad& q : m.quads)
+    for (const auto& [a, b, c] : {std::array{q[0], q[1], q[2]}, std::array{q[0], q[2], q[3]}})
+      v += dot(m.nodes[a], cross(m.nodes[b], m.nodes[c])) / 6;
+  return v;
+}
+
+/// Area of the quads tagged `tag` (each as two triangles).
+double face_area(const Mesh& m, int tag) {
+  double s = 0;
+  for (std::size_t f = 0; f < m.quads.size(); ++f) {
+    if (m.quad_tags[f] != tag) continue;
+    const Quad& q = m.quads[f];
+    s += 0.5 * norm(cross(m.nodes[q[1]] - m.nodes[q[0]], m.nodes[q[2]] - m.nodes[q[0]]));
+    s += 0.5 * norm(cross(m.nodes[q[2]] - m.nodes[q[0]], m.nodes[q[3]] - m.nodes[q[0]]));
+  }
+  return s;
+}
+
+std::string bracket_geo(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double len = 3 + 2 * u(rng), depth = 1.5 + u(rng), t = 0.8 + 0.4 * u(rng);
+  const double high = 2.5 + u(rng);
+  const double r1 = 0.2 + 0.2 * u(rng), r2 = 0.15 + 0.15 * u(rng);
+  const double x1 = t + r1 + 0.2 + (len - t - 2 * r1 - 0.4) * u(rng);
+  const double z2 = t + r2 + 0.2 + (high - t - 2 * r2 - 0.4) * u(rng);
+  auto s = [](double x) { return std::to_string(x); };
+  return "SetFactory(\"OpenCASCADE\");\n"
+         "Box(1) = {0, 0, 0, " +
+         s(len) + ", " + s(depth) + ", " + s(t) +
+         "};\n"
+         "Box(2) = {0, 0, 0, " +
+         s(t) + ", " + s(depth) + ", " + s(high) +
+         "};\n"
+         "BooleanUnion{ Volume{1}; Delete; }{ Volume{2}; Delete; }\n"
+         "Cylinder(3) = {" +
+         s(x1) + ", " + s(depth / 2) + ", -1, 0, 0, " + s(t + 2) + ", " + s(r1) +
+         "};\n"
+         "Cylinder(4) = {-1, " +
+         s(depth / 2) + ", " + s(z2) + ", " + s(t + 2) + ", 0, 0, " + s(r2) +
+         "};\n"
+         "BooleanDifference{ Volume{1}; Delete; }{ Volume{3}; Volume{4}; Delete; }\n";
+}
+
+}  // namespace
+
+TEST(CadSurface, RandomBracketsAreMeshedFaceByFace) {
+  std::mt19937 rng(20261222);
+  const char* more = std::getenv("ILA_CAD_SURFACE_TRIALS");
+  const int trials = more ? std::atoi(more) : 4;
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("ila_cad_surface_" + std::to_string(trial) + ".geo");
+    std::ofstream(path) << bracket_geo(rng);
+    const double h = 0.25 + 0.1 * (trial % 4);
+    const CadSurface cs = read_cad_surface(
+        path.string(), [h](Vec3, Vec3) { return SizeFunction3([h](Vec3) { return h; }); });
+    SCOPED_TRACE(path.string() + " at size " + std::to_string(h));
+    // Gmsh's surface: all quads, even, closed and manifold (each edge in two quads). (Its quads
+    // may cross where a hole's coarse wall meets a planar face: ILA's quads there do not.)
+    ASSERT_EQ(cs.faces, 10u);
+    ASSERT_EQ(cs.planar.size(), 8u);  // the two holes are the curved faces
+    EXPECT_EQ(cs.surface.quads.size() % 2, 0u);
+    std::map<std::pair<Index, Index>, int> uses;
+    for (const Quad& q : cs.surface.quads)
+      for (int i = 0; i < 4; ++i) ++uses[std::minmax(q[i], q[(i + 1) % 4])];
+    for (const auto& [e, n] : uses) EXPECT_EQ(n, 2) << "edge " << e.first << "-" << e.second;
+    ASSERT_GT(cs.cad_volume, 0);
+    CadRemesh st;
+    Mesh s;
+    try {
+      s = cad_quad_surface(
+          cs, [](const CadPlanarFace& pf) { return Fields::from_boundary(pf.boundary, {}); }, {},
+          &st);
+    } catch (const MeshingError& e) {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    EXPECT_EQ(st.ila_faces + st.kept_faces, 8u);
+    EXPECT_GE(st.ila_faces, 7u);  // at most one keeps Gmsh's quads for the parity
+    EXPECT_EQ(st.curved_faces, 2u);
+    EXPECT_EQ(s.quads.size() % 2, 0u);
+    Mesh again = s;
+    EXPECT_EQ(prepare_hex_surface(again, nullptr), 0u);  // closed, coherent and outward already
+    // Every node on a face's boundary is Gmsh's, where it was.
+    std::set<std::array<double, 3>> kept;
+    for (const Vec3& p : s.nodes) kept.insert({p.x, p.y, p.z});
+    for (const CadPlanarFace& pf : cs.planar)
+      for (const auto& loop : pf.loop_nodes)
+        for (const Index v : loop) {
+          const Vec3 p = cs.surface.nodes[v];
+          EXPECT_TRUE(kept.count({p.x, p.y, p.z})) << "face " << pf.tag << " node " << v;
+        }
+    // Each planar face covers what it covered; the whole encloses the CAD volume (the holes'
+    // circles are chords: within 1 %).
+    for (const CadPlanarFace& pf : cs.planar)
+      EXPECT_NEAR(face_area(s, pf.tag), face_area(cs.surface, pf.tag),
+                  1e-9 * face_area(cs.surface, pf.tag))
+          << "face " << pf.tag;
+    EXPECT_NEAR(enclosed(s), cs.cad_volume, 0.01 * cs.cad_volume);
+    EXPECT_NEAR(enclosed(s), enclosed(cs.surface), 1e-9 * cs.cad_volume);
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(CadSurface, OneVolumeIsNeeded) {
+  const auto path = std::filesystem::temp_directory_path() / "ila_cad_surface_two.geo";
+  std::ofstream(path) << "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
+                         "Box(2) = {3, 0, 0, 1, 1, 1};\n";
+  try {
+    (void)read_cad_surface(path.string(), {});
+    ADD_FAILURE() << "two volumes were read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has 2 volumes"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
