@@ -459,7 +459,13 @@ std::vector<Mesh> general_cad_surface(const HexArgs& a, const Common& common, Ca
   qo.threads = common.threads;
   // A surface that cannot bound hexes (a solid pinched at a point: not manifold) throws
   // InputError, and the caller gives the sweep readers' reason.
-  Mesh surface = cad_quad_surface(cs, face_fields, qo, &cad.remesh);
+  Mesh surface;
+  try {
+    surface = cad_quad_surface(cs, face_fields, qo, &cad.remesh);
+  } catch (const MeshingError& e) {
+    throw MeshingError(fmt::format("{}: {}; so its boundary was meshed face by face, but {}",
+                                   a.surface, why, e.what()));
+  }
   cad.general = true;
   cad.not_swept = why;
   SweptSolid identity;

@@ -11,6 +11,7 @@
 #include "front3d/surface_check.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
+#include "ila/quality.hpp"
 
 namespace ila {
 
@@ -138,10 +139,15 @@ Mesh cad_quad_surface(const CadSurface& cad,
   }
   try {
     prepare_hex_surface(out, nullptr);
-  } catch (const InputError& e) {
-    // Quads that cross are ours (Gmsh's coarse walls of a curved face meeting a planar one),
-    // not the solid's: a meshing failure. Anything else (a solid pinched at a point) is its own.
-    if (const auto hit = front3d::find_self_intersection(out.nodes, out.quads))
+  } catch (const InputError&) {
+    // Quads that cross on a closed manifold surface are ours (Gmsh's coarse walls of a curved
+    // face meeting a planar one), not the solid's: a meshing failure. Anything else (a solid
+    // pinched at a point: not manifold) is the solid's own.
+    const SurfaceTopology t = surface_topology(out.nodes, out.quads);
+    const bool manifold =
+        t.open_edges == 0 && t.nonmanifold_edges == 0 && t.nonmanifold_vertices == 0;
+    if (const auto hit = manifold ? front3d::find_self_intersection(out.nodes, out.quads)
+                                  : std::nullopt)
       throw MeshingError(fmt::format(
           "the quad surface made from its faces crosses itself (quads of faces {} and {}); a "
           "smaller --size may mend it",

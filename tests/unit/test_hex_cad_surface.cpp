@@ -3,7 +3,8 @@
 // planar faces). On random brackets (an L of two boxes with a hole through each leg, across
 // each other, at random sizes and places; 4 trials, ILA_CAD_SURFACE_TRIALS=N runs N) the surface
 // must be closed, even, outward, keep Gmsh's nodes on every curve, give each planar face its own
-// area back, and enclose the CAD volume up to the holes' chords.
+// area back, and enclose the CAD volume up to the holes' chords (ILA_KEEP_CAD_SURFACE=1 keeps the
+// .geo files in the temp directory).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,15 +121,15 @@ TEST(CadSurface, RandomBracketsAreMeshedFaceByFace) {
           const Vec3 p = cs.surface.nodes[v];
           EXPECT_TRUE(kept.count({p.x, p.y, p.z})) << "face " << pf.tag << " node " << v;
         }
-    // Each planar face covers what it covered; the whole encloses the CAD volume (the holes'
-    // circles are chords: within 1 %).
+    // Each planar face covers the area inside its loops (Gmsh's own quads may fold: one of face
+    // 7's in trial 15 was inverted, so its area was not); the whole encloses the CAD volume (the
+    // holes' circles are chords: within 1 %).
     for (const CadPlanarFace& pf : cs.planar)
-      EXPECT_NEAR(face_area(s, pf.tag), face_area(cs.surface, pf.tag),
-                  1e-9 * face_area(cs.surface, pf.tag))
+      EXPECT_NEAR(face_area(s, pf.tag), domain_area(pf.boundary),
+                  1e-9 * domain_area(pf.boundary))
           << "face " << pf.tag;
     EXPECT_NEAR(enclosed(s), cs.cad_volume, 0.01 * cs.cad_volume);
-    EXPECT_NEAR(enclosed(s), enclosed(cs.surface), 1e-9 * cs.cad_volume);
-    std::filesystem::remove(path);
+    if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
   }
 }
 
