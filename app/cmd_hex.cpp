@@ -717,7 +717,8 @@ Command add_hex(CLI::App& root, const Common& common) {
             {"not_a_sweep", cad->not_swept},
             {"surface_quads", cad->cap_quads},
             {"surface_min_scaled_jacobian", cad->surface_min},
-            {"planar_faces_ila", cad->remesh.ila_faces},
+            {"planar_faces_ila", cad->remesh.ila_faces - cad->remesh.mapped_faces},
+            {"planar_faces_mapped", cad->remesh.mapped_faces},
             {"planar_faces_gmsh", cad->remesh.kept_faces},
             {"curved_faces", cad->remesh.curved_faces},
             {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
@@ -755,9 +756,10 @@ Command add_hex(CLI::App& root, const Common& common) {
       if (cad && cad->general)
         std::printf(
             "  CAD solid: no sweep (%zu faces); its boundary meshed face by face: %zu quads (%zu "
-            "planar faces by 2-D ILA, %zu curved faces by Gmsh's recombination%s), min scaled "
+            "planar faces mapped, %zu by 2-D ILA, %zu curved faces by Gmsh%s), min scaled "
             "Jacobian %.3f\n",
-            cad->solids[0].faces, cad->cap_quads, cad->remesh.ila_faces, cad->remesh.curved_faces,
+            cad->solids[0].faces, cad->cap_quads, cad->remesh.mapped_faces,
+            cad->remesh.ila_faces - cad->remesh.mapped_faces, cad->remesh.curved_faces,
             cad->remesh.kept_faces
                 ? fmt::format(", {} planar kept Gmsh's", cad->remesh.kept_faces).c_str()
                 : "",

@@ -121,15 +121,17 @@ std::vector<double> sweep_levels(const SweptSolid& prism, const std::function<do
 
 /// What cad_quad_surface did with the planar faces.
 struct CadRemesh {
-  std::size_t ila_faces = 0;     ///< planar faces whose quads are now 2-D ILA's
+  std::size_t ila_faces = 0;     ///< planar faces whose quads are now ours (ILA or mapped)
+  std::size_t mapped_faces = 0;  ///< of those, faces of four matching sides mapped (TFI)
   std::size_t kept_faces = 0;    ///< planar faces that kept Gmsh's quads (ILA failed, or parity)
   std::size_t curved_faces = 0;  ///< faces that are not planar (Gmsh's quads)
 };
 /// The closed quad surface of a CAD solid that is no sweep (read_cad_surface): Gmsh's quads on
-/// the curved faces and, on every planar face, a 2-D ILA mesh of the same boundary (nodes
-/// kept) under `fields(face)`. A face whose ILA mesh fails or does not keep its boundary keeps
-/// Gmsh's quads, as does one face whose change would make the total odd. The surface is made
-/// coherent and outward (prepare_hex_surface, silently). Deterministic.
+/// the curved faces and, on every planar face, a mesh of the same boundary (nodes kept): mapped
+/// (transfinite interpolation, structured) when the face has four sides with opposite sides of
+/// equal counts, else 2-D ILA under `fields(face)`. A face whose ILA mesh fails or does not keep
+/// its boundary keeps Gmsh's quads, as does one face whose change would make the total odd. The
+/// surface is made coherent and outward (prepare_hex_surface, silently). Deterministic.
 Mesh cad_quad_surface(const CadSurface& cad,
                       const std::function<Fields(const CadPlanarFace&)>& fields,
                       const QuadOptions& options, CadRemesh* stats = nullptr);

@@ -62,6 +62,82 @@ std::optional<FaceMesh> to_space(const Mesh& m, const CadPlanarFace& pf, Index f
   return out;
 }
 
+/// A structured (mapped) mesh of a face bounded by one loop of four curves whose opposite sides
+/// have equal segment counts, as Cubit's "map" face scheme: the nodes inside by transfinite
+/// interpolation of the four sides at their arc-length parameters (Coons patch). Nothing when the
+/// face is not such, or when a quad would not turn counter-clockwise (a face too concave).
+std::optional<Mesh> mapped_face(const Domain2D& d) {
+  if (d.loops.size() != 1) return std::nullopt;
+  const BoundaryLoop& l = d.loops[0];
+  const std::size_t n = l.points.size();
+  std::vector<std::size_t> corner;  // points where a new curve starts
+  for (std::size_t k = 0; k < n; ++k)
+    if (l.curve_tags[k] != l.curve_tags[(k + n - 1) % n]) corner.push_back(k);
+  if (corner.size() != 4) return std::nullopt;
+  const std::size_t c0 = corner[0];
+  const int n1 = int(corner[1] - corner[0]), n2 = int(corner[2] - corner[1]);
+  if (int(corner[3] - corner[2]) != n1 || int(n - corner[3] + corner[0]) != n2) return std::nullopt;
+  auto at = [&](std::ptrdiff_t k) {
+    return l.points[std::size_t((k % std::ptrdiff_t(n) + std::ptrdiff_t(n)) % std::ptrdiff_t(n))];
+  };
+  const std::ptrdiff_t p0 = std::ptrdiff_t(c0), p1 = p0 + n1, p2 = p1 + n2, p3 = p2 + n1;
+  // Sides as functions of their index: bottom p0 -> p1, right p1 -> p2, top p3 -> p2, left
+  // p0 -> p3 (i along bottom and top, j along left and right).
+  auto bottom = [&](int i) { return at(p0 + i); };
+  auto right = [&](int j) { return at(p1 + j); };
+  auto top = [&](int i) { return at(p3 - i); };
+  auto left = [&](int j) { return at(p0 - j); };
+  auto params = [](int m, const auto& side) {
+    std::vector<double> u(std::size_t(m) + 1, 0.0);
+    for (int k = 1; k <= m; ++k)
+      u[std::size_t(k)] = u[std::size_t(k) - 1] + norm(side(k) - side(k - 1));
+    for (double& x : u) x /= u.back() > 0 ? u.back() : 1;
+    return u;
+  };
+  const std::vector<double> ub = params(n1, bottom), ut = params(n1, top), vl = params(n2, left),
+                            vr = params(n2, right);
+  Mesh m;
+  m.kind = MeshKind::Planar;
+  std::vector<Index> id(std::size_t(n1 + 1) * std::size_t(n2 + 1));
+  auto lin = [n1](int i, int j) { return std::size_t(i) + std::size_t(n1 + 1) * std::size_t(j); };
+  const Vec2 a00 = bottom(0), a10 = bottom(n1), a01 = top(0), a11 = top(n1);
+  for (int j = 0; j <= n2; ++j)
+    for (int i = 0; i <= n1; ++i) {
+      Vec2 x;
+      if (j == 0)
+        x = bottom(i);
+      else if (j == n2)
+        x = top(i);
+      else if (i == 0)
+        x = left(j);
+      else if (i == n1)
+        x = right(j);
+      else {
+        // (s, t): where the lines of constant i and j cross in parameter space.
+        double sp = ub[std::size_t(i)], tp = vl[std::size_t(j)];
+        for (int it = 0; it < 4; ++it) {
+          tp = (1 - sp) * vl[std::size_t(j)] + sp * vr[std::size_t(j)];
+          sp = (1 - tp) * ub[std::size_t(i)] + tp * ut[std::size_t(i)];
+        }
+        x = (1 - sp) * left(j) + sp * right(j) + (1 - tp) * bottom(i) + tp * top(i) -
+            ((1 - sp) * (1 - tp) * a00 + sp * (1 - tp) * a10 + (1 - sp) * tp * a01 + sp * tp * a11);
+      }
+      id[lin(i, j)] = Index(m.nodes.size());
+      m.nodes.push_back({x.x, x.y, 0});
+    }
+  for (int j = 0; j < n2; ++j)
+    for (int i = 0; i < n1; ++i) {
+      const Quad q{id[lin(i, j)], id[lin(i + 1, j)], id[lin(i + 1, j + 1)], id[lin(i, j + 1)]};
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 a = m.nodes[q[k]], b = m.nodes[q[(k + 1) % 4]], c = m.nodes[q[(k + 3) % 4]];
+        if (!((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0)) return std::nullopt;
+      }
+      m.quads.push_back(q);
+      m.quad_tags.push_back(0);
+    }
+  return m;
+}
+
 }  // namespace
 
 Mesh cad_quad_surface(const CadSurface& cad,
@@ -79,8 +155,13 @@ Mesh cad_quad_surface(const CadSurface& cad,
   for (const CadPlanarFace& pf : cad.planar) {
     std::optional<FaceMesh> fm;
     try {
-      const QuadResult r = mesh_quad(pf.boundary, fields(pf), options);
-      fm = to_space(r.mesh, pf, first_new);
+      // A face of four sides whose opposite sides match is mapped (structured); the others,
+      // and a mapped face that would fold, by 2-D ILA.
+      if (const std::optional<Mesh> mapped = mapped_face(pf.boundary)) {
+        fm = to_space(*mapped, pf, first_new);
+        if (fm) ++st.mapped_faces;
+      }
+      if (!fm) fm = to_space(mesh_quad(pf.boundary, fields(pf), options).mesh, pf, first_new);
     } catch (const MeshingError&) {
       fm.reset();  // Gmsh's quads stay on this face
     } catch (const InputError&) {
@@ -146,8 +227,8 @@ Mesh cad_quad_surface(const CadSurface& cad,
     const SurfaceTopology t = surface_topology(out.nodes, out.quads);
     const bool manifold =
         t.open_edges == 0 && t.nonmanifold_edges == 0 && t.nonmanifold_vertices == 0;
-    if (const auto hit = manifold ? front3d::find_self_intersection(out.nodes, out.quads)
-                                  : std::nullopt)
+    if (const auto hit =
+            manifold ? front3d::find_self_intersection(out.nodes, out.quads) : std::nullopt)
       throw MeshingError(fmt::format(
           "the quad surface made from its faces crosses itself (quads of faces {} and {}); a "
           "smaller --size may mend it",

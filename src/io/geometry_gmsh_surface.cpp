@@ -111,6 +111,68 @@ std::optional<CadPlanarFace> planar_face(const FaceInfo& fi, const Mesh& surface
   return pf;
 }
 
+/// Whether the solid of `faces` is a logical cube: six faces of four curves each, every curve
+/// with two distinct ends.
+bool logical_cube(const std::vector<int>& faces) {
+  if (faces.size() != 6) return false;
+  for (const int f : faces) {
+    const std::vector<int> curves = boundary_tags(2, f);
+    if (curves.size() != 4) return false;
+    for (const int c : curves) {
+      const std::vector<int> ends = boundary_tags(1, c);
+      if (ends.size() != 2 || ends[0] == ends[1]) return false;
+    }
+  }
+  return true;
+}
+
+/// Interval matching of a logical cube (as Cubit's interval assignment for the map scheme): the
+/// curves fall into three families of four, each curve opposite another in a face (they share
+/// no end); every curve of a family takes the largest count of Gmsh's 1-D mesh in it, and every
+/// face is made transfinite and recombined, so the faces are structured grids that agree.
+void match_intervals(const std::vector<int>& faces) {
+  std::map<int, int> parent;
+  auto find = [&](int c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  std::map<int, std::vector<int>> ends;
+  for (const int f : faces)
+    for (const int c : boundary_tags(2, f)) {
+      parent.emplace(c, c);
+      if (!ends.count(c)) ends[c] = boundary_tags(1, c);
+    }
+  auto share = [&](int a, int b) {
+    for (const int p : ends[a])
+      if (std::find(ends[b].begin(), ends[b].end(), p) != ends[b].end()) return true;
+    return false;
+  };
+  for (const int f : faces) {
+    const std::vector<int> cs = boundary_tags(2, f);
+    for (std::size_t i = 0; i < cs.size(); ++i)
+      for (std::size_t j = i + 1; j < cs.size(); ++j)
+        if (!share(cs[i], cs[j])) parent[find(cs[i])] = find(cs[j]);
+  }
+  std::map<int, std::size_t> count, family;
+  for (const auto& [c, unused] : parent) {
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> elems, nodes;
+    gmsh::model::mesh::getElements(types, elems, nodes, 1, c);
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < types.size(); ++k)
+      if (types[k] == 1) n += elems[k].size();
+    count[c] = std::max<std::size_t>(1, n);
+    family[find(c)] = std::max(family[find(c)], count[c]);
+  }
+  gmsh::model::mesh::clear();
+  for (const auto& [c, unused] : parent)
+    gmsh::model::mesh::setTransfiniteCurve(c, int(family[find(c)]) + 1);
+  for (const int f : faces) {
+    gmsh::model::mesh::setTransfiniteSurface(f);
+    gmsh::model::mesh::setRecombine(2, f);
+  }
+}
+
 CadSurface read_surface_in_session(const std::string& path, const SizingForBox& sizing) {
   gmsh::open(path);
   if (const std::string e = Session::first_error(); !e.empty())
@@ -156,6 +218,13 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
     });
   } else {
     gmsh::option::setNumber("Mesh.MeshSizeFactor", 2);
+  }
+  // A solid of six faces of four curves each (a frustum, a warped block: a logical cube) gets
+  // opposite curves of equal counts and structured faces, Gmsh's transfinite constraints set
+  // automatically; its surface is then what the general front fills with a mapped core.
+  if (logical_cube(faces)) {
+    gmsh::model::mesh::generate(1);
+    match_intervals(faces);
   }
   gmsh::model::mesh::generate(2);
   if (const std::string e = Session::first_error(); !e.empty())

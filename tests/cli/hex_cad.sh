@@ -414,8 +414,8 @@ for entry in "${BAD[@]}"; do
 done
 
 # The general route to the end (--allow-boundary-change): a bracket (an L of two boxes, a hole
-# through each leg, across each other) is no sweep. Its boundary is meshed face by face (2-D ILA
-# on its 8 planar faces, Gmsh's recombined quads on the 2 holes), checked closed and even by
+# through each leg, across each other) is no sweep. Its boundary is meshed face by face (its 8
+# planar faces mapped where they have four sides, else by 2-D ILA; Gmsh's quads on the 2 holes), checked closed and even by
 # meshcheck; the last resort fills it (tets split into hexes, each quad into 6), valid, with the
 # CAD volume within 1 % (the holes' chords).
 cat >bracket.geo <<'GEO'
@@ -439,8 +439,9 @@ s = json.load(open("bracket-s.check.json"))
 h = json.load(open("bracket.check.json"))
 c = r["cad"]
 print(f"  bracket: surface {c['surface_quads']} quads ({c['planar_faces_ila']} planar faces by "
-      f"ILA, {c['curved_faces']} curved), hexes {r['hexes']}, min {h['scaled_jacobian']['min']:.3f}")
-ok = (c["kind"] == "general" and c["planar_faces_ila"] == 8 and c["curved_faces"] == 2
+      f"ILA, {c['planar_faces_mapped']} mapped, {c['curved_faces']} curved), hexes {r['hexes']}, min {h['scaled_jacobian']['min']:.3f}")
+ok = (c["kind"] == "general" and c["planar_faces_ila"] + c["planar_faces_mapped"] == 8
+      and c["curved_faces"] == 2
       and s["valid"] and s["quads"] == c["surface_quads"] and s["quads"] % 2 == 0
       and abs(s["enclosed_volume"] - c["cad_volume"]) < 0.01 * c["cad_volume"]
       and h["valid"] and h["inverted"] == 0 and h["elements"] == r["hexes"] and r["boundary_changed_quads"] == s["quads"]
@@ -453,4 +454,67 @@ else
   cat bracket.txt
   fail=1
 fi
+
+# Logical cubes that are no sweep (six faces of four curves): the curves' counts are matched
+# family by family, the planar faces mapped (transfinite interpolation), the curved ones made
+# structured by Gmsh, and the surface is filled as a structured block. A square frustum (volume
+# 7/3 exactly, min 0.816: its slanted faces' corners) and a twisted block (a loft of a square
+# and the same square turned by 30 degrees: ruled faces), against the CAD volume.
+cat >frustum.geo <<'GEO'
+Point(1) = {0, 0, 0}; Point(2) = {2, 0, 0}; Point(3) = {2, 2, 0}; Point(4) = {0, 2, 0};
+Point(5) = {0.5, 0.5, 1}; Point(6) = {1.5, 0.5, 1}; Point(7) = {1.5, 1.5, 1}; Point(8) = {0.5, 1.5, 1};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Line(5) = {5, 6}; Line(6) = {6, 7}; Line(7) = {7, 8}; Line(8) = {8, 5};
+Line(9) = {1, 5}; Line(10) = {2, 6}; Line(11) = {3, 7}; Line(12) = {4, 8};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Curve Loop(2) = {5, 6, 7, 8}; Plane Surface(2) = {2};
+Curve Loop(3) = {1, 10, -5, -9}; Plane Surface(3) = {3};
+Curve Loop(4) = {2, 11, -6, -10}; Plane Surface(4) = {4};
+Curve Loop(5) = {3, 12, -7, -11}; Plane Surface(5) = {5};
+Curve Loop(6) = {4, 9, -8, -12}; Plane Surface(6) = {6};
+Surface Loop(1) = {1, 2, 3, 4, 5, 6}; Volume(1) = {1};
+GEO
+cat >twisted-block.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Rectangle(1) = {-1, -1, 0, 2, 2};
+Rectangle(2) = {-1, -1, 2, 2, 2};
+Rotate{ {0, 0, 1}, {0, 0, 2}, Pi/6 } { Surface{2}; }
+Curve Loop(10) = {1, 2, 3, 4};
+Curve Loop(11) = {5, 6, 7, 8};
+ThruSections(1) = {10, 11};
+Delete{ Surface{1, 2}; }
+GEO
+# name | file | size | mapped planar faces | min scaled Jacobian | volume (0: the CAD's, 0.2 %)
+CUBES=(
+  "frustum|frustum.geo|0.2|6|0.81|2.3333333333333"
+  "twisted-block|twisted-block.geo|0.25|2|0.93|0"
+)
+for entry in "${CUBES[@]}"; do
+  IFS='|' read -r name file size mapped min vol <<<"$entry"
+  if "$ILA" hex "$file" -o "$name.msh" --size "$size" --write-surface "$name-s.msh" \
+    --report "$name.json" >"$name.txt" 2>&1 &&
+    "$MESHCHECK" "$name.msh" --boundary "$name-s.msh" --json "$name.check.json" >/dev/null; then
+    NAME=$name MAPPED=$mapped MIN=$min VOL=$vol "$PY" - <<'PYEOF' ||
+import json, os
+name = os.environ["NAME"]
+r = json.load(open(f"{name}.json"))
+h = json.load(open(f"{name}.check.json"))
+c = r["cad"]
+want = float(os.environ["VOL"]) or c["cad_volume"]
+tol = 1e-9 if float(os.environ["VOL"]) else 2e-3
+print(f"  {name}: {r['strategy']}; {r['hexes']} hexes, min {h['scaled_jacobian']['min']:.3f}, "
+      f"volume {h['volume']:.6g} (want {want:.6g}), {c['planar_faces_mapped']} faces mapped")
+ok = (c["kind"] == "general" and c["planar_faces_mapped"] == int(os.environ["MAPPED"])
+      and h["valid"] and h["elements"] == r["hexes"] and r["boundary_changed_quads"] == 0
+      and h["scaled_jacobian"]["min"] >= float(os.environ["MIN"])
+      and abs(h["volume"] - want) <= tol * want)
+raise SystemExit(0 if ok else 1)
+PYEOF
+      { echo "FAIL $name: logical cube"; cat "$name.txt"; fail=1; }
+  else
+    echo "FAIL $name: exit $? or invalid"
+    cat "$name.txt"
+    fail=1
+  fi
+done
 exit $fail

@@ -125,8 +125,7 @@ TEST(CadSurface, RandomBracketsAreMeshedFaceByFace) {
     // 7's in trial 15 was inverted, so its area was not); the whole encloses the CAD volume (the
     // holes' circles are chords: within 1 %).
     for (const CadPlanarFace& pf : cs.planar)
-      EXPECT_NEAR(face_area(s, pf.tag), domain_area(pf.boundary),
-                  1e-9 * domain_area(pf.boundary))
+      EXPECT_NEAR(face_area(s, pf.tag), domain_area(pf.boundary), 1e-9 * domain_area(pf.boundary))
           << "face " << pf.tag;
     EXPECT_NEAR(enclosed(s), cs.cad_volume, 0.01 * cs.cad_volume);
     if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
