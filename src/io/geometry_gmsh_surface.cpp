@@ -206,8 +206,14 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
   gmsh::option::setNumber("Mesh.Algorithm", 6);
   gmsh::option::setNumber("Mesh.SubdivisionAlgorithm", 1);
   // At least 8 segments per turn before the split (16 after) on curved curves and faces: a hole
-  // of two or three segments got overlapping quads on its periodic face.
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 8);
+  // of two or three segments got overlapping quads on its periodic face. OpenCASCADE models
+  // only: on the built-in kernel's filled surfaces Gmsh 4.8's curvature sizing recursed without
+  // end (a warped block, 1-D meshing of straight lines).
+  gmsh::vectorpair occ_volumes;
+  gmsh::model::occ::getEntities(occ_volumes, 3);
+  const bool occ = std::find(occ_volumes.begin(), occ_volumes.end(),
+                             std::pair<int, int>{3, out.volume_tag}) != occ_volumes.end();
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", occ ? 8 : 0);
   if (size) {
     check_surface_budget(curves, size, path);
     gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
@@ -296,11 +302,7 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
     for (const auto& [e, name] : physical_names(dim)) out.names.emplace(std::pair{dim, e}, name);
     for (const auto& [e, ptag] : physical_groups(dim)) out.groups[{dim, e}] = ptag;
   }
-  gmsh::vectorpair occ_volumes;
-  gmsh::model::occ::getEntities(occ_volumes, 3);
-  if (std::find(occ_volumes.begin(), occ_volumes.end(), std::pair<int, int>{3, out.volume_tag}) !=
-      occ_volumes.end())
-    gmsh::model::occ::getMass(3, out.volume_tag, out.cad_volume);
+  if (occ) gmsh::model::occ::getMass(3, out.volume_tag, out.cad_volume);
   return out;
 }
 

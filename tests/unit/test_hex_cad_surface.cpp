@@ -21,17 +21,21 @@
 #include "ila/hex.hpp"
 #include "ila/io.hpp"
 #include "ila/quad.hpp"
+#include "ila/quality.hpp"
 
 using namespace ila;
 
 namespace {
 
-/// Volume enclosed by a closed quad surface (each quad as two triangles), > 0 when outward.
+/// Volume enclosed by a closed quad surface of bilinear quads, > 0 when outward: each quad as the
+/// mean of its two splits into triangles (exact for a bilinear patch, as a trilinear hex's
+/// faces are).
 double enclosed(const Mesh& m) {
   double v = 0;
   for (const Quad& q : m.quads)
-    for (const auto& [a, b, c] : {std::array{q[0], q[1], q[2]}, std::array{q[0], q[2], q[3]}})
-      v += dot(m.nodes[a], cross(m.nodes[b], m.nodes[c])) / 6;
+    for (const auto& [a, b, c] : {std::array{q[0], q[1], q[2]}, std::array{q[0], q[2], q[3]},
+                                  std::array{q[1], q[2], q[3]}, std::array{q[1], q[3], q[0]}})
+      v += dot(m.nodes[a], cross(m.nodes[b], m.nodes[c])) / 12;
   return v;
 }
 
@@ -143,4 +147,71 @@ TEST(CadSurface, OneVolumeIsNeeded) {
     EXPECT_NE(std::string(e.what()).find("has 2 volumes"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+// Random hexahedral blocks (a cube's corners moved by up to 0.2 of its side; faces filled by the
+// built-in kernel, curved where their corners are not in a plane) are logical cubes: the surface
+// must come out structured with matched curves (its quad count 2 (ab + bc + ca) for the three
+// families' counts), and the hexes must fill it, valid, keeping every quad and its volume (4
+// trials; ILA_CAD_SURFACE_TRIALS=N runs N).
+TEST(CadSurface, RandomHexahedralBlocksAreMappedAndFilled) {
+  std::mt19937 rng(20261223);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  const char* more = std::getenv("ILA_CAD_SURFACE_TRIALS");
+  const int trials = more ? std::atoi(more) : 4;
+  for (int trial = 0; trial < trials; ++trial) {
+    const double sx = 2 + u(rng) * 5, sy = 1.5 + u(rng) * 2, sz = 1 + u(rng) * 2;
+    std::string geo;
+    for (int k = 0; k < 8; ++k) {
+      const double x = (k & 1 ? sx : 0) + u(rng), y = (k & 2 ? sy : 0) + u(rng),
+                   z = (k & 4 ? sz : 0) + u(rng);
+      geo += "Point(" + std::to_string(k + 1) + ") = {" + std::to_string(x) + ", " +
+             std::to_string(y) + ", " + std::to_string(z) + "};\n";
+    }
+    // Corner k = bits (x, y, z); the twelve edges and six faces of the cube.
+    const int edges[12][2] = {{1, 2}, {3, 4}, {5, 6}, {7, 8}, {1, 3}, {2, 4},
+                              {5, 7}, {6, 8}, {1, 5}, {2, 6}, {3, 7}, {4, 8}};
+    for (int e = 0; e < 12; ++e)
+      geo += "Line(" + std::to_string(e + 1) + ") = {" + std::to_string(edges[e][0]) + ", " +
+             std::to_string(edges[e][1]) + "};\n";
+    const char* loops[6] = {"1, 6, -2, -5",   "3, 8, -4, -7",  "1, 10, -3, -9",
+                            "2, 12, -4, -11", "5, 11, -7, -9", "6, 12, -8, -10"};
+    for (int f = 0; f < 6; ++f)
+      geo += "Curve Loop(" + std::to_string(f + 1) + ") = {" + loops[f] + "};\nSurface(" +
+             std::to_string(f + 1) + ") = {" + std::to_string(f + 1) + "};\n";
+    geo += "Surface Loop(1) = {1:6};\nVolume(1) = {1};\n";
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("ila_cad_block_" + std::to_string(trial) + ".geo");
+    std::ofstream(path) << geo;
+    SCOPED_TRACE(path.string());
+    const double h = 0.2 + 0.05 * trial;
+    const CadSurface cs = read_cad_surface(
+        path.string(), [h](Vec3, Vec3) { return SizeFunction3([h](Vec3) { return h; }); });
+    CadRemesh st;
+    const Mesh s = cad_quad_surface(
+        cs, [](const CadPlanarFace& pf) { return Fields::from_boundary(pf.boundary, {}); }, {},
+        &st);
+    EXPECT_EQ(st.mapped_faces, st.ila_faces);  // every planar face (if any) is mapped
+    // Structured: every node of the surface is in 3 (a corner) or 4 quads, 8 corners.
+    std::map<Index, int> valence;
+    for (const Quad& q : s.quads)
+      for (const Index v : q) ++valence[v];
+    int corners = 0;
+    for (const auto& [v, n] : valence) {
+      EXPECT_TRUE(n == 3 || n == 4) << "node " << v << " in " << n << " quads";
+      corners += n == 3;
+    }
+    EXPECT_EQ(corners, 8);
+    HexOptions opt;
+    Box box{{-1, -1, -1}, {sx + 1, sy + 1, sz + 1}};
+    const HexResult r = mesh_hex(s, Fields::constant(h, box, 3), opt);
+    EXPECT_EQ(r.stats.changed_quads, 0u);
+    EXPECT_EQ(r.mesh.quads.size(), s.quads.size());
+    QualityOptions qo;
+    const QualityReport q = check_mesh(r.mesh, qo);
+    EXPECT_TRUE(q.valid);
+    EXPECT_GT(q.scaled_jacobian.min, 0.3);
+    EXPECT_NEAR(q.measure, enclosed(s), 1e-9 * enclosed(s));
+    if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
+  }
 }
