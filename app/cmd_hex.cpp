@@ -1,6 +1,7 @@
 // ila hex SURFACE -o OUT: all-hex mesh of the volume bounded by a closed all-quad surface (3-D
 // ILA: directional sweeps of prismatic and two-shell surfaces, else the general front of
-// inward layers + a mapped core; see README).
+// inward layers + a mapped core; see README), or inside a CAD solid (swept, or its boundary
+// meshed face by face first).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -496,7 +497,8 @@ Command add_hex(CLI::App& root, const Common& common) {
   c.sub
       ->add_option("INPUT", a->surface,
                    "Closed quad surface (.msh, .vtk, .vtu, .obj, .off), or a CAD / .geo solid "
-                   "extruded or revolved from a planar face (.geo, .step, .iges, .brep)")
+                   "(.geo, .step, .iges, .brep): swept when it is an extrusion or a revolution, "
+                   "else its boundary meshed face by face")
       ->required();
   c.sub->add_option("-o,--output", a->out, "Output hex mesh (.msh, .vtu, .vtk, .inp)")->required();
   auto* size = c.sub->add_option(
