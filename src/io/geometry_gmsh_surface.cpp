@@ -174,14 +174,7 @@ void match_intervals(const std::vector<int>& faces) {
 }
 
 CadSurface read_surface_in_session(const std::string& path, const SizingForBox& sizing) {
-  gmsh::open(path);
-  if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + without_path(e, path));
-  gmsh::vectorpair volumes;
-  gmsh::model::getEntities(volumes, 3);
-  if (volumes.empty())
-    throw InputError(path +
-                     ": has no volume; ila hex needs a solid (or the closed quad surface of one)");
+  const gmsh::vectorpair volumes = open_volumes(path);
   if (volumes.size() > 1)
     throw InputError(
         fmt::format("{}: has {}; a solid that is no sweep is meshed one volume at a time", path,

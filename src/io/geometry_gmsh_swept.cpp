@@ -115,6 +115,18 @@ Vec3 unit(Vec3 v) {
   return (1.0 / norm(v)) * v;
 }
 
+gmsh::vectorpair open_volumes(const std::string& path) {
+  gmsh::open(path);
+  if (const std::string e = sdk::Session::first_error(); !e.empty())
+    throw InputError(path + ": " + sdk::without_path(e, path));
+  gmsh::vectorpair volumes;
+  gmsh::model::getEntities(volumes, 3);
+  if (volumes.empty())
+    throw InputError(path +
+                     ": has no volume; ila hex needs a solid (or the closed quad surface of one)");
+  return volumes;
+}
+
 }  // namespace solid
 
 namespace {
@@ -662,14 +674,7 @@ std::vector<SweptSolid> extruded_volumes(const std::string& path, const SizeFunc
 }
 
 std::vector<SweptSolid> read_swept_in_session(const std::string& path, const SizeFunction3& size) {
-  gmsh::open(path);
-  if (const std::string e = Session::first_error(); !e.empty())
-    throw InputError(path + ": " + without_path(e, path));
-  gmsh::vectorpair volumes;
-  gmsh::model::getEntities(volumes, 3);
-  if (volumes.empty())
-    throw InputError(path +
-                     ": has no volume; ila hex needs a solid (or the closed quad surface of one)");
+  const gmsh::vectorpair volumes = open_volumes(path);
   if (volumes.size() > 1) return extruded_volumes(path, size, volumes);
   const int volume = volumes[0].second;
   std::string why;

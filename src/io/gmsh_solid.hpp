@@ -38,6 +38,9 @@ struct FaceInfo {
 FaceInfo face_info(int f, double tol);
 /// Unit vector.
 Vec3 unit(Vec3 v);
+/// Open `path` in the session and return its volumes; a file Gmsh cannot read or one without a
+/// volume throws InputError naming it.
+gmsh::vectorpair open_volumes(const std::string& path);
 
 /// A solid of full revolution (a ring: flanges, grooved tubes, tori) with its profile as the cap,
 /// or nothing and `why` (geometry_gmsh_ring.cpp).
