@@ -17,6 +17,9 @@
 set -uo pipefail
 : "${ILA:?ILA must name the ila binary}" "${MESHCHECK:?}" "${ILA_TMP:?}"
 PY=${PYTHON:-/usr/bin/python3}
+# The one-line messages are checked line by line: under ASan, LeakSanitizer would add its table
+# of suppressed one-time allocations of Gmsh to a run that meshed with it.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-print_suppressions=0}
 src=${ILA_SRC:-$(cd "$(dirname "$0")/../.." && pwd)}
 rm -rf "$ILA_TMP"
 mkdir -p "$ILA_TMP"
