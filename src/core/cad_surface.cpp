@@ -1,6 +1,7 @@
-// The quad surface of a CAD solid that is no sweep: Gmsh's split quads on its curved faces, 2-D
-// ILA on its planar faces (the issue's "ILA 2-D on planar faces; Gmsh recombination
-// elsewhere"), for the general route of `ila hex`.
+// The quad surface of a CAD solid that is no sweep: Gmsh's split quads on its curved faces, and
+// on its planar faces ours (the issue's "ILA 2-D on planar faces; Gmsh recombination
+// elsewhere"): mapped where a face has four sides whose opposite sides match, else 2-D ILA. For
+// the general route of `ila hex`.
 #include <fmt/format.h>
 
 #include <algorithm>
