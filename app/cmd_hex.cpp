@@ -48,7 +48,7 @@ struct HexArgs {
 /// What the CAD route did before the hex meshing (reported).
 struct CadInput {
   std::vector<SweptSolid> solids;  ///< the sweeps found in the file (one per volume)
-  std::size_t cap_quads = 0;       ///< quads of the source cap's 2-D mesh
+  std::size_t cap_quads = 0;       ///< quads of the source cap's 2-D mesh (general: the surface's)
   double cap_min_sj = 0;           ///< its minimum scaled Jacobian
   std::size_t cap_segments = 0;    ///< boundary segments of the cap
   int layers = 0;                  ///< quads along the sweep on the sides
@@ -133,6 +133,40 @@ FieldsConfig hex_fields_config(const HexArgs& a) {
     cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
   }
   return cfg;
+}
+
+/// CAD input: refuse size rules (they name surfaces of a quad mesh), for either CAD route.
+void refuse_size_rules(const HexArgs& a, const FieldsConfig& cfg) {
+  if (cfg.size.kind == FieldSpec::Kind::Rules)
+    throw InputError(a.fields +
+                     ": size rules refer to surfaces of a quad mesh; for a CAD solid give the "
+                     "size as a constant or an expression (or mesh its surface first)");
+}
+
+/// CAD input: the size field in space over `box` (the size of `cfg` alone), its errors naming
+/// where the size came from (--size-expr or the fields file).
+Fields cad_size_field(const HexArgs& a, const FieldsConfig& cfg, const Box& box) {
+  FieldsConfig only_size;
+  only_size.size = cfg.size;
+  only_size.grid_cells = cfg.grid_cells;
+  try {
+    return Fields::build(only_size, box, 3, {}, 1.0);
+  } catch (const InputError& e) {
+    const std::string from =
+        !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
+    throw InputError(from + ": " + e.what());
+  }
+}
+
+/// CAD input: the 2-D fields of a planar domain whose point (x, y) is origin + x e1 + y e2 in
+/// space: the size field `f3` seen through that plane (sampled on `cells` cells), the rest as
+/// `cfg2` says, rules on the domain's curve tags.
+Fields plane_fields(const Fields& f3, const FieldsConfig& cfg2, int cells, const Domain2D& d,
+                    Vec3 origin, Vec3 e1, Vec3 e2) {
+  const Box box2 = bounding_box(d);
+  const GridField g = GridField::sample(
+      box2, cells, 2, [&](Vec3 q) { return f3.size(origin + q.x * e1 + q.y * e2); });
+  return Fields::build(cfg2, box2, 2, rule_geometry(d), g);
 }
 
 /// The fields of a run: --fields, then --size / --size-expr on top; an unset size is the
@@ -288,10 +322,6 @@ std::vector<Mesh> axis_surfaces(const HexArgs& a, const SweptSolid& solid, const
 /// volume, each what mesh_hex fills.
 std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput& cad) {
   const FieldsConfig cfg = hex_fields_config(a);
-  if (cfg.size.kind == FieldSpec::Kind::Rules)
-    throw InputError(a.fields +
-                     ": size rules refer to surfaces of a quad mesh; for a CAD solid give the "
-                     "size as a constant or an expression (or mesh its surface first)");
   std::optional<Fields> f3;
   SizeFunction3 size3;
   if (cfg.size.kind != FieldSpec::Kind::Unset) {
@@ -302,16 +332,7 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
       corners.nodes.push_back(b.lo);
       corners.nodes.push_back(b.hi);
     }
-    FieldsConfig only_size;
-    only_size.size = cfg.size;
-    only_size.grid_cells = cfg.grid_cells;
-    try {
-      f3 = Fields::build(only_size, mesh_box(corners), 3, {}, 1.0);
-    } catch (const InputError& e) {
-      const std::string from =
-          !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
-      throw InputError(from + ": " + e.what());
-    }
+    f3 = cad_size_field(a, cfg, mesh_box(corners));
     size3 = [&f3](Vec3 p) { return f3->size(p); };
   }
   cad.solids = read_swept_solids(a.surface, size3);
@@ -331,11 +352,7 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   Fields f2;
   try {
     if (f3) {
-      const Box box2 = bounding_box(all);
-      const GridField g = GridField::sample(box2, cfg.grid_cells, 2, [&](Vec3 q) {
-        return f3->size(solid.origin + q.x * solid.e1 + q.y * solid.e2);
-      });
-      f2 = Fields::build(cfg2, box2, 2, rule_geometry(all), g);
+      f2 = plane_fields(*f3, cfg2, cfg.grid_cells, all, solid.origin, solid.e1, solid.e2);
     } else {
       f2 = Fields::from_boundary(all, cfg2);
     }
@@ -431,16 +448,7 @@ std::vector<Mesh> general_cad_surface(const HexArgs& a, const Common& common, Ca
   SizingForBox sizing;
   if (cfg.size.kind != FieldSpec::Kind::Unset)
     sizing = [&](Vec3 lo, Vec3 hi) -> SizeFunction3 {
-      FieldsConfig only_size;
-      only_size.size = cfg.size;
-      only_size.grid_cells = cfg.grid_cells;
-      try {
-        f3 = Fields::build(only_size, Box{lo, hi}, 3, {}, 1.0);
-      } catch (const InputError& e) {
-        const std::string from =
-            !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
-        throw InputError(from + ": " + e.what());
-      }
+      f3 = cad_size_field(a, cfg, Box{lo, hi});
       return [&f3](Vec3 p) { return f3->size(p); };
     };
   const CadSurface cs = read_cad_surface(a.surface, sizing);
@@ -449,12 +457,8 @@ std::vector<Mesh> general_cad_surface(const HexArgs& a, const Common& common, Ca
   FieldsConfig cfg2;
   cfg2.grid_cells = cfg.grid_cells;
   auto face_fields = [&](const CadPlanarFace& pf) {
-    if (!f3) return Fields::from_boundary(pf.boundary, cfg2);
-    const Box box2 = bounding_box(pf.boundary);
-    const GridField g = GridField::sample(box2, cfg.grid_cells, 2, [&](Vec3 q) {
-      return f3->size(pf.origin + q.x * pf.e1 + q.y * pf.e2);
-    });
-    return Fields::build(cfg2, box2, 2, rule_geometry(pf.boundary), g);
+    return f3 ? plane_fields(*f3, cfg2, cfg.grid_cells, pf.boundary, pf.origin, pf.e1, pf.e2)
+              : Fields::from_boundary(pf.boundary, cfg2);
   };
   QuadOptions qo;
   qo.threads = common.threads;
@@ -535,6 +539,7 @@ Command add_hex(CLI::App& root, const Common& common) {
     std::vector<Mesh> surfaces;  // one per volume (CAD: one per swept volume)
     if (is_cad_file(a->surface)) {
       cad.emplace();
+      refuse_size_rules(*a, hex_fields_config(*a));
       try {
         surfaces = cad_surfaces(*a, common, *cad);
       } catch (const InputError& sweep) {

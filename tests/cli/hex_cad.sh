@@ -416,6 +416,20 @@ for entry in "${BAD[@]}"; do
   fi
 done
 
+# Size rules name surfaces of a quad mesh: refused for CAD input on either route (a sweep or
+# not), exit 2, one line.
+echo '{"size": {"base": 1.0, "rules": [{"curve": 1, "value": 0.3, "distance": 1.0}]}}' >rules.json
+for file in grooved.geo box-and-cylinder.geo; do
+  "$ILA" hex "$file" -o bad.msh --fields rules.json >bad.txt 2>&1
+  rc=$?
+  if [ "$rc" != 2 ] || [ "$(wc -l <bad.txt)" != 1 ] ||
+    ! grep -q "^ila: error: rules.json: size rules refer to surfaces of a quad mesh" bad.txt; then
+    echo "FAIL $file --fields rules.json: want exit 2 and the rules refusal, got exit $rc:"
+    cat bad.txt
+    fail=1
+  fi
+done
+
 # The general route to the end (--allow-boundary-change): a bracket (an L of two boxes, a hole
 # through each leg, across each other) is no sweep. Its boundary is meshed face by face (its 8
 # planar faces mapped where they have four sides, else by 2-D ILA; Gmsh's quads on the 2 holes), checked closed and even by
