@@ -1,7 +1,7 @@
 // ila hex SURFACE -o OUT: all-hex mesh of the volume bounded by a closed all-quad surface (3-D
 // ILA: directional sweeps of prismatic and two-shell surfaces, else the general front of
 // inward layers + a mapped core; see README), or inside a CAD solid (swept, or its boundary
-// meshed face by face first).
+// meshed face by face first: cmd_hex_cad.cpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include <set>
 
 #include "commands.hpp"
+#include "hex_cad.hpp"
 #include "ila/error.hpp"
 #include "ila/fields.hpp"
 #include "ila/hex.hpp"
@@ -27,42 +28,6 @@
 
 namespace ila::app {
 namespace {
-
-/// Options of `ila hex`.
-struct HexArgs {
-  std::string surface;         ///< input closed quad surface
-  std::string out;             ///< output hex mesh
-  std::optional<double> size;  ///< --size H
-  std::string size_expr;       ///< --size-expr EXPR (size as an expression in x, y, z)
-  std::string fields;          ///< --fields FILE (size / aspect / priority fields, JSON)
-  std::string report;          ///< --report FILE (JSON)
-  std::string trace;           ///< --trace FILE (JSON lines)
-  std::string dump;            ///< --dump-on-failure DIR
-  bool allow_change = false;   ///< --allow-boundary-change
-  int smooth = 0;              ///< --smooth N
-  int inward_layers = 2;       ///< --inward-layers N (general front)
-  bool validate = false;       ///< --validate: replay every hex against the front (debug)
-  std::string write_surface;   ///< --write-surface FILE: the quad surface made from CAD input
-};
-
-/// What the CAD route did before the hex meshing (reported).
-struct CadInput {
-  std::vector<SweptSolid> solids;  ///< the sweeps found in the file (one per volume)
-  std::size_t cap_quads = 0;       ///< quads of the source cap's 2-D mesh (general: the surface's)
-  double cap_min_sj = 0;           ///< its minimum scaled Jacobian
-  std::size_t cap_segments = 0;    ///< boundary segments of the cap
-  int layers = 0;                  ///< quads along the sweep on the sides
-  double largest_step = 0;  ///< largest gap between successive levels (fraction of the sweep)
-  double axis_core = 0;     ///< a solid of revolution: radius of its core about the axis (0: none)
-  std::vector<Mesh> cores;  ///< its cores' hexes (built, not filled: axis_core_mesh)
-  std::size_t disk_quads = 0;  ///< quads of the core's disk
-  /// A solid that is no sweep: its boundary meshed face by face (read_cad_surface), and
-  /// `solids` holds one entry with only its identity (volume tag, faces, names, groups, volume).
-  bool general = false;
-  std::string not_swept;   ///< why the sweep readers refused it
-  CadRemesh remesh;        ///< what 2-D ILA did on its planar faces
-  double surface_min = 0;  ///< minimum scaled Jacobian of its surface quads
-};
 
 /// Refuse an output that cannot hold hexes or whose folder does not exist, before meshing.
 void check_volume_output(const std::string& out) {
@@ -95,17 +60,6 @@ double mean_edge(const Mesh& m) {
   return n && sum > 0 ? sum / double(n) : 1.0;
 }
 
-/// Bounding box of the nodes (the background grid of the size field).
-Box mesh_box(const Mesh& m) {
-  Box b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
-  for (const Vec3& p : m.nodes) {
-    b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y), std::min(b.lo.z, p.z)};
-    b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y), std::max(b.hi.z, p.z)};
-  }
-  if (m.nodes.empty()) b = {{0, 0, 0}, {1, 1, 1}};
-  return b;
-}
-
 /// Rules of a --fields file refer to surface tags: each tag's quads as closed polylines.
 RuleGeometry surface_rules(const Mesh& m) {
   std::map<int, RuleGeometry::Entity> by_tag;
@@ -120,53 +74,6 @@ RuleGeometry surface_rules(const Mesh& m) {
   RuleGeometry g;
   for (auto& [tag, e] : by_tag) g.entities.push_back(std::move(e));
   return g;
-}
-
-/// Fields config from --fields, then --size / --size-expr on top (the flags override the file).
-FieldsConfig hex_fields_config(const HexArgs& a) {
-  FieldsConfig cfg;
-  if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
-  if (a.size)
-    cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
-  else if (!a.size_expr.empty()) {
-    validate_expression(a.size_expr, "--size-expr");
-    cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
-  }
-  return cfg;
-}
-
-/// CAD input: refuse size rules (they name surfaces of a quad mesh), for either CAD route.
-void refuse_size_rules(const HexArgs& a, const FieldsConfig& cfg) {
-  if (cfg.size.kind == FieldSpec::Kind::Rules)
-    throw InputError(a.fields +
-                     ": size rules refer to surfaces of a quad mesh; for a CAD solid give the "
-                     "size as a constant or an expression (or mesh its surface first)");
-}
-
-/// CAD input: the size field in space over `box` (the size of `cfg` alone), its errors naming
-/// where the size came from (--size-expr or the fields file).
-Fields cad_size_field(const HexArgs& a, const FieldsConfig& cfg, const Box& box) {
-  FieldsConfig only_size;
-  only_size.size = cfg.size;
-  only_size.grid_cells = cfg.grid_cells;
-  try {
-    return Fields::build(only_size, box, 3, {}, 1.0);
-  } catch (const InputError& e) {
-    const std::string from =
-        !a.size_expr.empty() ? "--size-expr \"" + a.size_expr + "\"" : a.fields;
-    throw InputError(from + ": " + e.what());
-  }
-}
-
-/// CAD input: the 2-D fields of a planar domain whose point (x, y) is origin + x e1 + y e2 in
-/// space: the size field `f3` seen through that plane (sampled on `cells` cells), the rest as
-/// `cfg2` says, rules on the domain's curve tags.
-Fields plane_fields(const Fields& f3, const FieldsConfig& cfg2, int cells, const Domain2D& d,
-                    Vec3 origin, Vec3 e1, Vec3 e2) {
-  const Box box2 = bounding_box(d);
-  const GridField g = GridField::sample(
-      box2, cells, 2, [&](Vec3 q) { return f3.size(origin + q.x * e1 + q.y * e2); });
-  return Fields::build(cfg2, box2, 2, rule_geometry(d), g);
 }
 
 /// The fields of a run: --fields, then --size / --size-expr on top; an unset size is the
@@ -186,25 +93,37 @@ Fields hex_fields(const HexArgs& a, const Mesh& surface) {
   }
 }
 
-/// Bounding box of a swept solid: its cap's boundary points in space along the sweep (a
-/// revolution's arcs bulge between the caps: 16 stations).
-Box swept_box(const SweptSolid& p) {
-  Mesh pts;
-  const int stations = p.revolution ? 16 : 1;
-  for (const BoundaryLoop& l : p.cap.loops)
-    for (const Vec2 q : l.points) {
-      const Vec3 x = p.origin + q.x * p.e1 + q.y * p.e2;
-      for (int k = 0; k <= stations; ++k)
-        pts.nodes.push_back(swept_point(p, x, double(k) / stations));
-    }
-  return mesh_box(pts);
+}  // namespace
+
+/// Bounding box of the nodes (the background grid of the size field).
+Box mesh_box(const Mesh& m) {
+  Box b{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}};
+  for (const Vec3& p : m.nodes) {
+    b.lo = {std::min(b.lo.x, p.x), std::min(b.lo.y, p.y), std::min(b.lo.z, p.z)};
+    b.hi = {std::max(b.hi.x, p.x), std::max(b.hi.y, p.y), std::max(b.hi.z, p.z)};
+  }
+  if (m.nodes.empty()) b = {{0, 0, 0}, {1, 1, 1}};
+  return b;
+}
+
+/// Fields config from --fields, then --size / --size-expr on top (the flags override the file).
+FieldsConfig hex_fields_config(const HexArgs& a) {
+  FieldsConfig cfg;
+  if (!a.fields.empty()) cfg = parse_fields_json(read_text(a.fields), a.fields);
+  if (a.size)
+    cfg.size = {FieldSpec::Kind::Constant, *a.size, {}, {}};
+  else if (!a.size_expr.empty()) {
+    validate_expression(a.size_expr, "--size-expr");
+    cfg.size = {FieldSpec::Kind::Expression, 0, a.size_expr, {}};
+  }
+  return cfg;
 }
 
 /// Nodes, quads and hexes of several meshes in one: nodes at equal coordinates (within 1e-9 of
 /// the model's size) are one. A quad met twice (an
 /// interface between volumes, once from each side) is kept once, as met first, or, with
 /// `drop_shared` (the closed surface of the whole), not at all.
-Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared = false) {
+Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared) {
   Mesh out;
   out.kind = parts.empty() ? MeshKind::Surface : parts[0].kind;
   // Nodes within 1e-9 of the model's size are one: stacked layers place their shared cap from
@@ -262,237 +181,6 @@ Mesh join_meshes(const std::vector<Mesh>& parts, bool drop_shared = false) {
   }
   return out;
 }
-
-/// Largest gap between successive sweep levels (fractions of the sweep).
-double largest_step(const std::vector<double>& levels) {
-  double step = 0;
-  for (std::size_t k = 0; k + 1 < levels.size(); ++k)
-    step = std::max(step, levels[k + 1] - levels[k]);
-  return step;
-}
-
-/// A solid of revolution whose profile runs along the axis (a shaft, a sphere, a cone): the core
-/// about the axis and the ring around it (core/axis_core.cpp), two closed surfaces sharing the
-/// cylinder of the cut, each what mesh_hex fills by a sweep; joined after.
-std::vector<Mesh> axis_surfaces(const HexArgs& a, const SweptSolid& solid, const Fields& f2,
-                                bool sized, const FieldsConfig& cfg2, const QuadOptions& qo,
-                                const SizeFunction3& size3, CadInput& cad) {
-  AxisSweep sw;
-  try {
-    sw = axis_sweep_surfaces(
-        solid, size3,
-        [&](const Domain2D& d, bool disk) {
-          return sized && !disk ? f2 : Fields::from_boundary(d, cfg2);
-        },
-        qo);
-  } catch (const MeshingError& e) {
-    throw MeshingError(fmt::format("{}: solid of revolution: {}", a.surface, e.what()));
-  }
-  if (a.smooth > 0) smooth_quads(sw.ring_profile, a.smooth);
-  QualityOptions q2;
-  q2.file = a.surface;
-  cad.cap_min_sj = std::min(check_mesh(sw.ring_profile, q2).scaled_jacobian.min,
-                            check_mesh(sw.disk, q2).scaled_jacobian.min);
-  cad.cap_quads = sw.ring_profile.quads.size();
-  cad.cap_segments = sw.cut.outer.segment_count();
-  cad.layers = int(sw.levels.size()) - 1;
-  cad.largest_step = largest_step(sw.levels);
-  cad.axis_core = sw.cut.r0;
-  cad.disk_quads = sw.disk.quads.size();
-  std::vector<Mesh> surfaces;
-  for (const AxisCore& c : sw.cut.cores) {
-    cad.cores.push_back(axis_core_mesh(sw.disk, c, solid, sw.levels));
-    Mesh core_surface = cad.cores.back();
-    core_surface.kind = MeshKind::Surface;
-    core_surface.hexes.clear();
-    core_surface.hex_tags.clear();
-    surfaces.push_back(std::move(core_surface));
-  }
-  surfaces.push_back(swept_surface(sw.ring_profile, solid, sw.levels));
-  const SweptSolid all = solid;  // `solid` is cad.solids[0]
-  cad.solids.assign(surfaces.size(), all);
-  return surfaces;
-}
-
-/// The CAD route of `ila hex`: solids that are extrusions or revolutions of a planar face (or
-/// several volumes extruded from one planar section). The source caps are meshed with 2-D ILA in
-/// their plane (sizes from --size / --size-expr / --fields sampled in space through the plane
-/// frame, or the file's own sizes; several caps face by face, joined along shared curves), swept
-/// through graded levels into closed quad surfaces whose quads carry the CAD face tags: one per
-/// volume, each what mesh_hex fills.
-std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput& cad) {
-  const FieldsConfig cfg = hex_fields_config(a);
-  std::optional<Fields> f3;
-  SizeFunction3 size3;
-  if (cfg.size.kind != FieldSpec::Kind::Unset) {
-    // The box of the size field comes from a first read at the file's own sizes.
-    Mesh corners;
-    for (const SweptSolid& probe : read_swept_solids(a.surface, {})) {
-      const Box b = swept_box(probe);
-      corners.nodes.push_back(b.lo);
-      corners.nodes.push_back(b.hi);
-    }
-    f3 = cad_size_field(a, cfg, mesh_box(corners));
-    size3 = [&f3](Vec3 p) { return f3->size(p); };
-  }
-  cad.solids = read_swept_solids(a.surface, size3);
-  const SweptSolid& solid = cad.solids[0];
-  // All caps' loops in one domain: the fields' geometry (one cap: that cap).
-  // Stacked volumes (layers of one section) all take the first one's cap.
-  const bool stacked = solid.stacked;
-  Domain2D all = solid.cap;
-  for (std::size_t i = 1; i < cad.solids.size() && !stacked; ++i)
-    all.loops.insert(all.loops.end(), cad.solids[i].cap.loops.begin(),
-                     cad.solids[i].cap.loops.end());
-  // The cap's 2-D fields: the size in space seen through the plane frame (or, unset, the
-  // boundary-interpolated default of `ila quad`); aspect and priority as given, in the cap's
-  // plane coordinates, rules on its curve tags.
-  FieldsConfig cfg2 = cfg;
-  cfg2.size = {};
-  Fields f2;
-  try {
-    if (f3) {
-      f2 = plane_fields(*f3, cfg2, cfg.grid_cells, all, solid.origin, solid.e1, solid.e2);
-    } else {
-      f2 = Fields::from_boundary(all, cfg2);
-    }
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    if (!a.fields.empty() && msg.rfind(a.fields, 0) != 0) throw InputError(a.fields + ": " + msg);
-    throw;
-  }
-  QuadOptions qo;
-  qo.threads = common.threads;
-  // The file's own sizes: small holes of the cap may be graded (QuadOptions::boundary_fields).
-  if (!f3)
-    qo.boundary_fields = [&cfg2](const Domain2D& d) { return Fields::from_boundary(d, cfg2); };
-  if (solid.axis_curve != 0) {
-    // (axis_surfaces replaces cad.solids: `solid` is not used after it.)
-    std::vector<Mesh> surfaces = axis_surfaces(a, solid, f2, bool(f3), cfg2, qo, size3, cad);
-    if (!a.write_surface.empty()) {
-      Mesh grouped = join_meshes(surfaces, true);
-      apply_physical_groups(grouped, cad.solids[0].groups);
-      write_mesh(grouped, a.write_surface);
-    }
-    return surfaces;
-  }
-  QuadResult cap;
-  try {
-    if (cad.solids.size() == 1 || stacked) {
-      cap = mesh_quad(solid.cap, f2, qo);
-    } else {
-      std::vector<Domain2D> caps;
-      std::vector<int> tags;
-      for (const SweptSolid& s : cad.solids) {
-        caps.push_back(s.cap);
-        tags.push_back(s.source_tag);
-      }
-      cap = mesh_quad_faces(caps, tags, f2, qo);
-    }
-  } catch (const MeshingError& e) {
-    throw MeshingError(fmt::format("{}: the 2-D mesh of the cap (face {}) failed: {}", a.surface,
-                                   solid.source_tag, e.what()));
-  }
-  if (a.smooth > 0) smooth_quads(cap.mesh, a.smooth);
-  QualityOptions q2;
-  q2.file = a.surface;
-  cad.cap_min_sj = check_mesh(cap.mesh, q2).scaled_jacobian.min;
-  cad.cap_quads = cap.mesh.quads.size();
-  cad.cap_segments = all.segment_count();
-  double mean_seg = 0;
-  for (const BoundaryLoop& l : all.loops)
-    for (std::size_t i = 0; i < l.points.size(); ++i)
-      mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
-  mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
-  const std::vector<double> levels = sweep_levels(solid, size3, mean_seg);
-  cad.layers = int(levels.size()) - 1;
-  cad.largest_step = largest_step(levels);
-  std::vector<Mesh> surfaces;
-  for (const SweptSolid& s : cad.solids) {
-    if (cad.solids.size() == 1) {
-      surfaces.push_back(swept_surface(cap.mesh, s, levels));
-      break;
-    }
-    if (stacked) {  // each layer through its own levels
-      const std::vector<double> mine = sweep_levels(s, size3, mean_seg);
-      if (&s != &solid) cad.layers += int(mine.size()) - 1;
-      surfaces.push_back(swept_surface(cap.mesh, s, mine));
-      continue;
-    }
-    Mesh mine = cap.mesh;  // this volume's cap quads (the boundary and interface segments stay)
-    mine.quads.clear();
-    mine.quad_tags.clear();
-    for (std::size_t q = 0; q < cap.mesh.quads.size(); ++q)
-      if (cap.mesh.quad_tags[q] == s.source_tag) {
-        mine.quads.push_back(cap.mesh.quads[q]);
-        mine.quad_tags.push_back(s.source_tag);
-      }
-    surfaces.push_back(swept_surface(mine, s, levels));
-  }
-  if (!a.write_surface.empty()) {
-    Mesh grouped = surfaces.size() == 1 ? surfaces[0] : join_meshes(surfaces, true);
-    apply_physical_groups(grouped, solid.groups);
-    write_mesh(grouped, a.write_surface);
-  }
-  return surfaces;
-}
-
-/// The general route of the CAD input: a solid that is no sweep has its boundary meshed face by
-/// face (Gmsh's recombined quads on curved faces, 2-D ILA on planar ones; core/cad_surface.cpp),
-/// and that closed quad surface goes to mesh_hex like any other. `why` is the sweep readers'
-/// refusal, reported.
-std::vector<Mesh> general_cad_surface(const HexArgs& a, const Common& common, CadInput& cad,
-                                      const std::string& why) {
-  const FieldsConfig cfg = hex_fields_config(a);
-  std::optional<Fields> f3;
-  SizingForBox sizing;
-  if (cfg.size.kind != FieldSpec::Kind::Unset)
-    sizing = [&](Vec3 lo, Vec3 hi) -> SizeFunction3 {
-      f3 = cad_size_field(a, cfg, Box{lo, hi});
-      return [&f3](Vec3 p) { return f3->size(p); };
-    };
-  const CadSurface cs = read_cad_surface(a.surface, sizing);
-  // The planar faces' 2-D fields: the size in space seen through each face's plane, or the
-  // boundary-interpolated default of `ila quad` (Gmsh's boundary sizes).
-  FieldsConfig cfg2;
-  cfg2.grid_cells = cfg.grid_cells;
-  auto face_fields = [&](const CadPlanarFace& pf) {
-    return f3 ? plane_fields(*f3, cfg2, cfg.grid_cells, pf.boundary, pf.origin, pf.e1, pf.e2)
-              : Fields::from_boundary(pf.boundary, cfg2);
-  };
-  QuadOptions qo;
-  qo.threads = common.threads;
-  // A surface that cannot bound hexes (a solid pinched at a point: not manifold) throws
-  // InputError, and the caller gives the sweep readers' reason.
-  Mesh surface;
-  try {
-    surface = cad_quad_surface(cs, face_fields, qo, &cad.remesh);
-  } catch (const MeshingError& e) {
-    throw MeshingError(fmt::format("{}: {}; so its boundary was meshed face by face, but {}",
-                                   a.surface, why, e.what()));
-  }
-  cad.general = true;
-  cad.not_swept = why;
-  SweptSolid identity;
-  identity.volume_tag = cs.volume_tag;
-  identity.faces = cs.faces;
-  identity.names = cs.names;
-  identity.groups = cs.groups;
-  identity.cad_volume = cs.cad_volume;
-  cad.solids = {identity};
-  QualityOptions q2;
-  q2.file = a.surface;
-  cad.surface_min = check_mesh(surface, q2).scaled_jacobian.min;
-  cad.cap_quads = surface.quads.size();
-  if (!a.write_surface.empty()) {
-    Mesh grouped = surface;
-    apply_physical_groups(grouped, cs.groups);
-    write_mesh(grouped, a.write_surface);
-  }
-  return {std::move(surface)};
-}
-
-}  // namespace
 
 Command add_hex(CLI::App& root, const Common& common) {
   auto a = std::make_shared<HexArgs>();
