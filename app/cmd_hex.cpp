@@ -416,6 +416,7 @@ Command add_hex(CLI::App& root, const Common& common) {
             {"planar_faces_mapped", cad->remesh.mapped_faces},
             {"planar_faces_gmsh", cad->remesh.kept_faces},
             {"curved_faces", cad->remesh.curved_faces},
+            {"spheres_projected", cad->remesh.projected_spheres},
             {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
       } else if (cad) {
         const SweptSolid& p = cad->solids[0];
@@ -451,13 +452,14 @@ Command add_hex(CLI::App& root, const Common& common) {
       if (cad && cad->general)
         std::printf(
             "  CAD solid: no sweep (%zu faces); its boundary meshed face by face: %zu quads (%zu "
-            "planar faces mapped, %zu by 2-D ILA, %zu curved faces by Gmsh%s), min scaled "
+            "planar faces mapped, %zu by 2-D ILA, %zu curved faces by Gmsh%s%s), min scaled "
             "Jacobian %.3f\n",
             cad->solids[0].faces, cad->cap_quads, cad->remesh.mapped_faces,
             cad->remesh.ila_faces - cad->remesh.mapped_faces, cad->remesh.curved_faces,
             cad->remesh.kept_faces
                 ? fmt::format(", {} planar kept Gmsh's", cad->remesh.kept_faces).c_str()
                 : "",
+            cad->remesh.projected_spheres ? ", the sphere projected from the other shell" : "",
             cad->surface_min);
       else if (cad && cad->axis_core > 0)
         std::printf(

@@ -125,13 +125,17 @@ struct CadRemesh {
   std::size_t mapped_faces = 0;  ///< of those, faces of four matching sides mapped (TFI)
   std::size_t kept_faces = 0;    ///< planar faces that kept Gmsh's quads (ILA failed, or parity)
   std::size_t curved_faces = 0;  ///< faces that are not planar (Gmsh's quads)
+  /// Spherical shells whose quads are the projection of the solid's other shell (an O-grid).
+  std::size_t projected_spheres = 0;
 };
 /// The closed quad surface of a CAD solid that is no sweep (read_cad_surface): Gmsh's quads on
 /// the curved faces and, on every planar face, a mesh of the same boundary (nodes kept): mapped
 /// (transfinite interpolation, structured) when the face has four sides with opposite sides of
 /// equal counts, else 2-D ILA under `fields(face)`. A face whose ILA mesh fails or does not keep
 /// its boundary keeps Gmsh's quads, as does one face whose change would make the total odd. The
-/// surface is made coherent and outward (prepare_hex_surface, silently). Deterministic.
+/// surface is made coherent and outward (prepare_hex_surface, silently). A spherical shell
+/// (CadSurface::spheres) of a solid of two shells gets the central projection of the other
+/// shell's quads onto it, when that shell is star-shaped about its centre. Deterministic.
 Mesh cad_quad_surface(const CadSurface& cad,
                       const std::function<Fields(const CadPlanarFace&)>& fields,
                       const QuadOptions& options, CadRemesh* stats = nullptr);

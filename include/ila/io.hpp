@@ -126,6 +126,14 @@ struct CadPlanarFace {
   std::vector<std::vector<Index>> loop_nodes;
 };
 
+/// A face of a CAD solid that is a whole sphere and the only face of its shell (a spherical
+/// cavity, or a ball's skin).
+struct CadSphere {
+  int tag = 0;        ///< CAD surface tag
+  Vec3 centre;        ///< centre of the sphere
+  double radius = 0;  ///< its radius
+};
+
 /// The boundary of a CAD solid meshed with quads face by face, for `ila hex` when the solid is
 /// no sweep: Gmsh's frontal-Delaunay triangles recombined and split into quads, so
 /// every face is all-quad and the total is even (3 per triangle, 4 per quad: a closed surface
@@ -134,6 +142,7 @@ struct CadPlanarFace {
 struct CadSurface {
   Mesh surface;                       ///< the closed quad surface, quads tagged by CAD face
   std::vector<CadPlanarFace> planar;  ///< its planar faces
+  std::vector<CadSphere> spheres;     ///< its shells of one spherical face
   int volume_tag = 0;                 ///< CAD tag of the solid
   std::size_t faces = 0;              ///< number of faces of the solid
   double cad_volume = 0;              ///< the kernel's volume of the solid (0: unknown)

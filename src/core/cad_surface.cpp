@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <utility>
@@ -139,6 +140,82 @@ std::optional<Mesh> mapped_face(const Domain2D& d) {
   return m;
 }
 
+/// Quads tagged by CAD face.
+using TaggedQuads = std::vector<std::pair<Quad, int>>;
+
+/// The spherical shell `sph` made again as the central projection of the solid's other shell
+/// onto the sphere: an O-grid's two shells of one grid (a box with a spherical cavity, a ball
+/// with a cavity), which the two-shell sweep fills keeping every quad. The new nodes are
+/// appended to `all`. False, and nothing changed, when the solid has more than two shells, the
+/// other shell crosses the sphere or is not star-shaped about its centre (every quad seen
+/// from the centre at more than 17 degrees from edge-on), or a projected quad would be poor
+/// (scaled Jacobian below 0.2 on the sphere).
+bool project_sphere(const CadSphere& sph, TaggedQuads& quads, std::vector<Vec3>& all) {
+  TaggedQuads other;
+  std::size_t on_sphere = 0;
+  for (const auto& tq : quads) {
+    if (tq.second == sph.tag)
+      ++on_sphere;
+    else
+      other.push_back(tq);
+  }
+  if (on_sphere == 0 || other.empty()) return false;
+  // The other quads must be one shell: connected through their nodes.
+  std::map<Index, Index> parent;
+  auto find = [&](Index v) {
+    while (parent.at(v) != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const auto& [q, tag] : other)
+    for (Index v : q) parent.emplace(v, v);
+  for (const auto& [q, tag] : other)
+    for (int i = 1; i < 4; ++i) parent[find(q[i])] = find(q[0]);
+  const Index root = find(other[0].first[0]);
+  for (const auto& [v, unused] : parent)
+    if (find(v) != root) return false;
+  // Entirely outside the sphere (it is the cavity) or entirely inside (it is the skin).
+  int side = 0;
+  for (const auto& [v, unused] : parent) {
+    const double d = norm(all[std::size_t(v)] - sph.centre);
+    const int s = d > sph.radius * (1 + 1e-6) ? 1 : d < sph.radius * (1 - 1e-6) ? -1 : 0;
+    if (s == 0 || (side != 0 && s != side)) return false;
+    side = s;
+  }
+  // Which way each quad turns as seen from the centre (the faces' orientations may still
+  // disagree here: prepare_hex_surface makes them coherent afterwards).
+  std::vector<double> facing;
+  for (const auto& [q, tag] : other) {
+    const Vec3 a = all[std::size_t(q[0])], b = all[std::size_t(q[1])], c = all[std::size_t(q[2])],
+               d = all[std::size_t(q[3])];
+    const Vec3 n = cross(c - a, d - b), r = 0.25 * (a + b + c + d) - sph.centre;
+    const double cos = dot(n, r) / (norm(n) * norm(r));
+    if (!(std::fabs(cos) > 0.3)) return false;
+    facing.push_back(cos > 0 ? 1.0 : -1.0);
+  }
+  std::map<Index, Index> image;  // node of the other shell -> its projection
+  std::vector<Vec3> added;
+  for (const auto& [v, unused] : parent) {
+    const Vec3 r = all[std::size_t(v)] - sph.centre;
+    image[v] = Index(all.size() + added.size());
+    added.push_back(sph.centre + (sph.radius / norm(r)) * r);
+  }
+  TaggedQuads made;
+  for (std::size_t k = 0; k < other.size(); ++k) {
+    const Quad& q = other[k].first;
+    // Reversed: the two shells of the solid face opposite ways.
+    const Quad p{image[q[0]], image[q[3]], image[q[2]], image[q[1]]};
+    QuadCorners x;
+    for (int i = 0; i < 4; ++i) x[std::size_t(i)] = added[std::size_t(p[i]) - all.size()];
+    const Vec3 centre = 0.25 * (x[0] + x[1] + x[2] + x[3]) - sph.centre;
+    if (!(quad_scaled_jacobian(x, -facing[k] * centre) >= 0.2)) return false;
+    made.emplace_back(p, sph.tag);
+  }
+  all.insert(all.end(), added.begin(), added.end());
+  quads = std::move(other);
+  quads.insert(quads.end(), made.begin(), made.end());
+  return true;
+}
+
 }  // namespace
 
 Mesh cad_quad_surface(const CadSurface& cad,
@@ -175,37 +252,52 @@ Mesh cad_quad_surface(const CadSurface& cad,
     if ((fm->quads.size() + gmsh_quads[pf.tag]) % 2 == 1) odd.push_back(pf.tag);
     ila.emplace(pf.tag, std::move(*fm));
   }
+  // Assemble: Gmsh's quads off the re-meshed faces, then each re-meshed face's quads with its
+  // new nodes appended to Gmsh's; the nodes no quad uses any more are dropped below.
+  std::vector<Vec3> all;
+  TaggedQuads quads;
+  auto assemble = [&] {
+    all = gm.nodes;
+    quads.clear();
+    for (std::size_t q = 0; q < gm.quads.size(); ++q)
+      if (!ila.count(gm.quad_tags[q])) quads.emplace_back(gm.quads[q], gm.quad_tags[q]);
+    for (const CadPlanarFace& pf : cad.planar) {
+      const auto it = ila.find(pf.tag);
+      if (it == ila.end()) continue;
+      const Index base = Index(all.size());
+      all.insert(all.end(), it->second.added.begin(), it->second.added.end());
+      for (Quad q : it->second.quads) {
+        for (Index& v : q)
+          if (v >= first_new) v = v - first_new + base;
+        quads.emplace_back(q, pf.tag);
+      }
+    }
+  };
+  assemble();
+  // A spherical shell projected from the other shell has as many quads as it: the total is
+  // even whatever the planar faces did.
+  bool projected = false;
+  for (const CadSphere& sph : cad.spheres)
+    if (!projected && project_sphere(sph, quads, all)) {
+      projected = true;
+      ++st.projected_spheres;
+      --st.curved_faces;
+    }
   // Gmsh's total is even; an odd number of parity changes would make it odd: the smallest such
   // face keeps Gmsh's quads.
-  if (odd.size() % 2 == 1) {
+  if (!projected && odd.size() % 2 == 1) {
     const int back = *std::min_element(odd.begin(), odd.end(), [&](int a, int b) {
       const std::size_t qa = ila.at(a).quads.size(), qb = ila.at(b).quads.size();
       return qa != qb ? qa < qb : a < b;
     });
     ila.erase(back);
     ++st.kept_faces;
+    assemble();
   }
   st.ila_faces = ila.size();
-  // Assemble: Gmsh's quads off the re-meshed faces, then each re-meshed face's quads with its
-  // new nodes appended to Gmsh's; the nodes no quad uses any more are dropped.
   Mesh out;
   out.kind = MeshKind::Surface;
   out.names = gm.names;
-  std::vector<Vec3> all = gm.nodes;
-  std::vector<std::pair<Quad, int>> quads;
-  for (std::size_t q = 0; q < gm.quads.size(); ++q)
-    if (!ila.count(gm.quad_tags[q])) quads.emplace_back(gm.quads[q], gm.quad_tags[q]);
-  for (const CadPlanarFace& pf : cad.planar) {
-    const auto it = ila.find(pf.tag);
-    if (it == ila.end()) continue;
-    const Index base = Index(all.size());
-    all.insert(all.end(), it->second.added.begin(), it->second.added.end());
-    for (Quad q : it->second.quads) {
-      for (Index& v : q)
-        if (v >= first_new) v = v - first_new + base;
-      quads.emplace_back(q, pf.tag);
-    }
-  }
   std::vector<Index> id(all.size(), kNone);
   for (auto& [q, tag] : quads)
     for (Index& v : q) {

@@ -333,7 +333,22 @@ SweepSearch find_two_shell_sweep(const Front& fr, int inner) {
     score[g] =
         norm(normalised(fr.centroid[g], bout) - p0) + 0.5 * (1 + dot(fr.normal[g], fr.normal[f0]));
   std::stable_sort(cand.begin(), cand.end(), [&](Index a, Index b) { return score[a] < score[b]; });
+  // Also the outer faces in the same direction from their shell's centre as the first inner face
+  // from its own: where one shell is the central projection of the other (a cube in a sphere),
+  // the box coordinates of the two disagree by up to a third near the cube's corners.
+  std::vector<Index> ray = plan.target;
+  {
+    const Vec3 cin = 0.5 * (bin.first + bin.second), cout = 0.5 * (bout.first + bout.second);
+    const Vec3 d0 = fr.centroid[f0] - cin;
+    for (Index g : ray) {
+      const Vec3 d = fr.centroid[g] - cout;
+      score[g] = -dot(d, d0) / (norm(d) * norm(d0) + 1e-300);
+    }
+    std::stable_sort(ray.begin(), ray.end(), [&](Index a, Index b) { return score[a] < score[b]; });
+  }
   cand.resize(std::min<std::size_t>(cand.size(), 16));
+  for (std::size_t k = 0; k < std::min<std::size_t>(ray.size(), 8); ++k)
+    if (std::find(cand.begin(), cand.end(), ray[k]) == cand.end()) cand.push_back(ray[k]);
   double best = INFINITY;
   for (Index g : cand)
     for (int r = 0; r < 4; ++r) {

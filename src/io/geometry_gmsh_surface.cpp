@@ -5,7 +5,9 @@
 // libilamesh_gmsh.so (see geometry_gmsh.cpp).
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 
@@ -126,11 +128,39 @@ bool logical_cube(const std::vector<int>& faces) {
   return true;
 }
 
-/// Interval matching of a logical cube (as Cubit's interval assignment for the map scheme): the
-/// curves fall into three families of four, each curve opposite another in a face (they share
-/// no end); every curve of a family takes the largest count of Gmsh's 1-D mesh in it, and every
-/// face is made transfinite and recombined, so the faces are structured grids that agree.
-void match_intervals(const std::vector<int>& faces) {
+/// The faces of a volume grouped into shells: faces joined through shared curves. A solid
+/// with cavities has one shell per boundary.
+std::vector<std::vector<int>> shells_of(const std::vector<int>& faces) {
+  std::map<int, std::size_t> face_of_curve;  // curve -> first face seen with it
+  std::vector<std::size_t> parent(faces.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (const int c : boundary_tags(2, faces[i])) {
+      const auto [it, fresh] = face_of_curve.emplace(c, i);
+      if (!fresh) parent[find(i)] = find(it->second);
+    }
+  std::map<std::size_t, std::vector<int>> by_root;
+  for (std::size_t i = 0; i < faces.size(); ++i) by_root[find(i)].push_back(faces[i]);
+  std::vector<std::vector<int>> out;
+  for (auto& [root, fs] : by_root) out.push_back(std::move(fs));
+  return out;
+}
+
+/// The three curve families of a logical cube: curves opposite each other in a face (sharing no
+/// end) are of one family.
+struct CurveFamilies {
+  std::map<int, int> of;             ///< curve -> its family's representative curve
+  std::map<int, std::size_t> count;  ///< family -> largest segment count of Gmsh's 1-D mesh
+  std::map<int, Vec3> direction;     ///< family -> unit mean direction of its curves
+  std::map<int, std::pair<Vec3, Vec3>> ends;  ///< curve -> its two end points
+};
+
+/// Gmsh's 1-D mesh must exist: the counts are read from it.
+CurveFamilies curve_families(const std::vector<int>& faces) {
   std::map<int, int> parent;
   auto find = [&](int c) {
     while (parent[c] != c) c = parent[c] = parent[parent[c]];
@@ -153,24 +183,131 @@ void match_intervals(const std::vector<int>& faces) {
       for (std::size_t j = i + 1; j < cs.size(); ++j)
         if (!share(cs[i], cs[j])) parent[find(cs[i])] = find(cs[j]);
   }
-  std::map<int, std::size_t> count, family;
+  auto point = [](int tag) {
+    std::vector<double> xyz;
+    gmsh::model::getValue(0, tag, {}, xyz);
+    return Vec3{xyz[0], xyz[1], xyz[2]};
+  };
+  CurveFamilies out;
   for (const auto& [c, unused] : parent) {
+    const int f = find(c);
+    out.of[c] = f;
     std::vector<int> types;
     std::vector<std::vector<std::size_t>> elems, nodes;
     gmsh::model::mesh::getElements(types, elems, nodes, 1, c);
     std::size_t n = 0;
     for (std::size_t k = 0; k < types.size(); ++k)
       if (types[k] == 1) n += elems[k].size();
-    count[c] = std::max<std::size_t>(1, n);
-    family[find(c)] = std::max(family[find(c)], count[c]);
+    out.count[f] = std::max({out.count[f], n, std::size_t{1}});
+    out.ends[c] = {point(ends[c][0]), point(ends[c][1])};
+    Vec3 d = out.ends[c].second - out.ends[c].first;
+    if (norm(d) > 0) d = (1 / norm(d)) * d;
+    Vec3& sum = out.direction[f];
+    sum = sum + (dot(sum, d) < 0 ? -1.0 : 1.0) * d;  // opposite curves may run either way
   }
+  for (auto& [f, d] : out.direction)
+    if (norm(d) > 0) d = (1 / norm(d)) * d;
+  return out;
+}
+
+/// The step of Gmsh's 1-D mesh on the boundary curves of face f: their length over their
+/// segments (before the split into quads); 0 when they have none.
+double mesh_step(int f) {
+  double length = 0;
+  std::size_t segments = 0;
+  for (const int c : boundary_tags(2, f)) {
+    const std::vector<Vec3> s = sample_curve(c, 64);
+    for (std::size_t i = 1; i < s.size(); ++i) length += norm(s[i] - s[i - 1]);
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> elems, nodes;
+    gmsh::model::mesh::getElements(types, elems, nodes, 1, c);
+    for (std::size_t k = 0; k < types.size(); ++k)
+      if (types[k] == 1) segments += elems[k].size();
+  }
+  return segments > 0 ? length / double(segments) : 0;
+}
+
+/// Interval matching of logical cubes (as Cubit's interval assignment for the map scheme): the
+/// curves of each cube fall into three families of four, each curve opposite another in a face;
+/// every curve of a family takes the largest count of Gmsh's 1-D mesh in it, and every face is
+/// made transfinite and recombined, so the faces are structured grids that agree. When the
+/// solid has cavities that are logical cubes too (a box in a box), each cavity's families are
+/// paired with the outer cube's by direction and a pair takes the larger count: the shells are
+/// then the same grid, which the two-shell sweep fills.
+void match_intervals(const std::vector<std::vector<int>>& cubes,
+                     const std::vector<CadSphere>& spheres) {
+  std::vector<CurveFamilies> fam;
+  for (const std::vector<int>& faces : cubes) fam.push_back(curve_families(faces));
+  // A spherical shell gets the cube's grid projected from its centre (core/cad_surface.cpp):
+  // each curve's arc on the sphere must have the step Gmsh's 1-D mesh has there, or a ball's
+  // skin projected from a small cube would be as coarse as the cube.
+  for (const CadSphere& sph : spheres) {
+    const double step = mesh_step(sph.tag);
+    if (!(step > 0)) continue;
+    for (CurveFamilies& f : fam)
+      for (const auto& [c, e] : f.ends) {
+        const Vec3 a = e.first - sph.centre, b = e.second - sph.centre;
+        const double angle = std::atan2(norm(cross(a, b)), dot(a, b));
+        const double arc = sph.radius * angle;
+        std::size_t& n = f.count[f.of[c]];
+        n = std::max(n, std::size_t(std::ceil(arc / step - 1e-9)));
+      }
+  }
+  // A one-to-one pairing of each cube's families with the first cube's, by direction (|cos| >
+  // 0.7 each); a cube without one keeps its own counts.
+  std::vector<std::map<int, int>> pair(cubes.size());  // family of cube k -> family of cube 0
+  for (std::size_t k = 1; k < cubes.size(); ++k) {
+    std::set<int> used;
+    for (const auto& [f, d] : fam[k].direction) {
+      int best = -1;
+      double cos = 0.7;
+      for (const auto& [g, e] : fam[0].direction)
+        if (std::fabs(dot(d, e)) > cos) cos = std::fabs(dot(d, e)), best = g;
+      if (best < 0 || !used.insert(best).second) {
+        pair[k].clear();
+        break;
+      }
+      pair[k][f] = best;
+    }
+  }
+  for (std::size_t k = 1; k < cubes.size(); ++k)
+    for (const auto& [f, g] : pair[k]) fam[0].count[g] = std::max(fam[0].count[g], fam[k].count[f]);
+  for (std::size_t k = 1; k < cubes.size(); ++k)
+    for (const auto& [f, g] : pair[k]) fam[k].count[f] = fam[0].count[g];
   gmsh::model::mesh::clear();
-  for (const auto& [c, unused] : parent)
-    gmsh::model::mesh::setTransfiniteCurve(c, int(family[find(c)]) + 1);
-  for (const int f : faces) {
-    gmsh::model::mesh::setTransfiniteSurface(f);
-    gmsh::model::mesh::setRecombine(2, f);
+  for (std::size_t k = 0; k < cubes.size(); ++k) {
+    for (const auto& [c, f] : fam[k].of)
+      gmsh::model::mesh::setTransfiniteCurve(c, int(fam[k].count[f]) + 1);
+    for (const int f : cubes[k]) {
+      gmsh::model::mesh::setTransfiniteSurface(f);
+      gmsh::model::mesh::setRecombine(2, f);
+    }
   }
+}
+
+/// Face f as a whole sphere: its box a cube, and its boundary and parameter samples all within
+/// `tol` of the sphere of the box's centre and half side. (OpenCASCADE's sphere is one face with
+/// a seam and two degenerate poles.)
+std::optional<CadSphere> whole_sphere(int f, double tol) {
+  const auto [lo, hi] = entity_box(2, f);
+  const Vec3 d = hi - lo;
+  const double r = (d.x + d.y + d.z) / 6;
+  if (!(r > 0) || std::fabs(d.x - 2 * r) > 2 * tol || std::fabs(d.y - 2 * r) > 2 * tol ||
+      std::fabs(d.z - 2 * r) > 2 * tol)
+    return std::nullopt;
+  const Vec3 c = 0.5 * (lo + hi);
+  std::vector<Vec3> pts = face_samples(f);
+  for (const int k : boundary_tags(2, f)) {
+    const std::vector<Vec3> s = sample_curve(k);
+    pts.insert(pts.end(), s.begin(), s.end());
+  }
+  if (pts.size() < 8) return std::nullopt;
+  // The radius from the samples: the kernel's box is padded by its tolerance.
+  double mean = 0;
+  for (const Vec3& p : pts) mean += norm(p - c) / double(pts.size());
+  for (const Vec3& p : pts)
+    if (std::fabs(norm(p - c) - mean) > tol) return std::nullopt;
+  return CadSphere{f, c, mean};
 }
 
 CadSurface read_surface_in_session(const std::string& path, const SizingForBox& sizing) {
@@ -220,10 +357,20 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
   }
   // A solid of six faces of four curves each (a frustum, a warped block: a logical cube) gets
   // opposite curves of equal counts and structured faces, Gmsh's transfinite constraints set
-  // automatically; its surface is then what the general front fills with a mapped core.
-  if (logical_cube(faces)) {
+  // automatically; its surface is then what the general front fills with a mapped core. So does
+  // each shell of a solid that is a logical cube (a box with a box cavity, or with a spherical
+  // one), the cavities' counts matched to the outer shell's for the two-shell sweep.
+  const std::vector<std::vector<int>> shells = shells_of(faces);
+  const double tol = 1e-6 * norm(hi - lo) + 1e-9;
+  std::vector<CadSphere> spheres;  // shells of one spherical face
+  for (const std::vector<int>& shell : shells)
+    if (shell.size() == 1)
+      if (auto sphere = whole_sphere(shell[0], tol)) spheres.push_back(*sphere);
+  std::vector<std::vector<int>> cubes;
+  std::copy_if(shells.begin(), shells.end(), std::back_inserter(cubes), logical_cube);
+  if (!cubes.empty()) {
     gmsh::model::mesh::generate(1);
-    match_intervals(faces);
+    match_intervals(cubes, spheres);
   }
   gmsh::model::mesh::generate(2);
   if (const std::string e = Session::first_error(); !e.empty())
@@ -282,7 +429,6 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
             curve_of[{std::min(a->second, b->second), std::max(a->second, b->second)}] = c;
         }
   }
-  const double tol = 1e-6 * norm(hi - lo) + 1e-9;
   for (const int f : faces) {
     const FaceInfo fi = face_info(f, tol);
     if (!fi.planar) continue;
@@ -291,6 +437,7 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
       out.planar.push_back(std::move(*pf));
     }
   }
+  out.spheres = spheres;
   for (const int dim : {2, 3}) {
     for (const auto& [e, name] : physical_names(dim)) out.names.emplace(std::pair{dim, e}, name);
     for (const auto& [e, ptag] : physical_groups(dim)) out.groups[{dim, e}] = ptag;

@@ -501,33 +501,72 @@ Curve Loop(11) = {5, 6, 7, 8};
 ThruSections(1) = {10, 11};
 Delete{ Surface{1, 2}; }
 GEO
-# name | file | size | mapped planar faces | min scaled Jacobian | volume (0: the CAD's, 0.2 %)
+# Solids of two shells that are no sweep, each shell a logical cube or a whole sphere: the
+# cavity's curve counts are matched to the outer cube's family by family (paired by direction),
+# a sphere gets the other shell's grid projected from its centre (at the arc step of Gmsh's 1-D
+# mesh on it), and the two shells, now one grid, are filled by the two-shell sweep keeping every
+# quad (all of them exit 1 before: 384 quads on the inner shell against 1536 on the outer).
+cat >box-box-cavity.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 4, 4};
+Box(2) = {1, 1, 1, 2, 2, 2};
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
+cat >box-sphere-cavity.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 4, 4};
+Sphere(2) = {2, 2, 2, 1};
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
+cat >box-sphere-off-centre.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 5, 4, 3};
+Sphere(2) = {2, 1.6, 1.4, 0.9};
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
+cat >ball-box-cavity.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Sphere(1) = {0, 0, 0, 3};
+Box(2) = {-1, -1, -1, 2, 2, 2};
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
+# name | file | size | mapped planar faces | min scaled Jacobian | volume[:relative tolerance]
+# (0: the CAD's, default tolerance 0.2 %) | spheres projected | strategy's first word
 CUBES=(
-  "frustum|frustum.geo|0.2|6|0.81|2.3333333333333"
-  "twisted-block|twisted-block.geo|0.25|2|0.93|0"
+  "frustum|frustum.geo|0.2|6|0.81|2.3333333333333|0|directional"
+  "twisted-block|twisted-block.geo|0.25|2|0.93|0|0|-"
+  "box-box-cavity|box-box-cavity.geo|0.5|12|0.57|56|0|two-shell"
+  "box-sphere-cavity|box-sphere-cavity.geo|0.5|6|0.57|0|1|two-shell"
+  "box-sphere-off-centre|box-sphere-off-centre.geo|0.4|6|0.34|0|1|two-shell"
+  "ball-box-cavity|ball-box-cavity.geo|0.6|6|0.57|0:0.025|1|two-shell"
 )
 for entry in "${CUBES[@]}"; do
-  IFS='|' read -r name file size mapped min vol <<<"$entry"
+  IFS='|' read -r name file size mapped min vol spheres strategy <<<"$entry"
   if "$ILA" hex "$file" -o "$name.msh" --size "$size" --write-surface "$name-s.msh" \
     --report "$name.json" >"$name.txt" 2>&1 &&
     "$MESHCHECK" "$name.msh" --boundary "$name-s.msh" --json "$name.check.json" >/dev/null; then
-    NAME=$name MAPPED=$mapped MIN=$min VOL=$vol "$PY" - <<'PYEOF' ||
+    NAME=$name MAPPED=$mapped MIN=$min VOL=$vol SPHERES=$spheres STRATEGY=$strategy \
+      "$PY" - <<'PYEOF' ||
 import json, os
 name = os.environ["NAME"]
 r = json.load(open(f"{name}.json"))
 h = json.load(open(f"{name}.check.json"))
 c = r["cad"]
-want = float(os.environ["VOL"]) or c["cad_volume"]
-tol = 1e-9 if float(os.environ["VOL"]) else 2e-3
+vol, _, vol_tol = os.environ["VOL"].partition(":")
+want = float(vol) or c["cad_volume"]
+tol = float(vol_tol) if vol_tol else 1e-9 if float(vol) else 2e-3
 print(f"  {name}: {r['strategy']}; {r['hexes']} hexes, min {h['scaled_jacobian']['min']:.3f}, "
-      f"volume {h['volume']:.6g} (want {want:.6g}), {c['planar_faces_mapped']} faces mapped")
+      f"volume {h['volume']:.6g} (want {want:.6g}), {c['planar_faces_mapped']} faces mapped, "
+      f"{c['spheres_projected']} spheres projected")
 ok = (c["kind"] == "general" and c["planar_faces_mapped"] == int(os.environ["MAPPED"])
+      and c["spheres_projected"] == int(os.environ["SPHERES"])
+      and os.environ["STRATEGY"] in ("-", r["strategy"].split()[0])
       and h["valid"] and h["elements"] == r["hexes"] and r["boundary_changed_quads"] == 0
       and h["scaled_jacobian"]["min"] >= float(os.environ["MIN"])
       and abs(h["volume"] - want) <= tol * want)
 raise SystemExit(0 if ok else 1)
 PYEOF
-      { echo "FAIL $name: logical cube"; cat "$name.txt"; fail=1; }
+      { echo "FAIL $name: logical cube or two shells"; cat "$name.txt"; fail=1; }
   else
     echo "FAIL $name: exit $? or invalid"
     cat "$name.txt"
