@@ -15,6 +15,7 @@
 
 #include "front3d/front.hpp"
 #include "front3d/general.hpp"
+#include "front3d/grid_fill.hpp"
 #include "front3d/overlap.hpp"
 #include "front3d/patterns.hpp"
 #include "front3d/ring_sweep.hpp"
@@ -525,6 +526,81 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       break;
     }
     if (!done && ring && !ring->reason.empty()) why += "; " + ring->reason;
+    // Hexes made on the body by a fill other than the sweeps (every new node after acc's):
+    // checked, labelled with their patterns, traced and taken. False (and the body given up)
+    // when the result is not valid.
+    auto take = [&](const std::vector<Vec3>& nodes, const std::vector<Hex>& hexes,
+                    const std::vector<int>& hex_layer, const std::string& strategy, int layers,
+                    std::size_t optimised) {
+      HexResult attempt;
+      attempt.mesh.kind = MeshKind::Volume;
+      attempt.mesh.nodes = nodes;
+      attempt.mesh.quads = quads;
+      attempt.mesh.hexes = hexes;
+      attempt.mesh.hex_tags.assign(hexes.size(), 1);
+      attempt.mesh.normalise_tags();
+      const Index first_new = Index(acc.nodes.size());
+      if (o.smooth_iterations > 0)
+        res.stats.smoothed_nodes += smooth_hexes(attempt.mesh, first_new, o.smooth_iterations);
+      const QualityReport q = check_mesh(attempt.mesh);
+      if (!q.valid) {
+        give_up(ids, quads, fr, acc,
+                fmt::format("{}the {} gives an invalid mesh: {}", where, strategy,
+                            q.problems.empty() ? std::string("?") : q.problems.front()));
+        return false;
+      }
+      const auto steps = front3d::label_patterns(quads, hexes);
+      // Trace: the input face a hex stands on (first one, kNone off the surface) and the
+      // nodes it is the first hex of.
+      std::map<std::array<Index, 4>, Index> input_face;
+      std::vector<char> known(attempt.mesh.nodes.size(), 0);
+      for (std::size_t f = 0; f < quads.size(); ++f) {
+        input_face.emplace(front3d::quad_key(quads[f]), ids[f]);
+        for (Index v : quads[f]) known[v] = 1;
+      }
+      for (std::size_t i = 0; i < hexes.size(); ++i) {
+        if (steps[i].pattern < 9) ++res.stats.pattern[std::size_t(steps[i].pattern)];
+        if (!o.trace) continue;
+        HexTraceStep t;
+        t.step = step_offset + i;
+        t.layer = hex_layer[i];
+        t.pattern = steps[i].pattern < 9 ? kHexPatternNames[steps[i].pattern] : "none";
+        t.front_faces = steps[i].front_faces;
+        t.hex = hexes[i];
+        for (int k = 0; k < 6 && t.face == kNone; ++k) {
+          const auto it = input_face.find(face_key(t.hex, k));
+          if (it != input_face.end()) t.face = it->second;
+        }
+        for (Index v : t.hex)
+          if (!known[v]) {
+            known[v] = 1;
+            ++t.new_nodes;
+          }
+        t.front_size = steps[i].front_size;
+        o.trace(t);
+      }
+      step_offset += hexes.size();
+      acc.nodes = std::move(attempt.mesh.nodes);
+      acc.hexes.insert(acc.hexes.end(), hexes.begin(), hexes.end());
+      res.stats.layers = std::max(res.stats.layers, layers);
+      res.stats.smoothed_nodes += optimised;
+      strategies.push_back(strategy);
+      return true;
+    };
+    // No sweep: a surface that bounds cells of its own coordinate grid (a polycube, a box with
+    // box cavities) is filled with them, boxes all.
+    if (!done) {
+      const front3d::GridFillResult gf = front3d::grid_fill(acc.nodes, quads);
+      if (gf.ok) {
+        take(gf.nodes, gf.hexes, std::vector<int>(gf.hexes.size(), 0),
+             fmt::format("grid fill: {} cells of the surface's own {} x {} x {} grid",
+                         gf.hexes.size(), gf.dims[0], gf.dims[1], gf.dims[2]),
+             1, 0);
+        continue;
+      }
+      // Its reason only matters for a surface whose quads all face along three axes.
+      if (gf.aligned && !search.plan && !ring) search.reason += "; grid fill: " + gf.reason;
+    }
     if (!done && bf.shells == 1) {
       // No sweep, or every sweep folded: the general front (inward ILA layers + a mapped core).
       front3d::GeneralOptions go;
@@ -532,60 +608,7 @@ HexResult mesh_hex(const Mesh& input, const Fields& fields, const HexOptions& o)
       go.optimise = o.relax_general;
       const front3d::GeneralResult g = front3d::general_front(acc.nodes, quads, fields, go);
       if (g.ok) {
-        HexResult attempt;
-        attempt.mesh.kind = MeshKind::Volume;
-        attempt.mesh.nodes = g.nodes;
-        attempt.mesh.quads = quads;
-        attempt.mesh.hexes = g.hexes;
-        attempt.mesh.hex_tags.assign(g.hexes.size(), 1);
-        attempt.mesh.normalise_tags();
-        const Index first_new = Index(acc.nodes.size());
-        if (o.smooth_iterations > 0)
-          res.stats.smoothed_nodes += smooth_hexes(attempt.mesh, first_new, o.smooth_iterations);
-        const QualityReport q = check_mesh(attempt.mesh);
-        if (!q.valid) {
-          give_up(
-              ids, quads, fr, acc,
-              fmt::format("{}the general front ({}) gives an invalid mesh: {}", where, g.strategy,
-                          q.problems.empty() ? std::string("?") : q.problems.front()));
-          continue;
-        }
-        const auto steps = front3d::label_patterns(quads, g.hexes);
-        // Trace: the input face a hex stands on (first one, kNone off the surface) and the
-        // nodes it is the first hex of.
-        std::map<std::array<Index, 4>, Index> input_face;
-        std::vector<char> known(g.nodes.size(), 0);
-        for (std::size_t f = 0; f < quads.size(); ++f) {
-          input_face.emplace(front3d::quad_key(quads[f]), ids[f]);
-          for (Index v : quads[f]) known[v] = 1;
-        }
-        for (std::size_t i = 0; i < g.hexes.size(); ++i) {
-          if (steps[i].pattern < 9) ++res.stats.pattern[std::size_t(steps[i].pattern)];
-          if (!o.trace) continue;
-          HexTraceStep t;
-          t.step = step_offset + i;
-          t.layer = g.hex_layer[i];
-          t.pattern = steps[i].pattern < 9 ? kHexPatternNames[steps[i].pattern] : "none";
-          t.front_faces = steps[i].front_faces;
-          t.hex = g.hexes[i];
-          for (int k = 0; k < 6 && t.face == kNone; ++k) {
-            const auto it = input_face.find(face_key(t.hex, k));
-            if (it != input_face.end()) t.face = it->second;
-          }
-          for (Index v : t.hex)
-            if (!known[v]) {
-              known[v] = 1;
-              ++t.new_nodes;
-            }
-          t.front_size = steps[i].front_size;
-          o.trace(t);
-        }
-        step_offset += g.hexes.size();
-        acc.nodes = std::move(attempt.mesh.nodes);
-        acc.hexes.insert(acc.hexes.end(), g.hexes.begin(), g.hexes.end());
-        res.stats.layers = std::max(res.stats.layers, g.layers);
-        res.stats.smoothed_nodes += g.optimised;
-        strategies.push_back(g.strategy);
+        take(g.nodes, g.hexes, g.hex_layer, g.strategy, g.layers, g.optimised);
         continue;
       }
       // The state that was left: the layers made (partial mesh) and the remaining front.
