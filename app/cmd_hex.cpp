@@ -417,6 +417,8 @@ Command add_hex(CLI::App& root, const Common& common) {
             {"planar_faces_gmsh", cad->remesh.kept_faces},
             {"curved_faces", cad->remesh.curved_faces},
             {"spheres_projected", cad->remesh.projected_spheres},
+            {"grid_faces", cad->remesh.grid_faces},
+            {"grid", cad->remesh.grid_faces ? nlohmann::json(cad->remesh.grid) : nlohmann::json()},
             {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
       } else if (cad) {
         const SweptSolid& p = cad->solids[0];
@@ -449,7 +451,13 @@ Command add_hex(CLI::App& root, const Common& common) {
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
-      if (cad && cad->general)
+      if (cad && cad->general && cad->remesh.grid_faces)
+        std::printf(
+            "  CAD solid: no sweep (%zu faces), a polycube: its faces meshed on one %zu x %zu x "
+            "%zu grid, %zu quads\n",
+            cad->solids[0].faces, cad->remesh.grid[0], cad->remesh.grid[1], cad->remesh.grid[2],
+            cad->cap_quads);
+      else if (cad && cad->general)
         std::printf(
             "  CAD solid: no sweep (%zu faces); its boundary meshed face by face: %zu quads (%zu "
             "planar faces mapped, %zu by 2-D ILA, %zu curved faces by Gmsh%s%s), min scaled "

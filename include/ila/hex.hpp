@@ -127,6 +127,9 @@ struct CadRemesh {
   std::size_t curved_faces = 0;  ///< faces that are not planar (Gmsh's quads)
   /// Spherical shells whose quads are the projection of the solid's other shell (an O-grid).
   std::size_t projected_spheres = 0;
+  /// Faces meshed on the solid's one grid (a polycube: every face planar and axis-aligned).
+  std::size_t grid_faces = 0;
+  std::array<std::size_t, 3> grid{};  ///< that grid's cells per axis (0: none)
 };
 /// The closed quad surface of a CAD solid that is no sweep (read_cad_surface): Gmsh's quads on
 /// the curved faces and, on every planar face, a mesh of the same boundary (nodes kept): mapped
@@ -135,7 +138,9 @@ struct CadRemesh {
 /// its boundary keeps Gmsh's quads, as does one face whose change would make the total odd. The
 /// surface is made coherent and outward (prepare_hex_surface, silently). A spherical shell
 /// (CadSurface::spheres) of a solid of two shells gets the central projection of the other
-/// shell's quads onto it, when that shell is star-shaped about its centre. Deterministic.
+/// shell's quads onto it, when that shell is star-shaped about its centre. A polycube (every
+/// face planar, along three orthogonal axes) has all its faces meshed on one grid instead, the
+/// planes through its vertices cut at the step of Gmsh's 1-D mesh. Deterministic.
 Mesh cad_quad_surface(const CadSurface& cad,
                       const std::function<Fields(const CadPlanarFace&)>& fields,
                       const QuadOptions& options, CadRemesh* stats = nullptr);

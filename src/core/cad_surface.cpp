@@ -10,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/cad_polycube.hpp"
 #include "front3d/surface_check.hpp"
 #include "ila/error.hpp"
 #include "ila/hex.hpp"
@@ -226,6 +227,17 @@ Mesh cad_quad_surface(const CadSurface& cad,
   for (const int t : gm.quad_tags) ++gmsh_quads[t];
   CadRemesh st;
   st.curved_faces = gmsh_quads.size() - cad.planar.size();
+  // A polycube: every face on one grid, which the grid fill then fills with boxes.
+  if (std::optional<Mesh> grid = polycube_surface(cad, &st.grid)) {
+    try {
+      prepare_hex_surface(*grid, nullptr);
+      st.grid_faces = cad.faces;
+      if (stats) *stats = st;
+      return *grid;
+    } catch (const InputError&) {
+      st.grid = {};  // not closed after all: the faces are meshed one by one
+    }
+  }
   // Each planar face's ILA mesh; its new nodes numbered from gm.nodes.size() on, face by face.
   const Index first_new = Index(gm.nodes.size());
   std::map<int, FaceMesh> ila;

@@ -310,6 +310,26 @@ std::optional<CadSphere> whole_sphere(int f, double tol) {
   return CadSphere{f, c, mean};
 }
 
+/// Whether every face is planar and faces along one of three orthogonal axes.
+bool polycube(const std::vector<int>& faces, double tol) {
+  std::vector<Vec3> normals;
+  for (const int f : faces) {
+    const FaceInfo fi = face_info(f, tol);
+    if (!fi.planar) return false;
+    normals.push_back(fi.normal);
+  }
+  std::vector<Vec3> axes;
+  for (const Vec3& n : normals) {
+    bool known = false;
+    for (const Vec3& a : axes) known = known || std::fabs(std::fabs(dot(n, a)) - 1) < 1e-7;
+    if (known) continue;
+    for (const Vec3& a : axes)
+      if (std::fabs(dot(n, a)) > 1e-7) return false;
+    axes.push_back(n);
+  }
+  return axes.size() == 3;
+}
+
 CadSurface read_surface_in_session(const std::string& path, const SizingForBox& sizing) {
   const gmsh::vectorpair volumes = open_volumes(path);
   if (volumes.size() > 1)
@@ -370,7 +390,14 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
   std::copy_if(shells.begin(), shells.end(), std::back_inserter(cubes), logical_cube);
   if (!cubes.empty()) {
     gmsh::model::mesh::generate(1);
-    match_intervals(cubes, spheres);
+    // A polycube's faces are meshed again on one grid whose steps come from the 1-D mesh
+    // (core/cad_polycube.cpp): a cavity refined to the outer shell's counts would refine the
+    // whole grid, so its cubes are matched each on its own.
+    if (polycube(faces, tol)) {
+      for (const std::vector<int>& cube : cubes) match_intervals({cube}, spheres);
+    } else {
+      match_intervals(cubes, spheres);
+    }
   }
   gmsh::model::mesh::generate(2);
   if (const std::string e = Session::first_error(); !e.empty())

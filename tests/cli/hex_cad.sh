@@ -376,6 +376,13 @@ Box(1) = {0, 0, 0, 2, 2, 2};
 Box(2) = {-0.1, 0.8, 0.8, 0.3, 0.4, 0.4};
 BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
 GEO
+# A box with a blind drilled hole: no sweep, no polycube.
+cat >drilled.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 2, 2, 2};
+Cylinder(2) = {1, 1, 1.2, 0, 0, 1, 0.4};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+GEO
 cat >flat.geo <<'GEO'
 Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 1, 0}; Point(4) = {0, 1, 0};
 Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
@@ -400,7 +407,7 @@ BAD=(
   # A triangle turned about its vertex: the solid is pinched there (its surface not manifold).
   "apex.geo|2|ila: error: apex.geo: .*its profile meets the axis at 1 point,"
   "apex-sector.geo|1|ila: meshing failed: apex-sector.geo: .*touches the revolution axis at a point.*so its boundary was meshed face by face"
-  "grooved.geo|1|ila: meshing failed: grooved.geo: the solid is not an extrusion.*so its boundary was meshed face by face (.* quads), and: .*--allow-boundary-change would finish it"
+  "drilled.geo|1|ila: meshing failed: drilled.geo: the solid is not an extrusion.*so its boundary was meshed face by face (.* quads), and: .*--allow-boundary-change would finish it"
 )
 for entry in "${BAD[@]}"; do
   IFS='|' read -r file want words <<<"$entry"
@@ -505,12 +512,52 @@ GEO
 # cavity's curve counts are matched to the outer cube's family by family (paired by direction),
 # a sphere gets the other shell's grid projected from its centre (at the arc step of Gmsh's 1-D
 # mesh on it), and the two shells, now one grid, are filled by the two-shell sweep keeping every
-# quad (all of them exit 1 before: 384 quads on the inner shell against 1536 on the outer).
+# quad (all of them exit 1 before: e.g. 270 quads on the inner shell against 1536 on the outer).
+# The box with a turned box cavity (20 degrees about z) is such a sweep, its corner columns
+# twisted (min 0.198).
+cat >box-turned-cavity.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 4, 4};
+Box(2) = {1.25, 1.25, 1.25, 1.5, 1.5, 1.5};
+Rotate {{0, 0, 1}, {2, 2, 2}, Pi/9} { Volume{2}; }
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
 cat >box-box-cavity.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 4, 4, 4};
 Box(2) = {1, 1, 1, 2, 2, 2};
 BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
+# Polycubes (every face planar and facing along three orthogonal axes): their faces meshed on
+# one grid, filled by the grid fill with boxes (scaled Jacobian 1), the CAD volume exactly.
+cat >box-box-off-centre.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 3, 2};
+Box(2) = {1, 0.8, 0.5, 1.3, 1, 0.7};
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+GEO
+cat >box-two-cavities.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 5, 4, 3};
+Box(2) = {0.5, 0.5, 0.5, 1.5, 1, 1};
+Box(3) = {3, 2, 1.2, 1.2, 1.1, 1.3};
+BooleanDifference(4) = { Volume{1}; Delete; }{ Volume{2, 3}; Delete; };
+GEO
+cat >stepped-block.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 3, 3, 1};
+Box(2) = {0, 0, 1, 2, 2, 1};
+Box(3) = {0, 0, 2, 1, 1, 1};
+Box(4) = {2.5, 0, 0, 0.5, 3, 2.2};
+BooleanUnion(5) = { Volume{1}; Delete; }{ Volume{2, 3, 4}; Delete; };
+GEO
+cat >turned-pocketed-block.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 3, 2};
+Box(2) = {1, 1, -1, 1, 1, 4};
+Box(3) = {2.5, -1, 0.5, 1, 2.5, 1};
+BooleanDifference(4) = { Volume{1}; Delete; }{ Volume{2, 3}; Delete; };
+Rotate {{1, 1, 0}, {0, 0, 0}, 0.4} { Volume{4}; }
 GEO
 cat >box-sphere-cavity.geo <<'GEO'
 SetFactory("OpenCASCADE");
@@ -535,7 +582,13 @@ GEO
 CUBES=(
   "frustum|frustum.geo|0.2|6|0.81|2.3333333333333|0|directional"
   "twisted-block|twisted-block.geo|0.25|2|0.93|0|0|-"
-  "box-box-cavity|box-box-cavity.geo|0.5|12|0.57|56|0|two-shell"
+  "box-box-cavity|box-box-cavity.geo|0.5|0|0.999999|56|0|grid"
+  "box-box-off-centre|box-box-off-centre.geo|0.25|0|0.999999|0:1e-9|0|grid"
+  "box-two-cavities|box-two-cavities.geo|0.2|0|0.999999|0:1e-9|0|grid"
+  "grooved|grooved.geo|0.25|0|0.999999|7.968|0|grid"
+  "stepped-block|stepped-block.geo|0.2|0|0.999999|15.8|0|grid"
+  "turned-pocketed-block|turned-pocketed-block.geo|0.2|0|0.999999|20.5|0|grid"
+  "box-turned-cavity|box-turned-cavity.geo|0.4|12|0.19|0:1e-9|0|two-shell"
   "box-sphere-cavity|box-sphere-cavity.geo|0.5|6|0.57|0|1|two-shell"
   "box-sphere-off-centre|box-sphere-off-centre.geo|0.4|6|0.34|0|1|two-shell"
   "ball-box-cavity|ball-box-cavity.geo|0.6|6|0.57|0:0.025|1|two-shell"
@@ -566,7 +619,7 @@ ok = (c["kind"] == "general" and c["planar_faces_mapped"] == int(os.environ["MAP
       and abs(h["volume"] - want) <= tol * want)
 raise SystemExit(0 if ok else 1)
 PYEOF
-      { echo "FAIL $name: logical cube or two shells"; cat "$name.txt"; fail=1; }
+      { echo "FAIL $name: logical cube, two shells or polycube"; cat "$name.txt"; fail=1; }
   else
     echo "FAIL $name: exit $? or invalid"
     cat "$name.txt"

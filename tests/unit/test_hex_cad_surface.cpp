@@ -215,3 +215,59 @@ TEST(CadSurface, RandomHexahedralBlocksAreMappedAndFilled) {
     if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
   }
 }
+
+// Random CAD polycubes: a block with 1-3 boxes cut out of it or added to it at random places
+// (some cut through a side, some inside: cavities), turned about a random axis. Every face must
+// be meshed on the solid's one grid and the grid fill must fill it with boxes: scaled Jacobian
+// 1, every quad kept, the CAD volume exactly (6 trials; ILA_CAD_SURFACE_TRIALS=N runs N).
+TEST(CadSurface, RandomPolycubesAreMeshedOnOneGrid) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const char* more = std::getenv("ILA_CAD_SURFACE_TRIALS");
+  const int trials = more ? std::atoi(more) : 6;
+  auto s = [](double x) { return std::to_string(x); };
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("ila_cad_polycube_" + std::to_string(trial) + ".geo");
+    const double lx = 2 + 2 * u(rng), ly = 1.5 + 1.5 * u(rng), lz = 1 + u(rng);
+    std::string geo = "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, " + s(lx) + ", " + s(ly) +
+                      ", " + s(lz) + "};\n";
+    const int boxes = 1 + trial % 3;
+    std::string tools;
+    for (int b = 0; b < boxes; ++b) {
+      // Inside the block (cavity or pocket) or across its side (notch), 0.3-0.6 of each side.
+      const double sx = (0.3 + 0.3 * u(rng)) * lx, sy = (0.3 + 0.3 * u(rng)) * ly,
+                   sz = (0.3 + 0.3 * u(rng)) * lz;
+      const double x = (0.05 + 0.5 * u(rng)) * lx - (b == 1 ? 0.3 * lx : 0),
+                   y = (0.05 + (0.9 - sy / ly) * u(rng)) * ly, z = (0.05 + 0.3 * u(rng)) * lz;
+      geo += "Box(" + std::to_string(b + 2) + ") = {" + s(x) + ", " + s(y) + ", " + s(z) + ", " +
+             s(sx) + ", " + s(sy) + ", " + s(sz) + "};\n";
+      tools += (b ? ", " : "") + std::to_string(b + 2);
+    }
+    geo += "BooleanDifference(10) = { Volume{1}; Delete; }{ Volume{" + tools + "}; Delete; };\n";
+    geo += "Rotate {{" + s(u(rng)) + ", " + s(u(rng)) + ", 1}, {0, 0, 0}, " + s(3 * u(rng)) +
+           "} { Volume{10}; }\n";
+    std::ofstream(path) << geo;
+    const double h = 0.2 + 0.1 * u(rng);
+    SCOPED_TRACE(path.string() + " at size " + std::to_string(h) + ":\n" + geo);
+    const CadSurface cs = read_cad_surface(
+        path.string(), [h](Vec3, Vec3) { return SizeFunction3([h](Vec3) { return h; }); });
+    ASSERT_GT(cs.cad_volume, 0);
+    CadRemesh st;
+    const Mesh surface = cad_quad_surface(
+        cs, [](const CadPlanarFace& pf) { return Fields::from_boundary(pf.boundary, {}); }, {},
+        &st);
+    EXPECT_EQ(st.grid_faces, cs.faces);
+    EXPECT_EQ(surface.quads.size() % 2, 0u);
+    Box box{{-10, -10, -10}, {10, 10, 10}};
+    const HexResult r = mesh_hex(surface, Fields::constant(h, box, 3), HexOptions{});
+    EXPECT_EQ(r.stats.changed_quads, 0u);
+    EXPECT_EQ(r.mesh.quads.size(), surface.quads.size());
+    const QualityReport q = check_mesh(r.mesh, QualityOptions{});
+    EXPECT_TRUE(q.valid);
+    EXPECT_GT(q.scaled_jacobian.min, 1 - 1e-9) << r.stats.strategy;
+    EXPECT_NEAR(q.measure, cs.cad_volume, 1e-9 * cs.cad_volume);
+    EXPECT_NEAR(enclosed(surface), cs.cad_volume, 1e-9 * cs.cad_volume);
+    if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
+  }
+}
