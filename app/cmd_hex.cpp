@@ -406,7 +406,7 @@ Command add_hex(CLI::App& root, const Common& common) {
         const SweptSolid& p = cad->solids[0];
         j["cad"] = {
             {"kind", "general"},
-            {"volumes", 1},
+            {"volumes", cad->solids.size()},
             {"volume_tag", p.volume_tag},
             {"faces", p.faces},
             {"not_a_sweep", cad->not_swept},
@@ -453,10 +453,13 @@ Command add_hex(CLI::App& root, const Common& common) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
       if (cad && cad->general && cad->remesh.grid_faces)
         std::printf(
-            "  CAD solid: no sweep (%zu faces), a polycube: its faces meshed on one %zu x %zu x "
-            "%zu grid, %zu quads\n",
-            cad->solids[0].faces, cad->remesh.grid[0], cad->remesh.grid[1], cad->remesh.grid[2],
-            cad->cap_quads);
+            "  CAD solid: no sweep (%s), a polycube: its faces meshed on one %zu x %zu x %zu grid, "
+            "%zu quads\n",
+            cad->solids.size() > 1
+                ? fmt::format("{} volumes, {} faces", cad->solids.size(), cad->remesh.grid_faces)
+                      .c_str()
+                : fmt::format("{} faces", cad->solids[0].faces).c_str(),
+            cad->remesh.grid[0], cad->remesh.grid[1], cad->remesh.grid[2], cad->cap_quads);
       else if (cad && cad->general)
         std::printf(
             "  CAD solid: no sweep (%zu faces); its boundary meshed face by face: %zu quads (%zu "

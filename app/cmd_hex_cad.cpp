@@ -241,6 +241,44 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
   return surfaces;
 }
 
+namespace {
+
+/// The general route for several volumes (read_cad_surface took them: polycubes): every face on
+/// the model's one grid, one closed surface per volume for mesh_hex (its grid fill), joined
+/// after along their interfaces. `why` is the sweep readers' refusal, reported.
+std::vector<Mesh> polycube_volumes(const HexArgs& a, const CadSurface& cs, CadInput& cad,
+                                   const std::string& why) {
+  std::vector<Mesh> surfaces = cad_polycube_volumes(cs, &cad.remesh);
+  if (surfaces.empty())
+    throw InputError(fmt::format("{}: has {} volumes, whose faces do not close on one grid",
+                                 a.surface, cs.volumes.size()));
+  cad.general = true;
+  cad.not_swept = why;
+  cad.solids.clear();
+  QualityOptions q2;
+  q2.file = a.surface;
+  cad.surface_min = 1;
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    SweptSolid identity;
+    identity.volume_tag = cs.volumes[i].first;
+    identity.faces = cs.volumes[i].second.size();
+    identity.names = cs.names;
+    identity.groups = cs.groups;
+    identity.cad_volume = cs.cad_volume;
+    cad.solids.push_back(std::move(identity));
+    cad.surface_min = std::min(cad.surface_min, check_mesh(surfaces[i], q2).scaled_jacobian.min);
+  }
+  Mesh skin = join_meshes(surfaces, true);  // the interfaces dropped: the model's skin
+  cad.cap_quads = skin.quads.size();
+  if (!a.write_surface.empty()) {
+    apply_physical_groups(skin, cs.groups);
+    write_mesh(skin, a.write_surface);
+  }
+  return surfaces;
+}
+
+}  // namespace
+
 /// The general route of the CAD input: a solid that is no sweep has its boundary meshed face by
 /// face (Gmsh's recombined quads on curved faces, 2-D ILA on planar ones; core/cad_surface.cpp),
 /// and that closed quad surface goes to mesh_hex like any other. `why` is the sweep readers'
@@ -256,6 +294,7 @@ std::vector<Mesh> general_cad_surface(const HexArgs& a, const Common& common, Ca
       return [&f3](Vec3 p) { return f3->size(p); };
     };
   const CadSurface cs = read_cad_surface(a.surface, sizing);
+  if (cs.volumes.size() > 1) return polycube_volumes(a, cs, cad, why);
   // The planar faces' 2-D fields: the size in space seen through each face's plane, or the
   // boundary-interpolated default of `ila quad` (Gmsh's boundary sizes).
   FieldsConfig cfg2;

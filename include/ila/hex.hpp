@@ -144,6 +144,11 @@ struct CadRemesh {
 Mesh cad_quad_surface(const CadSurface& cad,
                       const std::function<Fields(const CadPlanarFace&)>& fields,
                       const QuadOptions& options, CadRemesh* stats = nullptr);
+/// The volumes of a CAD file of several polycubes (CadSurface::volumes; every face planar and
+/// along three orthogonal axes): every face meshed on the model's one grid, one closed surface
+/// per volume in their order, coherent and outward, an interface in both. Empty when the model
+/// is no polycube or its faces do not close on the grid. Deterministic.
+std::vector<Mesh> cad_polycube_volumes(const CadSurface& cad, CadRemesh* stats);
 
 /// One core of a solid of revolution: the part of it about a segment of the axis within radius
 /// r0, a stack of disks (a prismatic body), in the profile's meridian half-plane (x = radius).

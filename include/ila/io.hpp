@@ -143,9 +143,11 @@ struct CadSurface {
   Mesh surface;                       ///< the closed quad surface, quads tagged by CAD face
   std::vector<CadPlanarFace> planar;  ///< its planar faces
   std::vector<CadSphere> spheres;     ///< its shells of one spherical face
-  int volume_tag = 0;                 ///< CAD tag of the solid
-  std::size_t faces = 0;              ///< number of faces of the solid
-  double cad_volume = 0;              ///< the kernel's volume of the solid (0: unknown)
+  int volume_tag = 0;                 ///< CAD tag of the solid (the first one)
+  /// Every volume of the file with its faces (one, or several polycubes sharing faces).
+  std::vector<std::pair<int, std::vector<int>>> volumes;
+  std::size_t faces = 0;  ///< number of faces of the solid
+  double cad_volume = 0;  ///< the kernel's volume of the solids (0: unknown)
   std::map<std::pair<int, int>, std::string> names;  ///< (2, face) / (3, volume) -> name
   PhysicalGroups groups;  ///< the file's physical groups of surfaces (2) and volumes (3)
 };
@@ -153,8 +155,9 @@ struct CadSurface {
 /// sizes).
 using SizingForBox = std::function<SizeFunction3(Vec3 lo, Vec3 hi)>;
 /// Mesh the boundary of the one solid of a CAD / .geo file with quads, at the sizes `sizing`
-/// gives for the model's box. Throws InputError("FILE: ...") for a file without exactly one
-/// volume, a bad size or one that would need too many quads, or a face Gmsh cannot mesh.
+/// gives for the model's box (or the faces of several volumes when all are polycubes). Throws
+/// InputError("FILE: ...") for a file without exactly one volume (or several polycubes), a bad size
+/// or one that would need too many quads, or a face Gmsh cannot mesh.
 CadSurface read_cad_surface(const std::string& path, const SizingForBox& sizing);
 /// True for the file extensions read through the Gmsh SDK (.geo, .step/.stp, .iges/.igs, .brep).
 bool is_cad_file(const std::string& path);

@@ -144,4 +144,24 @@ std::optional<Mesh> polycube_surface(const CadSurface& cad, std::array<std::size
   return out;
 }
 
+std::optional<std::vector<Mesh>> polycube_volumes(const CadSurface& cad,
+                                                  std::array<std::size_t, 3>* dims) {
+  std::optional<Mesh> all = polycube_surface(cad, dims);
+  if (!all) return std::nullopt;
+  std::vector<Mesh> out;
+  for (const auto& [volume, faces] : cad.volumes) {
+    Mesh m;
+    m.kind = MeshKind::Surface;
+    m.names = all->names;
+    m.nodes = all->nodes;
+    for (std::size_t q = 0; q < all->quads.size(); ++q)
+      if (std::find(faces.begin(), faces.end(), all->quad_tags[q]) != faces.end()) {
+        m.quads.push_back(all->quads[q]);
+        m.quad_tags.push_back(all->quad_tags[q]);
+      }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
 }  // namespace ila

@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "ila/io.hpp"
 #include "ila/mesh.hpp"
@@ -18,5 +19,10 @@ namespace ila {
 /// exactly by the grid's cell faces.
 std::optional<Mesh> polycube_surface(const CadSurface& cad, std::array<std::size_t, 3>* dims,
                                      std::size_t max_cells = 20'000'000);
+
+/// polycube_surface split into one closed surface per volume (CadSurface::volumes), all on the
+/// same nodes: an interface face is in both, so the volumes' hexes meet conformingly.
+std::optional<std::vector<Mesh>> polycube_volumes(const CadSurface& cad,
+                                                  std::array<std::size_t, 3>* dims);
 
 }  // namespace ila

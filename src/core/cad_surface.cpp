@@ -344,4 +344,18 @@ Mesh cad_quad_surface(const CadSurface& cad,
   return out;
 }
 
+std::vector<Mesh> cad_polycube_volumes(const CadSurface& cad, CadRemesh* stats) {
+  CadRemesh st;
+  std::optional<std::vector<Mesh>> v = polycube_volumes(cad, &st.grid);
+  if (!v) return {};
+  try {
+    for (Mesh& m : *v) prepare_hex_surface(m, nullptr);
+  } catch (const InputError&) {
+    return {};
+  }
+  st.grid_faces = cad.faces;
+  if (stats) *stats = st;
+  return std::move(*v);
+}
+
 }  // namespace ila

@@ -332,19 +332,29 @@ bool polycube(const std::vector<int>& faces, double tol) {
 
 CadSurface read_surface_in_session(const std::string& path, const SizingForBox& sizing) {
   const gmsh::vectorpair volumes = open_volumes(path);
-  if (volumes.size() > 1)
-    throw InputError(
-        fmt::format("{}: has {}; a solid that is no sweep is meshed one volume at a time", path,
-                    count(volumes.size(), "volume")));
   CadSurface out;
   out.volume_tag = volumes[0].second;
-  const std::vector<int> faces = boundary_tags(3, out.volume_tag);
+  std::set<int> face_set;  // every volume's faces, an interface between two once
+  for (const auto& [dim, v] : volumes) {
+    const std::vector<int> vf = boundary_tags(3, v);
+    out.volumes.emplace_back(v, vf);
+    face_set.insert(vf.begin(), vf.end());
+  }
+  const std::vector<int> faces(face_set.begin(), face_set.end());
   out.faces = faces.size();
+  const auto [lo, hi] = entity_box(-1, -1);
+  const double tol = 1e-6 * norm(hi - lo) + 1e-9;
+  // Several volumes that are no sweep: only polycubes, meshed on one grid that every volume
+  // shares (core/cad_polycube.cpp).
+  if (volumes.size() > 1 && !polycube(faces, tol))
+    throw InputError(
+        fmt::format("{}: has {}; a solid that is no sweep is meshed one volume at a time, or "
+                    "several when every face is planar and faces along three orthogonal axes",
+                    path, count(volumes.size(), "volume")));
   std::set<int> curve_set;
   for (const int f : faces)
     for (const int c : boundary_tags(2, f)) curve_set.insert(c);
   const std::vector<int> curves(curve_set.begin(), curve_set.end());
-  const auto [lo, hi] = entity_box(-1, -1);
   const SizeFunction3 size = sizing ? sizing(lo, hi) : SizeFunction3{};
   // Simple recombination, then every element split (a triangle into 3 quads, a quad into 4),
   // as Gmsh's full-quad meshing does; the sizes are doubled first so that the split quads have
@@ -381,7 +391,6 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
   // each shell of a solid that is a logical cube (a box with a box cavity, or with a spherical
   // one), the cavities' counts matched to the outer shell's for the two-shell sweep.
   const std::vector<std::vector<int>> shells = shells_of(faces);
-  const double tol = 1e-6 * norm(hi - lo) + 1e-9;
   std::vector<CadSphere> spheres;  // shells of one spherical face
   for (const std::vector<int>& shell : shells)
     if (shell.size() == 1)
@@ -469,7 +478,12 @@ CadSurface read_surface_in_session(const std::string& path, const SizingForBox& 
     for (const auto& [e, name] : physical_names(dim)) out.names.emplace(std::pair{dim, e}, name);
     for (const auto& [e, ptag] : physical_groups(dim)) out.groups[{dim, e}] = ptag;
   }
-  if (occ) gmsh::model::occ::getMass(3, out.volume_tag, out.cad_volume);
+  if (occ)
+    for (const auto& [dim, v] : volumes) {
+      double mass = 0;
+      gmsh::model::occ::getMass(3, v, mass);
+      out.cad_volume += mass;
+    }
   return out;
 }
 

@@ -559,6 +559,15 @@ Box(3) = {2.5, -1, 0.5, 1, 2.5, 1};
 BooleanDifference(4) = { Volume{1}; Delete; }{ Volume{2, 3}; Delete; };
 Rotate {{1, 1, 0}, {0, 0, 0}, 0.4} { Volume{4}; }
 GEO
+# Several polycube volumes (a chip package: substrate, die, mould; no single sweep takes the
+# three): every face on the model's one grid, each volume filled on it, joined conformingly.
+cat >chip-package.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 10, 10, 1};
+Box(2) = {3, 3, 1, 4, 4, 0.5};
+Box(3) = {0, 0, 1, 10, 10, 1.5};
+BooleanFragments{ Volume{1, 2, 3}; Delete; }{}
+GEO
 cat >box-sphere-cavity.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 4, 4, 4};
@@ -585,6 +594,7 @@ CUBES=(
   "box-box-cavity|box-box-cavity.geo|0.5|0|0.999999|56|0|grid"
   "box-box-off-centre|box-box-off-centre.geo|0.25|0|0.999999|0:1e-9|0|grid"
   "box-two-cavities|box-two-cavities.geo|0.2|0|0.999999|0:1e-9|0|grid"
+  "chip-package|chip-package.geo|0.5|0|0.999999|250|0|-"
   "grooved|grooved.geo|0.25|0|0.999999|7.968|0|grid"
   "stepped-block|stepped-block.geo|0.2|0|0.999999|15.8|0|grid"
   "turned-pocketed-block|turned-pocketed-block.geo|0.2|0|0.999999|20.5|0|grid"
@@ -611,6 +621,9 @@ tol = float(vol_tol) if vol_tol else 1e-9 if float(vol) else 2e-3
 print(f"  {name}: {r['strategy']}; {r['hexes']} hexes, min {h['scaled_jacobian']['min']:.3f}, "
       f"volume {h['volume']:.6g} (want {want:.6g}), {c['planar_faces_mapped']} faces mapped, "
       f"{c['spheres_projected']} spheres projected")
+if name == "chip-package":  # three volumes, 17 faces on one grid, hexes of each volume's tag
+  if c["volumes"] != 3 or c["grid_faces"] != 17:
+    raise SystemExit(f"volumes {c['volumes']}, grid faces {c['grid_faces']}")
 ok = (c["kind"] == "general" and c["planar_faces_mapped"] == int(os.environ["MAPPED"])
       and c["spheres_projected"] == int(os.environ["SPHERES"])
       and os.environ["STRATEGY"] in ("-", r["strategy"].split()[0])

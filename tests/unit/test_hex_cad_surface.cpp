@@ -136,16 +136,30 @@ TEST(CadSurface, RandomBracketsAreMeshedFaceByFace) {
   }
 }
 
-TEST(CadSurface, OneVolumeIsNeeded) {
+// Several volumes are read only when all are polycubes (then one closed surface per volume on
+// one grid); a box and a cylinder are refused.
+TEST(CadSurface, OneVolumeIsNeededUnlessPolycubes) {
   const auto path = std::filesystem::temp_directory_path() / "ila_cad_surface_two.geo";
   std::ofstream(path) << "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
-                         "Box(2) = {3, 0, 0, 1, 1, 1};\n";
+                         "Cylinder(2) = {3, 0, 0, 0, 0, 1, 0.5};\n";
   try {
     (void)read_cad_surface(path.string(), {});
     ADD_FAILURE() << "two volumes were read";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("has 2 volumes"), std::string::npos) << e.what();
   }
+  std::ofstream(path) << "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1, 1};\n"
+                         "Box(2) = {1, 0, 0, 2, 1, 0.5};\nCoherence;\n";
+  const CadSurface cs = read_cad_surface(
+      path.string(), [](Vec3, Vec3) { return SizeFunction3([](Vec3) { return 0.25; }); });
+  ASSERT_EQ(cs.volumes.size(), 2u);
+  // The first box's face at x = 1 split in two (the shared part and the rest): 7 + 6 - 1.
+  EXPECT_EQ(cs.faces, 12u);
+  const std::vector<Mesh> v = cad_polycube_volumes(cs, nullptr);
+  ASSERT_EQ(v.size(), 2u);
+  double volume = 0;
+  for (const Mesh& m : v) volume += enclosed(m);
+  EXPECT_NEAR(volume, 2.0, 1e-12);
   std::filesystem::remove(path);
 }
 
