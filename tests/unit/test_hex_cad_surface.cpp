@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -284,4 +285,84 @@ TEST(CadSurface, RandomPolycubesAreMeshedOnOneGrid) {
     EXPECT_NEAR(enclosed(surface), cs.cad_volume, 1e-9 * cs.cad_volume);
     if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
   }
+}
+
+// Random fragments of 2-4 overlapping boxes (several volumes sharing faces, as a multi-material
+// block): each volume's surface on the model's one grid and filled, the volumes joining
+// conformingly (every shared face the same quads from both sides), the CAD volume exactly.
+// A fragment whose surface is not manifold (boxes touching along an edge) is refused cleanly.
+// 6 trials; ILA_CAD_SURFACE_TRIALS=N runs N.
+TEST(CadSurface, RandomPolycubeFragmentsShareOneGrid) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const char* more = std::getenv("ILA_CAD_SURFACE_TRIALS");
+  const int trials = more ? std::atoi(more) : 6;
+  auto s = [](double x) { return std::to_string(x); };
+  int filled = 0;
+  // A quad by its sorted corner coordinates: the same face from either volume.
+  auto key = [](const Mesh& m, const std::array<Index, 4>& f) {
+    std::array<std::array<double, 3>, 4> c;
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 p = m.nodes[f[std::size_t(i)]];
+      c[std::size_t(i)] = {p.x, p.y, p.z};
+    }
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  const int hex_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                               {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("ila_cad_fragments_" + std::to_string(trial) + ".geo");
+    std::string geo = "SetFactory(\"OpenCASCADE\");\n";
+    const int boxes = 2 + trial % 3;
+    std::string list;
+    for (int b = 0; b < boxes; ++b) {
+      geo += "Box(" + std::to_string(b + 1) + ") = {" + s(1.5 * u(rng)) + ", " + s(1.5 * u(rng)) +
+             ", " + s(u(rng)) + ", " + s(1 + 1.5 * u(rng)) + ", " + s(1 + 1.5 * u(rng)) + ", " +
+             s(0.6 + u(rng)) + "};\n";
+      list += (b ? ", " : "") + std::to_string(b + 1);
+    }
+    geo += "BooleanFragments{ Volume{" + list + "}; Delete; }{}\n";
+    std::ofstream(path) << geo;
+    SCOPED_TRACE(path.string() + ":\n" + geo);
+    const CadSurface cs = read_cad_surface(
+        path.string(), [](Vec3, Vec3) { return SizeFunction3([](Vec3) { return 0.2; }); });
+    ASSERT_GT(cs.cad_volume, 0);
+    const std::vector<Mesh> v = cad_polycube_volumes(cs, nullptr);
+    if (v.empty()) continue;  // a fragment not manifold: refused
+    ASSERT_EQ(v.size(), cs.volumes.size());
+    ++filled;
+    Box box{{-10, -10, -10}, {10, 10, 10}};
+    double volume = 0;
+    std::map<std::array<std::array<double, 3>, 4>, int> faces;  // hex faces of every volume
+    std::map<std::array<std::array<double, 3>, 4>, int> quads;  // quads of every surface
+    for (const Mesh& m : v) {
+      const HexResult r = mesh_hex(m, Fields::constant(0.2, box, 3), HexOptions{});
+      EXPECT_EQ(r.stats.changed_quads, 0u);
+      const QualityReport q = check_mesh(r.mesh, QualityOptions{});
+      EXPECT_TRUE(q.valid);
+      EXPECT_GT(q.scaled_jacobian.min, 1 - 1e-9) << r.stats.strategy;
+      volume += q.measure;
+      for (const Hex& h : r.mesh.hexes)
+        for (const auto& f : hex_faces)
+          ++faces[key(r.mesh, {h[std::size_t(f[0])], h[std::size_t(f[1])], h[std::size_t(f[2])],
+                               h[std::size_t(f[3])]})];
+      for (const Quad& sq : m.quads) ++quads[key(m, sq)];
+    }
+    EXPECT_NEAR(volume, cs.cad_volume, 1e-9 * cs.cad_volume);
+    // Conforming: the boundary faces of all volumes' hexes are exactly the model's skin (each
+    // interface face is met twice, once from each side).
+    std::size_t once = 0;
+    for (const auto& [k, n] : faces) {
+      EXPECT_LE(n, 2);
+      once += n == 1;
+    }
+    std::size_t skin = 0;
+    for (const auto& [k, n] : quads) skin += n == 1;
+    EXPECT_EQ(once, skin);
+    if (!std::getenv("ILA_KEEP_CAD_SURFACE")) std::filesystem::remove(path);
+  }
+  EXPECT_GE(filled, trials / 2);
+  std::printf("  %d of %d fragment models filled\n", filled, trials);
 }
