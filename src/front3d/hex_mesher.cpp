@@ -219,6 +219,51 @@ std::string finish_sweep(Index first_new, const HexOptions& o, HexResult& res) {
   return "";
 }
 
+/// A two-shell sweep's columns run straight from each inner node to its image on the outer
+/// shell. Where the shells are off centre or turned against each other, a straight column
+/// leaves the inner shell obliquely and the hexes at the corners shear (0.198 for a box cavity
+/// turned by 20 degrees, 0.342 for an off-centre spherical cavity). Two remedies, each kept only
+/// when it raises the worst scaled Jacobian of the sweep's hexes: the columns as cubic Hermite
+/// curves leaving the inner shell and meeting the outer one along their area-weighted node
+/// normals (tangents of 1, 1/2 or 1/4 of the chord: the longest folded the turned cavity); then,
+/// while the worst is below 0.5, the worst-scaled-Jacobian ascent of the general front on the
+/// new nodes (from first_new; the shells stay). Returns the node moves.
+std::size_t improve_two_shell_columns(const Front& fr, const SweepPlan& plan,
+                                      const std::vector<Index>& source_nodes, const Layers& layer,
+                                      Index first_new, Mesh& mesh) {
+  const int L = plan.layers;
+  if (L < 2) return 0;
+  std::vector<Vec3> n(mesh.nodes.size(), Vec3{});  // area-weighted node normals, outward
+  for (std::size_t f = 0; f < fr.faces.size(); ++f)
+    for (Index v : fr.faces[f]) n[v] = n[v] + fr.area[f] * fr.normal[f];
+  for (Vec3& v : n)
+    if (norm(v) > 0) v = (1 / norm(v)) * v;
+  std::vector<Vec3> best = mesh.nodes;
+  double best_worst = front3d::worst_of(mesh.nodes, mesh.hexes);
+  for (const double scale : {1.0, 0.5, 0.25}) {
+    for (Index u : source_nodes) {
+      const Index w = plan.image[u];
+      const Vec3 p = best[u], q = best[w];
+      const double chord = scale * norm(q - p);
+      // Into the solid from the cavity (against its outward normal), out through the skin.
+      const Vec3 t0 = -chord * n[u], t1 = chord * n[w];
+      for (int k = 1; k < L; ++k) {
+        const double t = double(k) / L, t2 = t * t, t3 = t2 * t;
+        mesh.nodes[layer.at(k, u)] = (2 * t3 - 3 * t2 + 1) * p + (t3 - 2 * t2 + t) * t0 +
+                                     (-2 * t3 + 3 * t2) * q + (t3 - t2) * t1;
+      }
+    }
+    const double worst = front3d::worst_of(mesh.nodes, mesh.hexes);
+    if (worst > best_worst) {
+      best_worst = worst;
+      best = mesh.nodes;
+    }
+  }
+  mesh.nodes = std::move(best);
+  if (!(best_worst < 0.5)) return 0;
+  return front3d::optimise_min_jacobian(mesh.nodes, mesh.hexes, first_new);
+}
+
 /// Build the hexes of one plan into res.mesh (which holds the surface), layer by layer from the
 /// source ("as water fills a vase"), face by face; trace steps go to `steps`. Returns "" on
 /// success, else why the plan's hexes are not a valid mesh.
@@ -230,6 +275,7 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
     for (Index v : fr.faces[f]) source_nodes.push_back(v);
   std::sort(source_nodes.begin(), source_nodes.end());
   source_nodes.erase(std::unique(source_nodes.begin(), source_nodes.end()), source_nodes.end());
+  const Index first_layer_node = Index(mesh.nodes.size());
   const auto layer = build_layers(mesh, plan, source_nodes);
 
   // Hexes, layer by layer from the source ("as water fills a vase"), face by face. A source
@@ -269,6 +315,9 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
                         front3d::direction_name(plan.direction), plan.layers);
   if (!front.empty())
     return fmt::format("internal: {} faces left on the front after the sweep", front.size());
+  if (plan.two_shell)
+    res.stats.smoothed_nodes +=
+        improve_two_shell_columns(fr, plan, source_nodes, layer, first_layer_node, mesh);
   return finish_sweep(first_new, o, res);
 }
 

@@ -514,7 +514,7 @@ GEO
 # mesh on it), and the two shells, now one grid, are filled by the two-shell sweep keeping every
 # quad (all of them exit 1 before: e.g. 270 quads on the inner shell against 1536 on the outer).
 # The box with a turned box cavity (20 degrees about z) is such a sweep, its corner columns
-# twisted (min 0.198).
+# twisted (min 0.198 straight; 0.299 bent along the shells' normals and optimised).
 cat >box-turned-cavity.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 4, 4, 4};
@@ -598,9 +598,9 @@ CUBES=(
   "grooved|grooved.geo|0.25|0|0.999999|7.968|0|grid"
   "stepped-block|stepped-block.geo|0.2|0|0.999999|15.8|0|grid"
   "turned-pocketed-block|turned-pocketed-block.geo|0.2|0|0.999999|20.5|0|grid"
-  "box-turned-cavity|box-turned-cavity.geo|0.4|12|0.19|0:1e-9|0|two-shell"
+  "box-turned-cavity|box-turned-cavity.geo|0.4|12|0.29|0:1e-9|0|two-shell"
   "box-sphere-cavity|box-sphere-cavity.geo|0.5|6|0.57|0|1|two-shell"
-  "box-sphere-off-centre|box-sphere-off-centre.geo|0.4|6|0.34|0|1|two-shell"
+  "box-sphere-off-centre|box-sphere-off-centre.geo|0.4|6|0.48|0|1|two-shell"
   "ball-box-cavity|ball-box-cavity.geo|0.6|6|0.57|0:0.025|1|two-shell"
 )
 for entry in "${CUBES[@]}"; do
