@@ -211,7 +211,7 @@ void add_hex(const Hex& h, const std::array<bool, 6>& on, const HexPlace& at,
 /// (folded: a sweep between badly matched caps can fold) result. "" when valid.
 std::string finish_sweep(Index first_new, const HexOptions& o, HexResult& res) {
   if (o.smooth_iterations > 0)
-    res.stats.smoothed_nodes = smooth_hexes(res.mesh, first_new, o.smooth_iterations);
+    res.stats.smoothed_nodes += smooth_hexes(res.mesh, first_new, o.smooth_iterations);
   const QualityReport q = check_mesh(res.mesh);
   if (!q.valid)
     return fmt::format("the sweep ({}) gives an invalid mesh: {}", res.stats.strategy,
@@ -282,7 +282,6 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   // face (p0 p1 p2 p3) faces away from the volume: seen from inside it is clockwise, so the hex
   // bottom is (p0 p3 p2 p1) and its top the same nodes one layer up.
   std::unordered_set<std::array<Index, 4>, FaceHash> front;
-  const Index first_new = Index(mesh.nodes.size());
   for (const Quad& q : fr.faces) front.insert(front3d::quad_key(q));
   std::vector<char> known(mesh.nodes.size(), 0);
   for (const Quad& q : fr.faces)
@@ -318,7 +317,10 @@ std::string sweep_hexes(const Front& fr, const SweepPlan& plan, const HexOptions
   if (plan.two_shell)
     res.stats.smoothed_nodes +=
         improve_two_shell_columns(fr, plan, source_nodes, layer, first_layer_node, mesh);
-  return finish_sweep(first_new, o, res);
+  // --smooth leaves a sweep's layers as they are (the count starts after them): smoothing them
+  // (tried 2026-12-22) lowered the cylinder's mean scaled Jacobian from 0.930 to 0.922 and
+  // bends its layers; a CAD sweep's --smooth smooths the cap before it is swept.
+  return finish_sweep(Index(mesh.nodes.size()), o, res);
 }
 
 /// Build the hexes of a ring sweep (front3d/ring_sweep.hpp) into res.mesh, slice by slice. The
