@@ -580,6 +580,21 @@ Box(1) = {0, 0, 0, 5, 4, 3};
 Sphere(2) = {2, 1.6, 1.4, 0.9};
 BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
 GEO
+# An extruded hexagon with an off-centre spherical void: its faces by 2-D ILA and mapped, the
+# sphere projected from them (the outer shell is star-shaped about its centre).
+cat >prism-sphere-void.geo <<'GEO'
+SetFactory("OpenCASCADE");
+For i In {0:5}
+  Point(i + 1) = {2 * Cos(i * Pi / 3), 2 * Sin(i * Pi / 3), 0};
+EndFor
+For i In {0:5}
+  Line(i + 1) = {i + 1, (i + 1) % 6 + 1};
+EndFor
+Curve Loop(1) = {1:6}; Plane Surface(1) = {1};
+e[] = Extrude{0, 0, 3}{ Surface{1}; };
+Sphere(10) = {0.2, -0.1, 1.6, 0.8};
+BooleanDifference{ Volume{e[1]}; Delete; }{ Volume{10}; Delete; }
+GEO
 cat >ball-box-cavity.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Sphere(1) = {0, 0, 0, 3};
@@ -601,6 +616,7 @@ CUBES=(
   "box-turned-cavity|box-turned-cavity.geo|0.4|12|0.29|0:1e-9|0|two-shell"
   "box-sphere-cavity|box-sphere-cavity.geo|0.5|6|0.57|0|1|two-shell"
   "box-sphere-off-centre|box-sphere-off-centre.geo|0.4|6|0.48|0|1|two-shell"
+  "prism-sphere-void|prism-sphere-void.geo|0.25|6|0.55|0|1|two-shell"
   "ball-box-cavity|ball-box-cavity.geo|0.6|6|0.57|0:0.025|1|two-shell"
 )
 for entry in "${CUBES[@]}"; do
