@@ -59,7 +59,8 @@ file(GLOB_RECURSE ILA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(REMOVE_ITEM ILA_SOURCES ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
      ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp
      ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_surface.cpp)
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_surface.cpp
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_layered.cpp)
 add_library(ila ${ILA_SOURCES})
 add_library(ila::ila ALIAS ila)
 set_target_properties(ila PROPERTIES EXPORT_NAME ila OUTPUT_NAME ilamesh POSITION_INDEPENDENT_CODE ON)
@@ -77,7 +78,8 @@ target_compile_definitions(ila PUBLIC ILA_VERSION="${PROJECT_VERSION}")
 add_library(ila_gmsh MODULE ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh.cpp
                             ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_swept.cpp
                             ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_ring.cpp
-     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_surface.cpp)
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_surface.cpp
+     ${PROJECT_SOURCE_DIR}/src/io/geometry_gmsh_layered.cpp)
 set_target_properties(ila_gmsh PROPERTIES OUTPUT_NAME ilamesh_gmsh PREFIX "lib")
 target_include_directories(ila_gmsh PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMSH_INCLUDE_DIR})
 target_link_libraries(ila_gmsh PRIVATE ila ila_flags fmt::fmt ${GMSH_LIBRARY})

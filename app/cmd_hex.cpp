@@ -236,8 +236,14 @@ Command add_hex(CLI::App& root, const Common& common) {
         std::string why = sweep.what();
         if (why.rfind(a->surface + ": ", 0) == 0) why.erase(0, a->surface.size() + 2);
         try {
-          cad.emplace();
-          surfaces = general_cad_surface(*a, common, *cad, why);
+          // Prisms along one axis first (blind holes, pockets, steps), then face by face.
+          try {
+            cad.emplace();
+            surfaces = layered_surfaces(*a, common, *cad, why);
+          } catch (const InputError&) {
+            cad.emplace();
+            surfaces = general_cad_surface(*a, common, *cad, why);
+          }
         } catch (const InputError&) {
           throw sweep;
         }
@@ -365,8 +371,15 @@ Command add_hex(CLI::App& root, const Common& common) {
         result.stats.changed_quads += p.changed_quads;
         result.stats.layers = std::max(result.stats.layers, p.layers);
       }
-      // A solid of revolution's core and ring share the cut's quads: inside the solid.
-      result.mesh = join_meshes(meshes, cad->axis_core > 0);
+      // A solid of revolution's core and ring share the cut's quads: inside the solid (so do a
+      // layered solid's prisms).
+      result.mesh = join_meshes(meshes, cad->axis_core > 0 || cad->layered);
+      if (cad->layered)
+        strategy = fmt::format(
+            "layered along ({:.3g}, {:.3g}, {:.3g}): {} prisms of its plan ({} faces) swept "
+            "through {} levels, {} layers",
+            cad->axis.x, cad->axis.y, cad->axis.z, parts.size(), cad->plan_faces, cad->levels,
+            cad->layers);
       result.mesh.kind = MeshKind::Volume;
       result.stats.strategy = strategy;
     }
@@ -402,7 +415,23 @@ Command add_hex(CLI::App& root, const Common& common) {
                             {"scaled_jacobian", qj["scaled_jacobian"]},
                             {"edge_ratio", qj.value("edge_ratio", nlohmann::json())},
                             {"volume", q.measure}}}};
-      if (cad && cad->general) {
+      if (cad && cad->layered) {
+        const SweptSolid& p = cad->solids[0];
+        j["cad"] = {
+            {"kind", "layered"},
+            {"volumes", 1},
+            {"volume_tag", p.volume_tag},
+            {"faces", p.faces},
+            {"not_a_sweep", cad->not_swept},
+            {"axis", {cad->axis.x, cad->axis.y, cad->axis.z}},
+            {"levels", cad->levels},
+            {"plan_faces", cad->plan_faces},
+            {"prisms", cad->solids.size()},
+            {"plan_quads", cad->cap_quads},
+            {"plan_min_scaled_jacobian", cad->cap_min_sj},
+            {"layers", cad->layers},
+            {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
+      } else if (cad && cad->general) {
         const SweptSolid& p = cad->solids[0];
         j["cad"] = {
             {"kind", "general"},
@@ -451,7 +480,13 @@ Command add_hex(CLI::App& root, const Common& common) {
     }
     if (!common.quiet) {
       std::printf("ila hex %s -> %s\n", a->surface.c_str(), a->out.c_str());
-      if (cad && cad->general && cad->remesh.grid_faces)
+      if (cad && cad->layered)
+        std::printf(
+            "  CAD solid: no sweep (%zu faces), but prisms along (%.3g, %.3g, %.3g): its plan "
+            "(%zu faces, %zu quads, min scaled Jacobian %.3f) swept through its %zu levels\n",
+            cad->solids[0].faces, cad->axis.x, cad->axis.y, cad->axis.z, cad->plan_faces,
+            cad->cap_quads, cad->cap_min_sj, cad->levels);
+      else if (cad && cad->general && cad->remesh.grid_faces)
         std::printf(
             "  CAD solid: no sweep (%s), a polycube: its faces meshed on one %zu x %zu x %zu grid, "
             "%zu quads\n",

@@ -279,6 +279,113 @@ std::vector<Mesh> polycube_volumes(const HexArgs& a, const CadSurface& cs, CadIn
 
 }  // namespace
 
+std::vector<Mesh> layered_surfaces(const HexArgs& a, const Common& common, CadInput& cad,
+                                   const std::string& why) {
+  const FieldsConfig cfg = hex_fields_config(a);
+  std::optional<Fields> f3;
+  SizeFunction3 size3;
+  if (cfg.size.kind != FieldSpec::Kind::Unset) {
+    // The box of the size field comes from a first read at the file's own sizes.
+    const LayeredSolid probe = read_layered_solid(a.surface, {});
+    Mesh corners;
+    const Vec3 up = cross(probe.e1, probe.e2);
+    for (const Domain2D& d : probe.plan)
+      for (const BoundaryLoop& l : d.loops)
+        for (const Vec2 q : l.points)
+          for (const double hgt : {probe.heights.front(), probe.heights.back()})
+            corners.nodes.push_back(probe.origin + q.x * probe.e1 + q.y * probe.e2 + hgt * up);
+    f3 = cad_size_field(a, cfg, mesh_box(corners));
+    size3 = [&f3](Vec3 p) { return f3->size(p); };
+  }
+  const LayeredSolid ls = read_layered_solid(a.surface, size3);
+  const Vec3 up = cross(ls.e1, ls.e2);
+  // The plan's 2-D fields: the size seen through its lowest level (or the boundary's own).
+  Domain2D all;
+  for (const Domain2D& d : ls.plan)
+    all.loops.insert(all.loops.end(), d.loops.begin(), d.loops.end());
+  FieldsConfig cfg2 = cfg;
+  cfg2.size = {};
+  const Fields f2 = f3 ? plane_fields(*f3, cfg2, cfg.grid_cells, all, ls.origin, ls.e1, ls.e2)
+                       : Fields::from_boundary(all, cfg2);
+  QuadOptions qo;
+  qo.threads = common.threads;
+  QuadResult plan;
+  try {
+    plan = mesh_quad_faces(ls.plan, ls.plan_tags, f2, qo);
+  } catch (const MeshingError& e) {
+    throw MeshingError(
+        fmt::format("{}: {}; as prisms along an axis, the 2-D mesh of its plan failed: {}",
+                    a.surface, why, e.what()));
+  }
+  if (a.smooth > 0) smooth_quads(plan.mesh, a.smooth);
+  QualityOptions q2;
+  q2.file = a.surface;
+  cad.cap_min_sj = check_mesh(plan.mesh, q2).scaled_jacobian.min;
+  cad.cap_quads = plan.mesh.quads.size();
+  cad.cap_segments = all.segment_count();
+  double mean_seg = 0;
+  for (const BoundaryLoop& l : all.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
+  mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
+  const Box pb = bounding_box(all);
+  const Vec2 centre = 0.5 * (Vec2{pb.lo.x, pb.lo.y} + Vec2{pb.hi.x, pb.hi.y});
+  std::vector<Mesh> surfaces;
+  cad.solids.clear();
+  cad.layers = 0;
+  for (std::size_t j = 0; j + 1 < ls.heights.size(); ++j) {
+    // One prism per plan face inside between levels j and j + 1, all through the same levels
+    // (sized along the line through the plan's centre), so that their side quads match.
+    SweptSolid level;
+    level.origin = ls.origin + ls.heights[j] * up;
+    level.e1 = ls.e1;
+    level.e2 = ls.e2;
+    level.sweep = (ls.heights[j + 1] - ls.heights[j]) * up;
+    level.cap_center = level.origin + centre.x * ls.e1 + centre.y * ls.e2;
+    const std::vector<double> levels = sweep_levels(level, size3, mean_seg);
+    cad.layers += int(levels.size()) - 1;
+    for (std::size_t i = 0; i < ls.plan.size(); ++i) {
+      if (!ls.inside[i][j]) continue;
+      SweptSolid s = level;
+      s.volume_tag = ls.volume_tag;
+      s.source_tag = ls.bottom[i][j];
+      s.target_tag = ls.top[i][j];
+      for (const BoundaryLoop& l : ls.plan[i].loops)
+        for (const int c : l.curve_tags)
+          if (const auto w = ls.wall.find({c, int(j)}); w != ls.wall.end())
+            s.side_of_curve[c] = w->second;
+      s.names = ls.names;
+      s.groups = ls.groups;
+      s.cad_volume = ls.cad_volume;
+      s.faces = ls.faces;
+      Mesh mine = plan.mesh;  // this plan face's quads (the segments stay)
+      mine.quads.clear();
+      mine.quad_tags.clear();
+      for (std::size_t q = 0; q < plan.mesh.quads.size(); ++q)
+        if (plan.mesh.quad_tags[q] == ls.plan_tags[i]) {
+          mine.quads.push_back(plan.mesh.quads[q]);
+          mine.quad_tags.push_back(ls.plan_tags[i]);
+        }
+      surfaces.push_back(swept_surface(mine, s, levels));
+      cad.solids.push_back(std::move(s));
+    }
+  }
+  cad.layered = true;
+  cad.general = false;
+  cad.not_swept = why;
+  cad.plan_faces = ls.plan.size();
+  cad.levels = ls.heights.size();
+  cad.axis = up;
+  for (double* c : {&cad.axis.x, &cad.axis.y, &cad.axis.z})
+    if (std::fabs(*c) < 1e-12) *c = 0.0;  // no -0 or 1e-17 in messages
+  if (!a.write_surface.empty()) {
+    Mesh skin = join_meshes(surfaces, true);
+    apply_physical_groups(skin, ls.groups);
+    write_mesh(skin, a.write_surface);
+  }
+  return surfaces;
+}
+
 /// The general route of the CAD input: a solid that is no sweep has its boundary meshed face by
 /// face (Gmsh's recombined quads on curved faces, 2-D ILA on planar ones; core/cad_surface.cpp),
 /// and that closed quad surface goes to mesh_hex like any other. `why` is the sweep readers'

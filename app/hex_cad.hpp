@@ -43,9 +43,15 @@ struct CadInput {
   /// A solid that is no sweep: its boundary meshed face by face (read_cad_surface), and
   /// `solids` holds one entry with only its identity (volume tag, faces, names, groups, volume).
   bool general = false;
-  std::string not_swept;   ///< why the sweep readers refused it
-  CadRemesh remesh;        ///< what 2-D ILA did on its planar faces
-  double surface_min = 0;  ///< minimum scaled Jacobian of its surface quads
+  /// A solid made of prisms along one axis (read_layered_solid): `solids` holds one entry per
+  /// prism (plan face between two levels), all with the solid's volume tag.
+  bool layered = false;
+  std::size_t plan_faces = 0;  ///< layered: faces of its plan
+  std::size_t levels = 0;      ///< layered: its levels along the axis
+  Vec3 axis;                   ///< layered: the axis its levels rise along
+  std::string not_swept;       ///< why the sweep readers refused it
+  CadRemesh remesh;            ///< what 2-D ILA did on its planar faces
+  double surface_min = 0;      ///< minimum scaled Jacobian of its surface quads
 };
 
 /// Bounding box of the nodes (the background grid of the size field).
@@ -65,6 +71,12 @@ void refuse_size_rules(const HexArgs& a, const FieldsConfig& cfg);
 /// volume, each what mesh_hex fills (cmd_hex_cad.cpp). Throws InputError when the file holds no
 /// such solid.
 std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput& cad);
+/// The layered route of the CAD input: a solid made of prisms along one axis (blind holes,
+/// pockets, bosses, steps) has its plan meshed by 2-D ILA and each prism's quads swept through
+/// the levels it spans: one closed surface per prism, joined after with the shared quads
+/// dropped. `why` is the sweep readers' refusal. Throws InputError when the solid is not such.
+std::vector<Mesh> layered_surfaces(const HexArgs& a, const Common& common, CadInput& cad,
+                                   const std::string& why);
 /// The general route of the CAD input: a solid that is no sweep has its boundary meshed face by
 /// face, and that closed quad surface goes to mesh_hex like any other. `why` is the sweep
 /// readers' refusal, reported.

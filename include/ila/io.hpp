@@ -114,6 +114,39 @@ SweptSolid read_swept_solid(const std::string& path, const SizeFunction3& size);
 /// part), their caps discretised together so that shared curves have the same points; one per
 /// volume, in Gmsh's order.
 std::vector<SweptSolid> read_swept_solids(const std::string& path, const SizeFunction3& size);
+/// A solid made of prisms along one axis (2.5-D: a block with blind holes, pockets, bosses or
+/// steps): every face is either planar across the axis (at one of its "levels") or a wall along
+/// it. Its plan is the overlay of the level faces' outlines, and each plan face between two
+/// successive levels is a prism inside or outside the solid.
+struct LayeredSolid {
+  Vec3 origin;  ///< plan frame: plan point (x, y) at level 0 is origin + x e1 + y e2
+  Vec3 e1;      ///< first unit axis of the plan
+  Vec3 e2;      ///< second unit axis; e1 x e2 is the axis the levels rise along
+  std::vector<double> heights;  ///< the levels along the axis from origin, ascending, first 0
+  std::vector<Domain2D> plan;   ///< the plan's faces, discretised together (shared curves once)
+  std::vector<int> plan_tags;   ///< tag of each plan face (the tag of its quads)
+  /// [plan face][interval between levels k and k + 1]: whether that prism is in the solid.
+  std::vector<std::vector<char>> inside;
+  /// [plan face][interval]: CAD tag of the level face under (bottom) or over (top) a prism in
+  /// the solid, when that face is on the solid's boundary; 0 when another prism is there.
+  std::vector<std::vector<int>> bottom, top;
+  /// (plan curve tag, interval) -> CAD tag of the wall a prism in the solid has along that curve
+  /// there; absent where the prism beyond the curve is in the solid too.
+  std::map<std::pair<int, int>, int> wall;
+  int volume_tag = 0;                                ///< CAD tag of the solid
+  std::size_t faces = 0;                             ///< its faces
+  std::map<std::pair<int, int>, std::string> names;  ///< (2, surface) / (3, volume) -> name
+  PhysicalGroups groups;  ///< the file's physical groups of surfaces (2) and volumes (3)
+  double cad_volume = 0;  ///< the kernel's volume of the solid (0: unknown)
+};
+/// Read a CAD / .geo file of one solid made of prisms along one axis: the axis is one of its
+/// planar faces' normals along which every face is a level or a wall (tried largest faces
+/// first), with at least three levels (two: an extrusion). Its plan is discretised with `size`
+/// (or, unset, the step of the file's own 1-D mesh). Throws InputError("FILE: ...") when the
+/// solid is no such solid (why), or a polycube (every face planar along three axes: meshed on
+/// one grid instead), or the prisms do not add up to the kernel's volume.
+LayeredSolid read_layered_solid(const std::string& path, const SizeFunction3& size);
+
 /// A planar face of a CAD solid whose surface mesh is to be made again by 2-D ILA: its boundary
 /// as the surface mesh has it, in the face's plane frame.
 struct CadPlanarFace {

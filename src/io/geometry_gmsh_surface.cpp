@@ -310,26 +310,6 @@ std::optional<CadSphere> whole_sphere(int f, double tol) {
   return CadSphere{f, c, mean};
 }
 
-/// Whether every face is planar and faces along one of three orthogonal axes.
-bool polycube(const std::vector<int>& faces, double tol) {
-  std::vector<Vec3> normals;
-  for (const int f : faces) {
-    const FaceInfo fi = face_info(f, tol);
-    if (!fi.planar) return false;
-    normals.push_back(fi.normal);
-  }
-  std::vector<Vec3> axes;
-  for (const Vec3& n : normals) {
-    bool known = false;
-    for (const Vec3& a : axes) known = known || std::fabs(std::fabs(dot(n, a)) - 1) < 1e-7;
-    if (known) continue;
-    for (const Vec3& a : axes)
-      if (std::fabs(dot(n, a)) > 1e-7) return false;
-    axes.push_back(n);
-  }
-  return axes.size() == 3;
-}
-
 CadSurface read_surface_in_session(const std::string& path, const SizingForBox& sizing) {
   const gmsh::vectorpair volumes = open_volumes(path);
   CadSurface out;

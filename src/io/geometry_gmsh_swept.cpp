@@ -115,6 +115,26 @@ Vec3 unit(Vec3 v) {
   return (1.0 / norm(v)) * v;
 }
 
+/// Whether every face is planar and faces along one of three orthogonal axes.
+bool polycube(const std::vector<int>& faces, double tol) {
+  std::vector<Vec3> normals;
+  for (const int f : faces) {
+    const FaceInfo fi = face_info(f, tol);
+    if (!fi.planar) return false;
+    normals.push_back(fi.normal);
+  }
+  std::vector<Vec3> axes;
+  for (const Vec3& n : normals) {
+    bool known = false;
+    for (const Vec3& a : axes) known = known || std::fabs(std::fabs(dot(n, a)) - 1) < 1e-7;
+    if (known) continue;
+    for (const Vec3& a : axes)
+      if (std::fabs(dot(n, a)) > 1e-7) return false;
+    axes.push_back(n);
+  }
+  return axes.size() == 3;
+}
+
 gmsh::vectorpair open_volumes(const std::string& path) {
   gmsh::open(path);
   if (const std::string e = sdk::Session::first_error(); !e.empty())

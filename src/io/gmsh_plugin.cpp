@@ -24,6 +24,7 @@ using ReadSweptFn = int (*)(const char*, const SizeFunction3*, std::vector<Swept
                             std::string*);
 using ReadFacesFn = int (*)(const char*, const SizeFunction*, PlanarFaces*, std::string*);
 using ReadSurfaceFn = int (*)(const char*, const SizingForBox*, CadSurface*, std::string*);
+using ReadLayeredFn = int (*)(const char*, const SizeFunction3*, LayeredSolid*, std::string*);
 
 /// Where the plugin may be: $ILA_GMSH_PLUGIN, the build tree, the install libdir.
 std::vector<std::string> plugin_candidates() {
@@ -109,6 +110,18 @@ CadSurface read_cad_surface(const std::string& path, const SizingForBox& sizing)
   CadSurface s;
   std::string message;
   geometry::check_code(read(path.c_str(), &sizing, &s, &message), path, message);
+  return s;
+}
+
+LayeredSolid read_layered_solid(const std::string& path, const SizeFunction3& size) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": cannot open (no such file)");
+  const auto read =
+      reinterpret_cast<geometry::ReadLayeredFn>(geometry::load(path, "ila_gmsh_read_layered"));
+  LayeredSolid s;
+  std::string message;
+  geometry::check_code(read(path.c_str(), &size, &s, &message), path, message);
   return s;
 }
 

@@ -38,6 +38,9 @@ struct FaceInfo {
 FaceInfo face_info(int f, double tol);
 /// Unit vector.
 Vec3 unit(Vec3 v);
+/// Whether every face is planar (face_info within tol) and faces along one of three orthogonal
+/// axes: a polycube.
+bool polycube(const std::vector<int>& faces, double tol);
 /// Open `path` in the session and return its volumes; a file Gmsh cannot read or one without a
 /// volume throws InputError naming it.
 gmsh::vectorpair open_volumes(const std::string& path);

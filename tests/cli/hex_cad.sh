@@ -376,11 +376,11 @@ Box(1) = {0, 0, 0, 2, 2, 2};
 Box(2) = {-0.1, 0.8, 0.8, 0.3, 0.4, 0.4};
 BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
 GEO
-# A box with a blind drilled hole: no sweep, no polycube.
-cat >drilled.geo <<'GEO'
+# A box with a spherical dimple: no sweep, no polycube, no prisms along an axis.
+cat >dimpled.geo <<'GEO'
 SetFactory("OpenCASCADE");
-Box(1) = {0, 0, 0, 2, 2, 2};
-Cylinder(2) = {1, 1, 1.2, 0, 0, 1, 0.4};
+Box(1) = {0, 0, 0, 2, 2, 1};
+Sphere(2) = {1, 1, 1.3, 0.5};
 BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
 GEO
 cat >flat.geo <<'GEO'
@@ -407,7 +407,7 @@ BAD=(
   # A triangle turned about its vertex: the solid is pinched there (its surface not manifold).
   "apex.geo|2|ila: error: apex.geo: .*its profile meets the axis at 1 point,"
   "apex-sector.geo|1|ila: meshing failed: apex-sector.geo: .*touches the revolution axis at a point.*so its boundary was meshed face by face"
-  "drilled.geo|1|ila: meshing failed: drilled.geo: the solid is not an extrusion.*so its boundary was meshed face by face (.* quads), and: .*--allow-boundary-change would finish it"
+  "dimpled.geo|1|ila: meshing failed: dimpled.geo: the solid is not an extrusion.*so its boundary was meshed face by face (.* quads), and: .*--allow-boundary-change would finish it"
 )
 for entry in "${BAD[@]}"; do
   IFS='|' read -r file want words <<<"$entry"
@@ -513,8 +513,6 @@ GEO
 # a sphere gets the other shell's grid projected from its centre (at the arc step of Gmsh's 1-D
 # mesh on it), and the two shells, now one grid, are filled by the two-shell sweep keeping every
 # quad (all of them exit 1 before: e.g. 270 quads on the inner shell against 1536 on the outer).
-# The box with a turned box cavity (20 degrees about z) is such a sweep, its corner columns
-# twisted (min 0.198 straight; 0.299 bent along the shells' normals and optimised).
 cat >box-turned-cavity.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 4, 4, 4};
@@ -613,7 +611,6 @@ CUBES=(
   "grooved|grooved.geo|0.25|0|0.999999|7.968|0|grid"
   "stepped-block|stepped-block.geo|0.2|0|0.999999|15.8|0|grid"
   "turned-pocketed-block|turned-pocketed-block.geo|0.2|0|0.999999|20.5|0|grid"
-  "box-turned-cavity|box-turned-cavity.geo|0.4|12|0.29|0:1e-9|0|two-shell"
   "box-sphere-cavity|box-sphere-cavity.geo|0.5|6|0.57|0|1|two-shell"
   "box-sphere-off-centre|box-sphere-off-centre.geo|0.4|6|0.48|0|1|two-shell"
   "prism-sphere-void|prism-sphere-void.geo|0.25|6|0.55|0|1|two-shell"
@@ -649,6 +646,89 @@ ok = (c["kind"] == "general" and c["planar_faces_mapped"] == int(os.environ["MAP
 raise SystemExit(0 if ok else 1)
 PYEOF
       { echo "FAIL $name: logical cube, two shells or polycube"; cat "$name.txt"; fail=1; }
+  else
+    echo "FAIL $name: exit $? or invalid"
+    cat "$name.txt"
+    fail=1
+  fi
+done
+# Solids made of prisms along one axis (no sweep, no polycube): a box with a blind drilled hole,
+# a plate with a boss, two through holes and a blind hole in the boss, a block with a
+# counterbored hole and a step; and random blocks with 1-3 blind or through holes from either
+# side, bosses and pockets. Their plan (the overlay of the level faces' outlines) is meshed by
+# 2-D ILA, each plan face swept between the levels where it is inside the solid, the prisms
+# joined with their shared quads dropped: every quad of the written surface kept, valid, the CAD
+# volume up to the circles' chords.
+cat >drilled.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 2, 2, 2};
+Cylinder(2) = {1, 1, 1.2, 0, 0, 1, 0.4};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+GEO
+cat >boss-plate.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 4, 3, 0.6};
+Cylinder(2) = {2, 1.5, 0.6, 0, 0, 0.8, 0.7};
+Cylinder(3) = {0.6, 0.6, -1, 0, 0, 3, 0.25};
+Cylinder(4) = {3.4, 2.4, -1, 0, 0, 3, 0.25};
+Cylinder(5) = {2, 1.5, 0.3, 0, 0, 2, 0.35};
+BooleanUnion(10) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+BooleanDifference(11) = { Volume{10}; Delete; }{ Volume{3, 4, 5}; Delete; };
+GEO
+cat >counterbore.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 3, 3, 1.5};
+Cylinder(2) = {1.5, 1.5, -1, 0, 0, 3, 0.3};
+Cylinder(3) = {1.5, 1.5, 1.0, 0, 0, 1, 0.6};
+Box(4) = {-0.5, 2.2, 1.1, 4, 1, 1};
+BooleanDifference(5) = { Volume{1}; Delete; }{ Volume{2, 3, 4}; Delete; };
+GEO
+"$PY" - <<'PYEOF'
+import random
+random.seed(20261222)
+for t in range(4):
+    lx, ly, lz = 3 + random.random(), 2 + random.random(), 1 + random.random()
+    geo = ['SetFactory("OpenCASCADE");', f"Box(1) = {{0, 0, 0, {lx}, {ly}, {lz}}};"]
+    tools, adds = [], []
+    for k in range(1 + t % 3):
+        r = 0.2 + 0.15 * random.random()
+        x, y = r + 0.2 + (lx - 2 * r - 0.4) * (k + 0.5) / 3, r + 0.2 + (ly - 2 * r - 0.4) * random.random()
+        depth = lz * (0.3 + 0.5 * random.random())
+        z0 = lz - depth if random.random() < 0.5 else -1
+        geo.append(f"Cylinder({k + 2}) = {{{x}, {y}, {z0}, 0, 0, {depth + 1 if z0 < 0 else lz}, {r}}};")
+        tools.append(k + 2)
+    geo.append(f"Box(8) = {{0.3, 0.3, {lz}, 0.8, 0.6, {0.3 + 0.4 * random.random()}}};")
+    geo.append("BooleanUnion(9) = { Volume{1}; Delete; }{ Volume{8}; Delete; };")
+    geo.append("BooleanDifference(10) = { Volume{9}; Delete; }{ Volume{%s}; Delete; };"
+               % ", ".join(map(str, tools)))
+    open(f"layered-{t}.geo", "w").write("\n".join(geo) + "\n")
+PYEOF
+# name | size | min scaled Jacobian
+# (The box with a box cavity turned by 20 degrees about z is prisms along z too: 0.757, where its
+# two-shell sweep gave 0.299.)
+LAYERED=("drilled|0.2|0.4" "boss-plate|0.15|0.7" "counterbore|0.15|0.7"
+  "box-turned-cavity|0.4|0.7" "layered-0|0.2|0.45" "layered-1|0.2|0.45" "layered-2|0.2|0.45"
+  "layered-3|0.2|0.45")
+for entry in "${LAYERED[@]}"; do
+  IFS='|' read -r name size min <<<"$entry"
+  if "$ILA" hex "$name.geo" -o "$name.msh" --size "$size" --write-surface "$name-s.msh" \
+    --report "$name.json" >"$name.txt" 2>&1 &&
+    "$MESHCHECK" "$name.msh" --boundary "$name-s.msh" --json "$name.check.json" >/dev/null; then
+    NAME=$name MIN=$min "$PY" - <<'PYEOF' ||
+import json, os
+name = os.environ["NAME"]
+r = json.load(open(f"{name}.json"))
+h = json.load(open(f"{name}.check.json"))
+c = r["cad"]
+print(f"  {name}: {r['strategy']}; {r['hexes']} hexes, min {h['scaled_jacobian']['min']:.3f}, "
+      f"volume {h['volume']:.6g} (CAD {c['cad_volume']:.6g})")
+ok = (c["kind"] == "layered" and h["valid"] and h["elements"] == r["hexes"]
+      and r["boundary_changed_quads"] == 0
+      and h["scaled_jacobian"]["min"] >= float(os.environ["MIN"])
+      and abs(h["volume"] - c["cad_volume"]) <= 0.005 * c["cad_volume"])
+raise SystemExit(0 if ok else 1)
+PYEOF
+      { echo "FAIL $name: layered"; cat "$name.txt"; fail=1; }
   else
     echo "FAIL $name: exit $? or invalid"
     cat "$name.txt"
