@@ -235,16 +235,26 @@ Command add_hex(CLI::App& root, const Common& common) {
         // several, a bad size), the sweep readers' reason is the one to give.
         std::string why = sweep.what();
         if (why.rfind(a->surface + ": ", 0) == 0) why.erase(0, a->surface.size() + 2);
+        // A bad size is the user's to hear whichever route met it (a size <= 0 where the solid
+        // is); any other refusal of these routes leaves the sweep readers' reason.
+        auto size_error = [](const InputError& e) {
+          const std::string m = e.what();
+          return m.find(": size is ") != std::string::npos ||
+                 m.find("the size is too small") != std::string::npos ||
+                 m.rfind("--size-expr", 0) == 0;
+        };
         try {
           // Prisms along one axis first (blind holes, pockets, steps), then face by face.
           try {
             cad.emplace();
             surfaces = layered_surfaces(*a, common, *cad, why);
-          } catch (const InputError&) {
+          } catch (const InputError& e) {
+            if (size_error(e)) throw;
             cad.emplace();
             surfaces = general_cad_surface(*a, common, *cad, why);
           }
-        } catch (const InputError&) {
+        } catch (const InputError& e) {
+          if (size_error(e)) throw;
           throw sweep;
         }
       }

@@ -423,6 +423,25 @@ for entry in "${BAD[@]}"; do
   fi
 done
 
+# A size <= 0 where a solid that is no sweep lies: its own message (not the sweep readers'
+# refusal), on the layered route (drilled.geo, written below) and the face-by-face one.
+cat >drilled.geo <<'GEO'
+SetFactory("OpenCASCADE");
+Box(1) = {0, 0, 0, 2, 2, 2};
+Cylinder(2) = {1, 1, 1.2, 0, 0, 1, 0.4};
+BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
+GEO
+for file in drilled.geo dimpled.geo; do
+  "$ILA" hex "$file" -o bad.msh --size-expr "x - 5" >bad.txt 2>&1
+  rc=$?
+  if [ "$rc" != 2 ] || [ "$(wc -l <bad.txt)" != 1 ] || [ -e bad.msh ] ||
+    ! grep -q '^ila: error: --size-expr "x - 5": size field is -5 at' bad.txt; then
+    echo "FAIL $file --size-expr 'x - 5': want exit 2 and the size's message, got exit $rc:"
+    cat bad.txt
+    fail=1
+  fi
+done
+
 # Size rules name surfaces of a quad mesh: refused for CAD input on either route (a sweep or
 # not), exit 2, one line.
 echo '{"size": {"base": 1.0, "rules": [{"curve": 1, "value": 0.3, "distance": 1.0}]}}' >rules.json
@@ -658,13 +677,7 @@ done
 # side, bosses and pockets. Their plan (the overlay of the level faces' outlines) is meshed by
 # 2-D ILA, each plan face swept between the levels where it is inside the solid, the prisms
 # joined with their shared quads dropped: every quad of the written surface kept, valid, the CAD
-# volume up to the circles' chords.
-cat >drilled.geo <<'GEO'
-SetFactory("OpenCASCADE");
-Box(1) = {0, 0, 0, 2, 2, 2};
-Cylinder(2) = {1, 1, 1.2, 0, 0, 1, 0.4};
-BooleanDifference{ Volume{1}; Delete; }{ Volume{2}; Delete; }
-GEO
+# volume up to the circles' chords. (drilled.geo is written above.)
 cat >boss-plate.geo <<'GEO'
 SetFactory("OpenCASCADE");
 Box(1) = {0, 0, 0, 4, 3, 0.6};
