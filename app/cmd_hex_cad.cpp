@@ -65,6 +65,23 @@ double largest_step(const std::vector<double>& levels) {
   return step;
 }
 
+/// A sweep's cap (or a layered solid's plan) `cap` of the domain `all`: smoothed when asked,
+/// its quads, minimum and segments recorded in `cad`; returns the boundary's mean segment length
+/// (the layers' size where no size field is given).
+double finish_cap(const HexArgs& a, Mesh& cap, const Domain2D& all, CadInput& cad) {
+  if (a.smooth > 0) smooth_quads(cap, a.smooth);
+  QualityOptions q2;
+  q2.file = a.surface;
+  cad.cap_min_sj = check_mesh(cap, q2).scaled_jacobian.min;
+  cad.cap_quads = cap.quads.size();
+  cad.cap_segments = all.segment_count();
+  double mean_seg = 0;
+  for (const BoundaryLoop& l : all.loops)
+    for (std::size_t i = 0; i < l.points.size(); ++i)
+      mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
+  return mean_seg / double(std::max<std::size_t>(1, cad.cap_segments));
+}
+
 /// A solid of revolution whose profile runs along the axis (a shaft, a sphere, a cone): the core
 /// about the axis and the ring around it (core/axis_core.cpp), two closed surfaces sharing the
 /// cylinder of the cut, each what mesh_hex fills by a sweep; joined after.
@@ -197,17 +214,7 @@ std::vector<Mesh> cad_surfaces(const HexArgs& a, const Common& common, CadInput&
     throw MeshingError(fmt::format("{}: the 2-D mesh of the cap (face {}) failed: {}", a.surface,
                                    solid.source_tag, e.what()));
   }
-  if (a.smooth > 0) smooth_quads(cap.mesh, a.smooth);
-  QualityOptions q2;
-  q2.file = a.surface;
-  cad.cap_min_sj = check_mesh(cap.mesh, q2).scaled_jacobian.min;
-  cad.cap_quads = cap.mesh.quads.size();
-  cad.cap_segments = all.segment_count();
-  double mean_seg = 0;
-  for (const BoundaryLoop& l : all.loops)
-    for (std::size_t i = 0; i < l.points.size(); ++i)
-      mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
-  mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
+  const double mean_seg = finish_cap(a, cap.mesh, all, cad);
   const std::vector<double> levels = sweep_levels(solid, size3, mean_seg);
   cad.layers = int(levels.size()) - 1;
   cad.largest_step = largest_step(levels);
@@ -317,17 +324,7 @@ std::vector<Mesh> layered_surfaces(const HexArgs& a, const Common& common, CadIn
         fmt::format("{}: {}; as prisms along an axis, the 2-D mesh of its plan failed: {}",
                     a.surface, why, e.what()));
   }
-  if (a.smooth > 0) smooth_quads(plan.mesh, a.smooth);
-  QualityOptions q2;
-  q2.file = a.surface;
-  cad.cap_min_sj = check_mesh(plan.mesh, q2).scaled_jacobian.min;
-  cad.cap_quads = plan.mesh.quads.size();
-  cad.cap_segments = all.segment_count();
-  double mean_seg = 0;
-  for (const BoundaryLoop& l : all.loops)
-    for (std::size_t i = 0; i < l.points.size(); ++i)
-      mean_seg += norm(l.points[(i + 1) % l.points.size()] - l.points[i]);
-  mean_seg /= double(std::max<std::size_t>(1, cad.cap_segments));
+  const double mean_seg = finish_cap(a, plan.mesh, all, cad);
   const Box pb = bounding_box(all);
   const Vec2 centre = 0.5 * (Vec2{pb.lo.x, pb.lo.y} + Vec2{pb.hi.x, pb.hi.y});
   std::vector<Mesh> surfaces;

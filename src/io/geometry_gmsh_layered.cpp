@@ -169,23 +169,12 @@ LayeredSolid read_layered_in_session(const std::string& path, const SizeFunction
   SizeFunction3 h3 = size;
   if (!h3) {
     gmsh::model::mesh::generate(1);
-    double length = 0;
-    std::size_t segments = 0;
     std::set<int> curves;
     for (const int f : face_tags)
       for (const int c : boundary_tags(2, f)) curves.insert(c);
-    for (const int c : curves) {
-      const std::vector<Vec3> s = sample_curve(c, 64);
-      for (std::size_t i = 1; i < s.size(); ++i) length += norm(s[i] - s[i - 1]);
-      std::vector<int> types;
-      std::vector<std::vector<std::size_t>> elems, nodes;
-      gmsh::model::mesh::getElements(types, elems, nodes, 1, c);
-      for (std::size_t k = 0; k < types.size(); ++k)
-        if (types[k] == 1) segments += elems[k].size();
-    }
+    const double step = mesh_step(std::vector<int>(curves.begin(), curves.end()));
     gmsh::model::mesh::clear();
-    if (segments == 0) throw InputError(path + ": its curves have no 1-D mesh to take sizes from");
-    const double step = length / double(segments);
+    if (!(step > 0)) throw InputError(path + ": its curves have no 1-D mesh to take sizes from");
     h3 = [step](Vec3) { return step; };
   }
   SizeFunction size2 = [&h3, frame](Vec2 q) { return h3(frame.to_space(q)); };

@@ -210,23 +210,6 @@ CurveFamilies curve_families(const std::vector<int>& faces) {
   return out;
 }
 
-/// The step of Gmsh's 1-D mesh on the boundary curves of face f: their length over their
-/// segments (before the split into quads); 0 when they have none.
-double mesh_step(int f) {
-  double length = 0;
-  std::size_t segments = 0;
-  for (const int c : boundary_tags(2, f)) {
-    const std::vector<Vec3> s = sample_curve(c, 64);
-    for (std::size_t i = 1; i < s.size(); ++i) length += norm(s[i] - s[i - 1]);
-    std::vector<int> types;
-    std::vector<std::vector<std::size_t>> elems, nodes;
-    gmsh::model::mesh::getElements(types, elems, nodes, 1, c);
-    for (std::size_t k = 0; k < types.size(); ++k)
-      if (types[k] == 1) segments += elems[k].size();
-  }
-  return segments > 0 ? length / double(segments) : 0;
-}
-
 /// Interval matching of logical cubes (as Cubit's interval assignment for the map scheme): the
 /// curves of each cube fall into three families of four, each curve opposite another in a face;
 /// every curve of a family takes the largest count of Gmsh's 1-D mesh in it, and every face is
@@ -242,7 +225,7 @@ void match_intervals(const std::vector<std::vector<int>>& cubes,
   // each curve's arc on the sphere must have the step Gmsh's 1-D mesh has there, or a ball's
   // skin projected from a small cube would be as coarse as the cube.
   for (const CadSphere& sph : spheres) {
-    const double step = mesh_step(sph.tag);
+    const double step = mesh_step(boundary_tags(2, sph.tag));
     if (!(step > 0)) continue;
     for (CurveFamilies& f : fam)
       for (const auto& [c, e] : f.ends) {

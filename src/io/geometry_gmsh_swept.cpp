@@ -115,6 +115,21 @@ Vec3 unit(Vec3 v) {
   return (1.0 / norm(v)) * v;
 }
 
+double mesh_step(const std::vector<int>& curves) {
+  double length = 0;
+  std::size_t segments = 0;
+  for (const int c : curves) {
+    const std::vector<Vec3> s = sample_curve(c, 64);
+    for (std::size_t i = 1; i < s.size(); ++i) length += norm(s[i] - s[i - 1]);
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> elems, nodes;
+    gmsh::model::mesh::getElements(types, elems, nodes, 1, c);
+    for (std::size_t k = 0; k < types.size(); ++k)
+      if (types[k] == 1) segments += elems[k].size();
+  }
+  return segments > 0 ? length / double(segments) : 0;
+}
+
 /// Whether every face is planar and faces along one of three orthogonal axes.
 bool polycube(const std::vector<int>& faces, double tol) {
   std::vector<Vec3> normals;

@@ -38,6 +38,9 @@ struct FaceInfo {
 FaceInfo face_info(int f, double tol);
 /// Unit vector.
 Vec3 unit(Vec3 v);
+/// The step of Gmsh's 1-D mesh (it must exist) on `curves`: their length over their segments;
+/// 0 when they have none.
+double mesh_step(const std::vector<int>& curves);
 /// Whether every face is planar (face_info within tol) and faces along one of three orthogonal
 /// axes: a polycube.
 bool polycube(const std::vector<int>& faces, double tol);
