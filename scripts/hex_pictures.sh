@@ -34,6 +34,8 @@ VIEWS=(
   "box-sphere-cavity|@cad/box-sphere-cavity.msh|--normal 0,-1,0 --view=-60,25"
   "box-two-cavities|@cad/box-two-cavities.msh|--normal 0,-1,0 --offset 0.45 --view=-60,30"
   "stepped-block|@cad/stepped-block.msh|--normal 0,-1,0 --offset 0.3 --view=-50,30"
+  "boss-plate|@cad/boss-plate.msh|--normal 0,-1,0 --view=-60,35"
+  "counterbore|@cad/counterbore.msh|--normal 0,-1,0 --view=-60,35"
   "last-resort-pyramid|@bad/schneiders-pyramid-bc.vtu|--normal 0,-1,0 --view=-60,30"
 )
 for entry in "${VIEWS[@]}"; do
