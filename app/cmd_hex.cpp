@@ -190,7 +190,8 @@ Command add_hex(CLI::App& root, const Common& common) {
       ->add_option("INPUT", a->surface,
                    "Closed quad surface (.msh, .vtk, .vtu, .obj, .off), or a CAD / .geo solid "
                    "(.geo, .step, .iges, .brep): swept when it is an extrusion or a revolution, "
-                   "else its boundary meshed face by face")
+                   "as prisms along an axis when every face is a level or a wall, else its "
+                   "boundary meshed face by face (a polycube's on one grid)")
       ->required();
   c.sub->add_option("-o,--output", a->out, "Output hex mesh (.msh, .vtu, .vtk, .inp)")->required();
   auto* size = c.sub->add_option(
