@@ -440,6 +440,7 @@ Command add_hex(CLI::App& root, const Common& common) {
             {"prisms", cad->solids.size()},
             {"plan_quads", cad->cap_quads},
             {"plan_min_scaled_jacobian", cad->cap_min_sj},
+            {"plan_ogrid_disks", cad->ogrid_disks},
             {"layers", cad->layers},
             {"cad_volume", p.cad_volume > 0 ? nlohmann::json(p.cad_volume) : nlohmann::json()}};
       } else if (cad && cad->general) {

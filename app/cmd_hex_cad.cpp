@@ -319,6 +319,8 @@ std::vector<Mesh> layered_surfaces(const HexArgs& a, const Common& common, CadIn
   QuadResult plan;
   try {
     plan = mesh_quad_faces(ls.plan, ls.plan_tags, f2, qo);
+    // A drilled hole's bottom (a disk) as an O-grid when that is better than ILA's closure.
+    cad.ogrid_disks = remesh_disks_as_ogrids(plan.mesh, ls.plan, ls.plan_tags);
   } catch (const MeshingError& e) {
     throw MeshingError(
         fmt::format("{}: {}; as prisms along an axis, the 2-D mesh of its plan failed: {}",

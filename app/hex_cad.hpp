@@ -46,12 +46,13 @@ struct CadInput {
   /// A solid made of prisms along one axis (read_layered_solid): `solids` holds one entry per
   /// prism (plan face between two levels), all with the solid's volume tag.
   bool layered = false;
-  std::size_t plan_faces = 0;  ///< layered: faces of its plan
-  std::size_t levels = 0;      ///< layered: its levels along the axis
-  Vec3 axis;                   ///< layered: the axis its levels rise along
-  std::string not_swept;       ///< why the sweep readers refused it
-  CadRemesh remesh;            ///< what 2-D ILA did on its planar faces
-  double surface_min = 0;      ///< minimum scaled Jacobian of its surface quads
+  std::size_t plan_faces = 0;   ///< layered: faces of its plan
+  std::size_t levels = 0;       ///< layered: its levels along the axis
+  Vec3 axis;                    ///< layered: the axis its levels rise along
+  std::size_t ogrid_disks = 0;  ///< layered: plan faces (disks) meshed as O-grids
+  std::string not_swept;        ///< why the sweep readers refused it
+  CadRemesh remesh;             ///< what 2-D ILA did on its planar faces
+  double surface_min = 0;       ///< minimum scaled Jacobian of its surface quads
 };
 
 /// Bounding box of the nodes (the background grid of the size field).

@@ -114,6 +114,14 @@ double estimate_quad_count(const Domain2D& domain, const Fields& fields, double 
 /// segment count, ...) and MeshingError (with place and reason) when it cannot finish.
 QuadResult mesh_quad(const Domain2D& domain, const Fields& fields, const QuadOptions& options);
 
+/// Re-mesh, in the planar mesh `m` (mesh_quad_faces of `faces`, quads tagged `tags`), every face
+/// that is a disk - one loop of one curve, an even number n >= 8 of points - as an O-grid: an
+/// a x b rectangle about its centre (a = n / 4 rounded down, b = n / 2 - a) by transfinite
+/// interpolation and rings of quads out to its loop, whose points stay. A face keeps its quads
+/// unless the O-grid's worst scaled Jacobian is higher. Returns the faces re-meshed. Deterministic.
+std::size_t remesh_disks_as_ogrids(Mesh& m, const std::vector<Domain2D>& faces,
+                                   const std::vector<int>& tags);
+
 /// Mesh several faces that share boundary points (read_planar_faces) into one conforming mesh:
 /// each face by mesh_quad, its quads tagged with its tag; the nodes of shared curves are merged
 /// (they coincide exactly), the segments between two faces are kept once as line elements of

@@ -719,7 +719,7 @@ PYEOF
 # name | size | min scaled Jacobian
 # (The box with a box cavity turned by 20 degrees about z is prisms along z too: 0.757, where its
 # two-shell sweep gave 0.299.)
-LAYERED=("drilled|0.2|0.4" "boss-plate|0.15|0.7" "counterbore|0.15|0.7"
+LAYERED=("drilled|0.2|0.6" "boss-plate|0.15|0.7" "counterbore|0.15|0.7"
   "box-turned-cavity|0.4|0.7" "layered-0|0.2|0.45" "layered-1|0.2|0.45" "layered-2|0.2|0.45"
   "layered-3|0.2|0.45")
 for entry in "${LAYERED[@]}"; do
