@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "core/mapped_face.hpp"
 #include "fuzzy/quad_shape.hpp"
 #include "ila/quad.hpp"
 
@@ -46,47 +47,29 @@ std::optional<std::vector<Quad>> ogrid(const std::vector<Vec2>& loop, const std:
       row[std::size_t(t)][u] =
           t == rings ? ids[u] : add(square[u] + (double(t) / rings) * (loop[u] - square[u]));
     }
-  // The rectangle's inside: (a + 1) x (b + 1) points by transfinite interpolation of its sides
-  // (bottom: perimeter 0..a, right: a..a + b, top: 2a + b..a + b, left: 0, n - 1 .. 2a + b).
-  auto perimeter = [&](int i) { return row[0][std::size_t((i % n + n) % n)]; };
-  auto side = [&](int sd, int i) {  // point i of side sd in the grid's directions
-    switch (sd) {
-      case 0:
-        return perimeter(i);  // bottom, left to right (0..a)
-      case 1:
-        return perimeter(a + i);  // right, bottom to top (0..b)
-      case 2:
-        return perimeter(2 * a + b - i);  // top, left to right (0..a)
-      default:
-        return perimeter(-i);  // left, bottom to top (0..b)
-    }
-  };
-  std::vector<Index> grid(std::size_t((a + 1) * (b + 1)));
-  auto at = [&](int i, int j) -> Index& { return grid[std::size_t(j * (a + 1) + i)]; };
+  // The rectangle's inside: its four sides (a, b, a, b segments) mapped (mapped_face: the
+  // transfinite interpolation the CAD faces of four sides get), on the perimeter's nodes.
   auto xy = [&nodes](Index v) { return Vec2{nodes[std::size_t(v)].x, nodes[std::size_t(v)].y}; };
-  for (int j = 0; j <= b; ++j)
-    for (int i = 0; i <= a; ++i) {
-      if (j == 0)
-        at(i, j) = side(0, i);
-      else if (j == b)
-        at(i, j) = side(2, i);
-      else if (i == 0)
-        at(i, j) = side(3, j);
-      else if (i == a)
-        at(i, j) = side(1, j);
-      else {
-        const double s = double(i) / a, t = double(j) / b;
-        const Vec2 p = (1 - t) * xy(side(0, i)) + t * xy(side(2, i)) + (1 - s) * xy(side(3, j)) +
-                       s * xy(side(1, j)) -
-                       ((1 - s) * (1 - t) * xy(side(0, 0)) + s * (1 - t) * xy(side(0, a)) +
-                        (1 - s) * t * xy(side(2, 0)) + s * t * xy(side(2, a)));
-        at(i, j) = add(p);
-      }
-    }
+  Domain2D rect;
+  BoundaryLoop& side = rect.loops.emplace_back();
+  std::map<std::pair<double, double>, Index> perimeter;  // its points -> their nodes
+  for (int i = 0; i < n; ++i) {
+    const Index v = row[0][std::size_t(i)];
+    side.points.push_back(xy(v));
+    side.curve_tags.push_back(i < a ? 1 : i < a + b ? 2 : i < 2 * a + b ? 3 : 4);
+    perimeter.emplace(std::pair{xy(v).x, xy(v).y}, v);
+  }
+  const std::optional<Mesh> inner = mapped_face(rect);
+  if (!inner) return std::nullopt;
+  std::vector<Index> id;
+  for (const Vec3& p : inner->nodes) {
+    const auto it = perimeter.find({p.x, p.y});
+    id.push_back(it != perimeter.end() ? it->second : add({p.x, p.y}));
+  }
   std::vector<Quad> quads;
-  for (int j = 0; j < b; ++j)
-    for (int i = 0; i < a; ++i)
-      quads.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+  for (const Quad& q : inner->quads)
+    quads.push_back({id[std::size_t(q[0])], id[std::size_t(q[1])], id[std::size_t(q[2])],
+                     id[std::size_t(q[3])]});
   for (int t = 0; t < rings; ++t)
     for (int i = 0; i < n; ++i) {
       const std::size_t u = std::size_t(i), w = std::size_t((i + 1) % n);
